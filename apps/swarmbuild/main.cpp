@@ -1,0 +1,51 @@
+// swarmbuild: the command-line front end. Thin by design: it parses arguments, builds a
+// scenario through sim/scenarios.hpp, runs it, and writes what was asked for.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace swarmbuild::app;
+  CLI::App app{"swarmbuild: robot swarms building structures out of blocks (Werfel, Bar-Yam & Nagpal 2005)"};
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", std::string(kVersion));
+
+  RunOptions run_opts;
+  CLI::App* run = app.add_subcommand("run", "Simulate a swarm building one target");
+  add_run_options(*run, run_opts);
+
+  DemoOptions demo_opts;
+  CLI::App* demo = app.add_subcommand("demo", "Build the MIT logo of the paper's Fig. 7 with 30 robots (no arguments needed)");
+  demo->add_option("--out", demo_opts.out, "Folder for the demo's outputs")->capture_default_str();
+  demo->add_option("--seed", demo_opts.seed, "Random seed")->capture_default_str();
+
+  CLI::App* shape = app.add_subcommand("shape", "Work with shape files");
+  shape->require_subcommand(1);
+  std::string check_file;
+  CLI::App* check = shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
+  check->add_option("FILE", check_file, "Shape file (text grid, rectangles, or PNG)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  if (run->parsed()) return command_run(run_opts);
+  if (demo->parsed()) return command_demo(demo_opts);
+  if (check->parsed()) return command_shape_check(check_file);
+  std::cout << app.help();
+  return 0;
+}

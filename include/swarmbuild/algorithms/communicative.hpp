@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// Algorithm 2 (§5.1) with compound shapes (§5.2): communicative blocks keep a state per side,
+/// pass close/attached messages along rows at finite speed, and consult the row before the
+/// first block of an open row segment; robots attach where every adjacent block says yes.
+///
+/// Deviation from the paper (docs/decisions/0002-segment-scoped-side-states.md): every side
+/// state refers to the row *segment* of the target that the facing cell belongs to, not the
+/// whole lattice row. Messages and the f() initialisation never cross a cell outside the
+/// target, and sides facing cells outside the target refuse.
+
+#include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/world/world.hpp"
+
+namespace swarmbuild::algorithms::communicative {
+
+using world::BlockId;
+using world::Scenario;
+using world::World;
+
+/// A block's answer to a robot asking to attach against one of its sides.
+enum class Answer : std::uint8_t {
+  yes,      ///< corner, or an open segment this site has been granted by the row
+  no,       ///< closed, outside the target, or reserved for another site
+  wait,     ///< the row is being consulted for this site
+  consult,  ///< (peek only) open: asking would start a row consultation
+};
+
+/// Algorithm 2's f: the state a new block's side takes from the same-facing side of the
+/// neighbour it is attached beside. f(done) = corner, f(open) = open, f(anything else) = closed.
+[[nodiscard]] world::SideState f(world::SideState s);
+
+/// What block `b` would answer about the site beyond its side `side`, without acting on it.
+[[nodiscard]] Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side);
+
+/// Block `b`'s answer to a robot at the site beyond `side` (Algorithm 2, part A): may start a
+/// row consultation, and with message delay 0 completes it before returning.
+[[nodiscard]] Answer answer(const Scenario& sc, World& w, BlockId b, Dir side);
+
+/// Runs the blocks' side of an attachment just made at `nb` (part A, "just finished getting
+/// attached" and "a new block was just attached to side S").
+void on_attached(const Scenario& sc, World& w, BlockId nb);
+
+/// Delivers every message due by the world's current step (the message phase of a step).
+void deliver_due(const Scenario& sc, World& w);
+
+/// True when some empty target cell touching the structure could still be granted: every
+/// adjacent block would answer yes or consult. With no message in flight and no attachment
+/// under way, false means the run can never progress.
+[[nodiscard]] bool any_grantable_site(const Scenario& sc, const World& w);
+
+/// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
+enum class Decision : std::uint8_t { attach, wait, move };
+[[nodiscard]] Decision decide(bool any_no, bool any_wait, bool any_block);
+
+}  // namespace swarmbuild::algorithms::communicative

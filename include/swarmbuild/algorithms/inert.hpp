@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// Algorithm 1 (§4.1): a robot holding an inert block follows the perimeter counter-clockwise
+/// and attaches at a right corner, or at a left corner reached after passing a left corner.
+
+#include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/algorithms/perimeter.hpp"
+
+namespace swarmbuild::algorithms::inert {
+
+/// What the robot does at its current cell.
+enum class Decision : std::uint8_t { attach, move };
+
+/// The robot's memory for Algorithm 1.
+struct Memory {
+  bool passed_left_corner = false;
+};
+
+/// Applies Algorithm 1's corner rule at the robot's cell, once per cell visited.
+/// Cells outside the fence of a fenced build are never attachment sites; a left corner there
+/// still counts as a left corner passed (the fence plays the role of the structure's edge).
+[[nodiscard]] Decision decide(const LocalView& view, Dir heading, Memory& memory);
+
+}  // namespace swarmbuild::algorithms::inert

@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// What a robot senses (§3): the 3x3 neighbourhood around it: blocks, other robots, and the
+/// fence of a fenced build. Controllers decide from this alone, never from the world's arrays.
+
+#include <cstdint>
+
+#include "swarmbuild/lattice/cell.hpp"
+
+namespace swarmbuild::algorithms {
+
+using lattice::Cell;
+using lattice::Dir;
+
+/// The robot's local view, relative to its own cell.
+class LocalView {
+ public:
+  /// Bit for offset (ox, oy), each in {-1, 0, 1}.
+  [[nodiscard]] static constexpr std::uint16_t bit(int ox, int oy) {
+    return static_cast<std::uint16_t>(1U << ((ox + 1) + 3 * (oy + 1)));
+  }
+  void set_block(int ox, int oy) { blocks_ |= bit(ox, oy); }
+  void set_robot(int ox, int oy) { robots_ |= bit(ox, oy); }
+  void set_fenced_out(int ox, int oy) { fenced_out_ |= bit(ox, oy); }
+
+  [[nodiscard]] bool block(int ox, int oy) const { return (blocks_ & bit(ox, oy)) != 0; }
+  [[nodiscard]] bool robot(int ox, int oy) const { return (robots_ & bit(ox, oy)) != 0; }
+  [[nodiscard]] bool fenced_out(int ox, int oy) const { return (fenced_out_ & bit(ox, oy)) != 0; }
+  /// A block one step in direction `d`.
+  [[nodiscard]] bool block(Dir d) const { return block(lattice::dx(d), lattice::dy(d)); }
+  [[nodiscard]] bool robot(Dir d) const { return robot(lattice::dx(d), lattice::dy(d)); }
+  /// A block at the diagonal reached by one step in `a` then one in `b`.
+  [[nodiscard]] bool block(Dir a, Dir b) const {
+    return block(lattice::dx(a) + lattice::dx(b), lattice::dy(a) + lattice::dy(b));
+  }
+  /// The robot's own cell lies outside the fence (no attachment there).
+  [[nodiscard]] bool here_fenced_out() const { return fenced_out(0, 0); }
+  /// Touches the structure: a block on at least one of the four sides.
+  [[nodiscard]] bool touches_structure() const {
+    return (blocks_ & (bit(1, 0) | bit(-1, 0) | bit(0, 1) | bit(0, -1))) != 0;
+  }
+
+ private:
+  std::uint16_t blocks_ = 0;
+  std::uint16_t robots_ = 0;
+  std::uint16_t fenced_out_ = 0;
+};
+
+}  // namespace swarmbuild::algorithms

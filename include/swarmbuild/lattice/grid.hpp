@@ -1,0 +1,99 @@
+#pragma once
+/// \file
+/// A dense, growable 2D array over lattice cells: the flat storage behind the world's
+/// occupancy layers. Reads outside the allocated box return the fill value; writes grow it.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "swarmbuild/lattice/cell.hpp"
+
+namespace swarmbuild::lattice {
+
+/// An axis-aligned box of cells, inclusive of both corners. Empty when `min.x > max.x`.
+struct Box {
+  Cell min{0, 0};
+  Cell max{-1, -1};
+  [[nodiscard]] bool empty() const { return min.x > max.x || min.y > max.y; }
+  [[nodiscard]] bool contains(Cell c) const {
+    return c.x >= min.x && c.x <= max.x && c.y >= min.y && c.y <= max.y;
+  }
+  [[nodiscard]] std::int64_t width() const { return empty() ? 0 : std::int64_t{max.x} - min.x + 1; }
+  [[nodiscard]] std::int64_t height() const { return empty() ? 0 : std::int64_t{max.y} - min.y + 1; }
+  /// The smallest box holding this one and `c`.
+  void include(Cell c) {
+    if (empty()) {
+      min = max = c;
+      return;
+    }
+    min = {std::min(min.x, c.x), std::min(min.y, c.y)};
+    max = {std::max(max.x, c.x), std::max(max.y, c.y)};
+  }
+  [[nodiscard]] Box grown(int margin) const {
+    return Box{{min.x - margin, min.y - margin}, {max.x + margin, max.y + margin}};
+  }
+};
+
+/// Dense storage of one value per cell over a box that grows on demand (doubling), so
+/// unbounded growth (§4, §6.1) costs amortised constant time per new cell.
+template <typename T>
+class Grid {
+ public:
+  explicit Grid(T fill = T{}) : fill_(fill) {}
+  Grid(Box box, T fill) : fill_(fill) { reserve(box); }
+
+  /// The value at `c`, or the fill value outside the allocated box.
+  [[nodiscard]] T get(Cell c) const {
+    const std::int64_t lx = std::int64_t{c.x} - origin_.x;
+    const std::int64_t ly = std::int64_t{c.y} - origin_.y;
+    if (lx < 0 || ly < 0 || lx >= width_ || ly >= height_) return fill_;
+    return data_[static_cast<std::size_t>(ly * width_ + lx)];
+  }
+  /// Sets the value at `c`, growing the box when `c` lies outside it.
+  void set(Cell c, T v) {
+    if (!allocated().contains(c)) {
+      Box b = allocated();
+      b.include(c);
+      reserve(b.grown(static_cast<int>(std::max<std::int64_t>(8, std::max(b.width(), b.height()) / 2))));
+    }
+    data_[static_cast<std::size_t>((std::int64_t{c.y} - origin_.y) * width_ + (std::int64_t{c.x} - origin_.x))] = v;
+  }
+  /// Makes sure `box` is allocated, keeping the current contents.
+  void reserve(Box box) {
+    Box target = allocated();
+    if (target.empty()) {
+      target = box;
+    } else {
+      target.include(box.min);
+      target.include(box.max);
+    }
+    if (!allocated().empty() && target.min == origin_ && target.width() == width_ && target.height() == height_)
+      return;
+    std::vector<T> next(static_cast<std::size_t>(target.width() * target.height()), fill_);
+    for (std::int64_t y = 0; y < height_; ++y)
+      for (std::int64_t x = 0; x < width_; ++x) {
+        const std::int64_t nx = x + origin_.x - target.min.x;
+        const std::int64_t ny = y + origin_.y - target.min.y;
+        next[static_cast<std::size_t>(ny * target.width() + nx)] = data_[static_cast<std::size_t>(y * width_ + x)];
+      }
+    data_ = std::move(next);
+    origin_ = target.min;
+    width_ = target.width();
+    height_ = target.height();
+  }
+  [[nodiscard]] Box allocated() const {
+    if (width_ == 0) return Box{};
+    return Box{origin_, {static_cast<std::int32_t>(origin_.x + width_ - 1), static_cast<std::int32_t>(origin_.y + height_ - 1)}};
+  }
+  [[nodiscard]] T fill() const { return fill_; }
+
+ private:
+  T fill_;
+  Cell origin_{0, 0};
+  std::int64_t width_ = 0;
+  std::int64_t height_ = 0;
+  std::vector<T> data_;
+};
+
+}  // namespace swarmbuild::lattice

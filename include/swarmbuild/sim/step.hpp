@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// One step of the simulation, in fixed phases (ARGoS CSpace::Update, MuJoCo mj_step).
+///
+/// Update rule (docs/architecture.md): every step the robots act one at a time in a fresh
+/// seeded random order; each senses its 3x3 neighbourhood as it is at its turn (so it sees
+/// what robots earlier in the order did), decides, and its move or attachment is applied at
+/// once. A robot whose next cell holds another robot waits. Then block-to-block messages due
+/// this step are delivered, then observers record the step.
+
+#include <span>
+#include <vector>
+
+#include "swarmbuild/sim/observer.hpp"
+#include "swarmbuild/world/world.hpp"
+
+namespace swarmbuild::sim {
+
+/// Builds the initial world: the marker block, caches, robots off-grid (or, with caches,
+/// deployed at random in the workspace).
+[[nodiscard]] World make_world(const Scenario& sc);
+
+/// The radius of the entry circle for the world as it is now (§6.1).
+[[nodiscard]] double entry_radius(const Scenario& sc, const World& w);
+
+/// Checks the rule of Fig. 2 for a block at `c`: the cell is empty, touches the structure, and
+/// has two adjacent (perpendicular) sides free of blocks.
+[[nodiscard]] bool attachment_legal(const World& w, lattice::Cell c);
+
+/// Advances the world by one step.
+void step(const Scenario& sc, World& w, std::span<Observer* const> observers = {});
+
+/// True when the structure holds the goal number of blocks.
+[[nodiscard]] bool complete(const Scenario& sc, const World& w);
+
+}  // namespace swarmbuild::sim

@@ -1,0 +1,179 @@
+#pragma once
+/// \file
+/// The live half of a simulation (MuJoCo's mjData): blocks, robots, block side states, messages
+/// in flight, the clock and the counters. Advanced only by sim::step(); the rules that change
+/// it live in algorithms/ and sim/.
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "swarmbuild/lattice/cell.hpp"
+#include "swarmbuild/lattice/grid.hpp"
+#include "swarmbuild/world/ids.hpp"
+#include "swarmbuild/world/rng.hpp"
+#include "swarmbuild/world/scenario.hpp"
+
+namespace swarmbuild::world {
+
+using lattice::Box;
+using lattice::Cell;
+using lattice::Dir;
+
+/// The state of one block side (§5.1, Fig. 6), ordered so that knowledge only rises:
+/// open < closed < corner < done.
+enum class SideState : std::uint8_t { open = 0, closed = 1, corner = 2, done = 3 };
+[[nodiscard]] const char* to_string(SideState s);
+
+/// One side of a communicative block: its state plus the bookkeeping of the row consultation
+/// (§5.1) that guards the first block of an open row segment.
+struct BlockSide {
+  SideState state = SideState::open;
+  /// A consultation has reserved the facing row segment for the site `claim`.
+  bool has_claim = false;
+  /// This block started the consultation for `claim` and it has been refused.
+  bool failed = false;
+  /// This block started the consultation for `claim` and every guard confirmed.
+  bool granted = false;
+  /// Confirmations still awaited by this block's own consultation.
+  std::uint8_t pending = 0;
+  /// Consultation number, so late answers to an abandoned consultation are ignored.
+  std::uint32_t epoch = 0;
+  Cell claim{0, 0};
+};
+
+/// The kinds of block-to-block message (§5.1, Algorithm 2).
+enum class MessageKind : std::uint8_t {
+  consult,   ///< "attachment is being considered at `site`": reserve the row segment.
+  confirm,   ///< a guard's promise not to grant another first block, back to the initiator.
+  deny,      ///< the segment is not empty, or a consultation with priority holds it.
+  close,     ///< Algorithm 2's close(S): lock the row out, except next to its blocks.
+  attached,  ///< Algorithm 2's attached(S): the facing cell now borders a block in its row.
+};
+[[nodiscard]] const char* to_string(MessageKind k);
+
+/// A message travelling from block to block, one hop per `message_delay` steps.
+struct Message {
+  MessageKind kind = MessageKind::close;
+  Dir side = Dir::north;    ///< the side S the message is about, on every block it visits
+  Dir travel = Dir::east;   ///< the direction it is moving along the row of blocks
+  bool nonempty = false;    ///< for deny: the segment already holds a block
+  std::uint32_t epoch = 0;  ///< for confirm/deny: the initiator's consultation number
+  BlockId to;
+  Cell site{0, 0};          ///< the site a consultation concerns
+  std::int64_t due = 0;     ///< the step at which it is delivered
+};
+
+/// What a robot is doing (the phases of Algorithms 1 and 2, part B, plus delivery).
+enum class RobotPhase : std::uint8_t {
+  outside,    ///< off the grid, about to enter from the circle holding a block (L = 0)
+  approach,   ///< moving toward the marker's signal until it reaches the perimeter
+  follow,     ///< following the perimeter counter-clockwise, holding a block
+  attaching,  ///< in the act of attaching (A steps)
+  to_cache,   ///< empty-handed, navigating toward a cache's signal
+  picking,    ///< picking a block up at a cache
+  idle,       ///< the structure is complete
+};
+[[nodiscard]] const char* to_string(RobotPhase p);
+
+/// One robot's body and memory. Controllers read only the memory and a local view.
+struct Robot {
+  Cell pos{0, 0};
+  /// Where the current straight-line leg began (entry point, cache, or wall leave point).
+  Cell origin{0, 0};
+  Dir heading = Dir::east;
+  RobotPhase phase = RobotPhase::outside;
+  bool carrying = false;
+  /// Algorithm 1's passed-left-corner flag.
+  bool passed_left_corner = false;
+  /// The corner rule has been applied at the current cell (so waiting does not re-apply it).
+  bool evaluated_here = false;
+  /// Navigation: following a wall around the structure (Bug-style) and the distance at which it began.
+  bool wall_mode = false;
+  int wall_start_distance = 0;
+  int wall_steps = 0;
+  int cache = -1;
+  /// Consecutive steps it has been unable to move.
+  std::int32_t stuck = 0;
+  /// Steps left in attaching or picking.
+  std::int32_t timer = 0;
+  /// Cells moved along the perimeter since reaching it with the current block (D of §6.1).
+  std::int64_t perimeter_moves = 0;
+  std::int64_t blocks_attached = 0;
+};
+
+/// Counters a run reports.
+struct Counters {
+  std::int64_t attachments = 0;
+  std::int64_t refused_attachments = 0;
+  std::int64_t messages_sent = 0;
+  std::int64_t messages_delivered = 0;
+  std::int64_t robot_moves = 0;
+  std::int64_t robot_steps = 0;
+  std::int64_t give_ups = 0;
+  std::int64_t last_attach_step = 0;
+  /// Sum over attachments of the perimeter cells the attaching robot travelled (D of §6.1).
+  std::int64_t perimeter_moves_at_attach = 0;
+};
+
+/// The mutable world. Construct through sim::make_world().
+class World {
+ public:
+  World() = default;
+
+  // --- clock and randomness
+  std::int64_t step = 0;
+  Rng rng{1};
+
+  // --- blocks
+  [[nodiscard]] BlockId block_at(Cell c) const { return BlockId{static_cast<std::uint32_t>(block_grid_.get(c))}; }
+  [[nodiscard]] bool has_block(Cell c) const { return block_grid_.get(c) != -1; }
+  [[nodiscard]] std::size_t block_count() const { return block_cells_.size(); }
+  [[nodiscard]] Cell block_cell(BlockId b) const { return block_cells_[b.value]; }
+  [[nodiscard]] const std::vector<Cell>& block_cells() const { return block_cells_; }
+  [[nodiscard]] std::int64_t placed_step(BlockId b) const { return placed_steps_[b.value]; }
+  /// Puts a block at `c` (no rule is checked here; see sim::try_attach) and returns its id.
+  BlockId add_block(Cell c);
+  /// Side states of communicative blocks, indexed by block then Dir.
+  std::vector<std::array<BlockSide, 4>> sides;
+  /// The box holding every block.
+  [[nodiscard]] Box structure_bounds() const { return structure_bounds_; }
+
+  // --- robots
+  std::vector<Robot> robots;
+  [[nodiscard]] RobotId robot_at(Cell c) const { return RobotId{static_cast<std::uint32_t>(robot_grid_.get(c))}; }
+  [[nodiscard]] bool has_robot(Cell c) const { return robot_grid_.get(c) != -1; }
+  /// Places robot `r` on the grid at `c` (must be free).
+  void put_robot(RobotId r, Cell c);
+  /// Takes robot `r` off the grid.
+  void lift_robot(RobotId r);
+  /// Moves robot `r` one cell (destination must be free).
+  void move_robot(RobotId r, Cell to);
+
+  // --- caches (§3)
+  std::vector<Cell> caches;
+  [[nodiscard]] bool is_cache(Cell c) const { return cache_grid_.get(c) != 0; }
+  void add_cache(Cell c);
+
+  // --- block-to-block messages in flight, in delivery order
+  std::deque<Message> messages;
+  /// Messages with message_delay 0, delivered before the current action completes.
+  std::deque<Message> immediate;
+
+  Counters counters;
+  /// Set when the run can no longer progress.
+  bool stuck = false;
+  /// Reserves grid storage for `box` up front (avoids growth on the hot path).
+  void reserve(Box box);
+
+ private:
+  lattice::Grid<std::int32_t> block_grid_{-1};
+  lattice::Grid<std::int32_t> robot_grid_{-1};
+  lattice::Grid<std::uint8_t> cache_grid_{0};
+  std::vector<Cell> block_cells_;
+  std::vector<std::int64_t> placed_steps_;
+  Box structure_bounds_;
+};
+
+}  // namespace swarmbuild::world

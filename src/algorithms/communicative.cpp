@@ -1,0 +1,304 @@
+#include "swarmbuild/algorithms/communicative.hpp"
+
+#include <algorithm>
+
+namespace swarmbuild::algorithms::communicative {
+
+using lattice::Cell;
+using lattice::left_of;
+using lattice::neighbour;
+using lattice::opposite;
+using lattice::right_of;
+using world::BlockSide;
+using world::Message;
+using world::MessageKind;
+using world::SideState;
+
+world::SideState f(SideState s) {
+  if (s == SideState::done) return SideState::corner;
+  if (s == SideState::open) return SideState::open;
+  return SideState::closed;
+}
+
+namespace {
+
+/// Raise a side's knowledge, never lower it (states only rise: open < closed < corner < done).
+void raise(BlockSide& s, SideState to) { s.state = std::max(s.state, to); }
+
+/// Consultation priority: the site that is smaller in (y, x) wins.
+bool wins(Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; }
+
+/// The site beyond side `side` of block `b`.
+Cell site_of(const World& w, BlockId b, Dir side) { return neighbour(w.block_cell(b), side); }
+
+/// The next block along the row of blocks guarding one segment: the block one step in
+/// `travel`, provided its same side faces a target cell (so the row segment continues).
+BlockId next_in_run(const Scenario& sc, const World& w, BlockId b, Dir side, Dir travel) {
+  const Cell n = neighbour(w.block_cell(b), travel);
+  const BlockId nb = w.block_at(n);
+  if (!nb.valid()) return nb;
+  if (!sc.target.contains(neighbour(n, side))) return BlockId{};
+  return nb;
+}
+
+void send(const Scenario& sc, World& w, Message m) {
+  ++w.counters.messages_sent;
+  if (sc.params.message_delay <= 0) {
+    m.due = w.step;
+    w.immediate.push_back(m);
+  } else {
+    m.due = w.step + sc.params.message_delay;
+    w.messages.push_back(m);
+  }
+}
+
+/// Sends `m` to the neighbour of `from` one step in `m.travel`, if a block is there.
+void send_along(const Scenario& sc, World& w, BlockId from, Message m) {
+  const BlockId to = w.block_at(neighbour(w.block_cell(from), m.travel));
+  if (!to.valid()) return;
+  m.to = to;
+  send(sc, w, m);
+}
+
+/// The initiator of a consultation about `site` on side `side` is the block facing it.
+bool is_initiator(const World& w, BlockId b, Dir side, Cell site) { return site_of(w, b, side) == site; }
+
+void grant(const Scenario& sc, World& w, BlockId b, Dir side) {
+  BlockSide& s = w.sides[b.value][lattice::index(side)];
+  s.granted = true;
+  // lock the rest of the row segment out (Algorithm 2's close(S)), both ways along the row
+  for (const Dir t : {left_of(side), right_of(side)}) {
+    const BlockId n = next_in_run(sc, w, b, side, t);
+    if (!n.valid()) continue;
+    Message m;
+    m.kind = MessageKind::close;
+    m.side = side;
+    m.travel = t;
+    m.to = n;
+    send(sc, w, m);
+  }
+}
+
+void start_consultation(const Scenario& sc, World& w, BlockId b, Dir side) {
+  BlockSide& s = w.sides[b.value][lattice::index(side)];
+  s.has_claim = true;
+  s.claim = site_of(w, b, side);
+  s.failed = false;
+  s.granted = false;
+  s.pending = 0;
+  ++s.epoch;
+  // tell the row, both ways, that attachment at this site is being considered
+  for (const Dir t : {left_of(side), right_of(side)}) {
+    const BlockId n = next_in_run(sc, w, b, side, t);
+    if (!n.valid()) continue;
+    Message m;
+    m.kind = MessageKind::consult;
+    m.side = side;
+    m.travel = t;
+    m.to = n;
+    m.site = s.claim;
+    m.epoch = s.epoch;
+    ++s.pending;
+    send(sc, w, m);
+  }
+  // a row of one has nobody else to ask
+  if (s.pending == 0) grant(sc, w, b, side);
+}
+
+void handle_consult(const Scenario& sc, World& w, const Message& m) {
+  BlockSide& s = w.sides[m.to.value][lattice::index(m.side)];
+  Message reply;
+  reply.side = m.side;
+  reply.travel = opposite(m.travel);
+  reply.site = m.site;
+  reply.epoch = m.epoch;
+  // a guard that knows the segment holds a block, or holds a claim with priority, refuses
+  if (s.state != SideState::open || (s.has_claim && s.claim != m.site && wins(s.claim, m.site))) {
+    reply.kind = MessageKind::deny;
+    reply.nonempty = s.state != SideState::open;
+    send_along(sc, w, m.to, reply);
+    return;
+  }
+  // otherwise it promises the site priority; its own weaker consultation, if any, is lost
+  if (s.has_claim && s.claim != m.site && is_initiator(w, m.to, m.side, s.claim)) s.failed = true;
+  s.has_claim = true;
+  s.claim = m.site;
+  // pass the consultation on, or answer from the end of the row
+  const BlockId next = next_in_run(sc, w, m.to, m.side, m.travel);
+  if (next.valid()) {
+    Message fwd = m;
+    fwd.to = next;
+    send(sc, w, fwd);
+    return;
+  }
+  reply.kind = MessageKind::confirm;
+  send_along(sc, w, m.to, reply);
+}
+
+void handle_reply(const Scenario& sc, World& w, const Message& m) {
+  BlockSide& s = w.sides[m.to.value][lattice::index(m.side)];
+  // a refusal because the segment holds a block teaches every block it passes
+  if (m.kind == MessageKind::deny && m.nonempty) raise(s, SideState::closed);
+  if (!is_initiator(w, m.to, m.side, m.site)) {
+    Message fwd = m;
+    send_along(sc, w, m.to, fwd);
+    return;
+  }
+  // at the initiator: count confirmations of the current consultation, ignore stale ones
+  if (m.epoch != s.epoch || !s.has_claim || s.claim != m.site || s.failed || s.granted) return;
+  if (m.kind == MessageKind::deny) {
+    s.failed = true;
+    s.pending = 0;
+    return;
+  }
+  if (s.pending > 0 && --s.pending == 0) grant(sc, w, m.to, m.side);
+}
+
+void handle(const Scenario& sc, World& w, const Message& m) {
+  ++w.counters.messages_delivered;
+  BlockSide& s = w.sides[m.to.value][lattice::index(m.side)];
+  switch (m.kind) {
+    case MessageKind::consult:
+      handle_consult(sc, w, m);
+      break;
+    case MessageKind::confirm:
+    case MessageKind::deny:
+      handle_reply(sc, w, m);
+      break;
+    case MessageKind::close: {
+      raise(s, SideState::closed);
+      const BlockId next = next_in_run(sc, w, m.to, m.side, m.travel);
+      if (next.valid()) {
+        Message fwd = m;
+        fwd.to = next;
+        send(sc, w, fwd);
+      }
+      break;
+    }
+    case MessageKind::attached:
+      // mark the newly formed corner, if the facing cell is part of the target
+      if (sc.target.contains(site_of(w, m.to, m.side))) raise(s, SideState::corner);
+      break;
+  }
+}
+
+void drain_immediate(const Scenario& sc, World& w) {
+  while (!w.immediate.empty()) {
+    const Message m = w.immediate.front();
+    w.immediate.pop_front();
+    handle(sc, w, m);
+  }
+}
+
+Answer answer_from(const Scenario& sc, const World& w, BlockId b, Dir side) {
+  if (!sc.target.contains(site_of(w, b, side))) return Answer::no;
+  const BlockSide& s = w.sides[b.value][lattice::index(side)];
+  switch (s.state) {
+    case SideState::done:
+    case SideState::closed: return Answer::no;
+    case SideState::corner: return Answer::yes;
+    case SideState::open: break;
+  }
+  if (!s.has_claim) return Answer::consult;
+  if (s.claim != site_of(w, b, side)) return Answer::no;
+  if (s.granted) return Answer::yes;
+  return s.failed ? Answer::no : Answer::wait;
+}
+
+}  // namespace
+
+Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side) { return answer_from(sc, w, b, side); }
+
+Answer answer(const Scenario& sc, World& w, BlockId b, Dir side) {
+  const Answer a = answer_from(sc, w, b, side);
+  if (a != Answer::consult) return a;
+  start_consultation(sc, w, b, side);
+  drain_immediate(sc, w);
+  const Answer after = answer_from(sc, w, b, side);
+  return after == Answer::consult ? Answer::wait : after;
+}
+
+void on_attached(const Scenario& sc, World& w, BlockId nb) {
+  const Cell c = w.block_cell(nb);
+  // neighbours: the side touching the new block is done; tell the blocks beside that side
+  for (const Dir d : lattice::kAllDirs) {
+    const BlockId n = w.block_at(neighbour(c, d));
+    if (!n.valid()) continue;
+    const Dir s = opposite(d);
+    w.sides[n.value][lattice::index(s)].state = SideState::done;
+    for (const Dir t : {left_of(s), right_of(s)}) {
+      Message m;
+      m.kind = MessageKind::attached;
+      m.side = s;
+      m.travel = t;
+      send_along(sc, w, n, m);
+    }
+  }
+  // the new block: done where attached, else f() of the neighbour beside, else open
+  for (const Dir s : lattice::kAllDirs) {
+    BlockSide& side = w.sides[nb.value][lattice::index(s)];
+    const Cell facing = neighbour(c, s);
+    if (w.has_block(facing)) {
+      side.state = SideState::done;
+      continue;
+    }
+    if (!sc.target.contains(facing)) {
+      side.state = SideState::closed;
+      continue;
+    }
+    side.state = SideState::open;
+    for (const Dir a : {left_of(s), right_of(s)}) {
+      const BlockId beside = w.block_at(neighbour(c, a));
+      // only a neighbour whose same side faces the same row segment knows about it
+      if (!beside.valid() || !sc.target.contains(neighbour(neighbour(c, a), s))) continue;
+      const BlockSide& known = w.sides[beside.value][lattice::index(s)];
+      raise(side, f(known.state));
+      if (known.state == SideState::open && known.has_claim &&
+          (!side.has_claim || wins(known.claim, side.claim))) {
+        side.has_claim = true;
+        side.claim = known.claim;
+      }
+    }
+  }
+  drain_immediate(sc, w);
+}
+
+void deliver_due(const Scenario& sc, World& w) {
+  drain_immediate(sc, w);
+  while (!w.messages.empty() && w.messages.front().due <= w.step) {
+    const Message m = w.messages.front();
+    w.messages.pop_front();
+    handle(sc, w, m);
+  }
+}
+
+bool any_grantable_site(const Scenario& sc, const World& w) {
+  for (std::size_t i = 0; i < w.block_count(); ++i) {
+    const Cell c = w.block_cells()[i];
+    for (const Dir d : lattice::kAllDirs) {
+      const Cell site = neighbour(c, d);
+      if (w.has_block(site) || !sc.target.contains(site)) continue;
+      // every block around the site must be willing
+      bool ok = true;
+      for (const Dir e : lattice::kAllDirs) {
+        const BlockId b = w.block_at(neighbour(site, e));
+        if (!b.valid()) continue;
+        const Answer a = peek(sc, w, b, opposite(e));
+        if (a != Answer::yes && a != Answer::consult) {
+          ok = false;
+          break;
+        }
+      }
+      if (ok) return true;
+    }
+  }
+  return false;
+}
+
+Decision decide(bool any_no, bool any_wait, bool any_block) {
+  if (!any_block || any_no) return Decision::move;
+  if (any_wait) return Decision::wait;
+  return Decision::attach;
+}
+
+}  // namespace swarmbuild::algorithms::communicative

@@ -1,0 +1,453 @@
+#include "swarmbuild/sim/step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "swarmbuild/algorithms/communicative.hpp"
+#include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/algorithms/perimeter.hpp"
+
+namespace swarmbuild::sim {
+
+using algorithms::LocalView;
+using lattice::Cell;
+using lattice::Dir;
+using lattice::neighbour;
+using world::Algorithm;
+using world::Robot;
+using world::RobotId;
+using world::RobotPhase;
+
+namespace comm = algorithms::communicative;
+
+namespace {
+
+/// The robot's senses: the 3x3 neighbourhood of blocks, robots and the fence.
+LocalView sense(const Scenario& sc, const World& w, Cell p) {
+  LocalView v;
+  const bool fence = sc.params.algorithm == Algorithm::inert && sc.fenced();
+  for (int oy = -1; oy <= 1; ++oy)
+    for (int ox = -1; ox <= 1; ++ox) {
+      const Cell c{p.x + ox, p.y + oy};
+      if (w.has_block(c)) v.set_block(ox, oy);
+      if ((ox != 0 || oy != 0) && (w.has_robot(c) || w.is_cache(c))) v.set_robot(ox, oy);
+      if (fence && !sc.target.contains(c)) v.set_fenced_out(ox, oy);
+    }
+  return v;
+}
+
+Dir toward(int delta, Dir positive, Dir negative) { return delta > 0 ? positive : negative; }
+
+/// The moves that bring `p` closer to `goal`, best first (empty when there): of the two axis
+/// moves toward the goal, the one that keeps the robot nearer the straight line from `origin`
+/// to `goal` comes first, so a robot travels a digital straight line (like Bresenham's).
+int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
+  const int ddx = goal.x - p.x;
+  const int ddy = goal.y - p.y;
+  int n = 0;
+  const Dir mx = toward(ddx, Dir::east, Dir::west);
+  const Dir my = toward(ddy, Dir::north, Dir::south);
+  if (ddx == 0 || ddy == 0) {
+    if (ddx != 0) out[n++] = mx;
+    if (ddy != 0) out[n++] = my;
+    return n;
+  }
+  // distance (times the line's length) of a cell from the line origin -> goal
+  const std::int64_t lx = std::int64_t{goal.x} - origin.x;
+  const std::int64_t ly = std::int64_t{goal.y} - origin.y;
+  const auto off = [&](Cell c) {
+    const std::int64_t v = (std::int64_t{c.x} - origin.x) * ly - (std::int64_t{c.y} - origin.y) * lx;
+    return v < 0 ? -v : v;
+  };
+  const bool x_first = off(neighbour(p, mx)) <= off(neighbour(p, my));
+  out[n++] = x_first ? mx : my;
+  out[n++] = x_first ? my : mx;
+  return n;
+}
+
+bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has_robot(c) && !w.is_cache(c); }
+
+void notify_attach(std::span<Observer* const> obs, const Scenario& sc, const World& w, RobotId id, Cell c) {
+  for (Observer* o : obs) o->on_attach(sc, w, id, c);
+}
+
+/// Which cache's signal a robot follows: the nearest.
+int nearest_cache(const World& w, Cell p) {
+  int best = -1;
+  int best_d = 0;
+  for (std::size_t i = 0; i < w.caches.size(); ++i) {
+    const int d = lattice::manhattan(p, w.caches[i]);
+    if (best < 0 || d < best_d) {
+      best = static_cast<int>(i);
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+class StepRunner {
+ public:
+  StepRunner(const Scenario& sc, World& w, std::span<Observer* const> obs) : sc_(sc), w_(w), obs_(obs) {}
+
+  void act(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    ++w_.counters.robot_steps;
+    switch (r.phase) {
+      case RobotPhase::idle: return;
+      case RobotPhase::outside: enter(id); return;
+      case RobotPhase::attaching:
+        if (--r.timer <= 0) finish_attach(id);
+        return;
+      case RobotPhase::picking:
+        if (--r.timer <= 0) {
+          r.carrying = true;
+          r.phase = RobotPhase::approach;
+        }
+        return;
+      case RobotPhase::to_cache: navigate_to_cache(id); return;
+      case RobotPhase::approach: approach(id); return;
+      case RobotPhase::follow: follow(id); return;
+    }
+  }
+
+ private:
+  /// Enter from a uniformly random point of the entry circle, if that cell is free.
+  void enter(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    const double radius = entry_radius(sc_, w_);
+    const double theta = 2.0 * std::numbers::pi * w_.rng.uniform();
+    const Cell c{static_cast<std::int32_t>(std::lround(radius * std::cos(theta))),
+                 static_cast<std::int32_t>(std::lround(radius * std::sin(theta)))};
+    if (!free_cell(w_, c)) return;
+    w_.put_robot(id, c);
+    r.origin = c;
+    r.phase = r.carrying ? RobotPhase::approach : RobotPhase::to_cache;
+    r.stuck = 0;
+    r.wall_mode = false;
+    if (!r.carrying) r.cache = nearest_cache(w_, c);
+  }
+
+  /// A robot that cannot move: count the steps, and maybe give up and leave (§4.1).
+  void blocked(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    ++r.stuck;
+    const double scale = sc_.params.give_up_steps;
+    if (scale <= 0.0) return;
+    const double p = std::min(1.0, static_cast<double>(r.stuck) / scale);
+    if (w_.rng.uniform() >= p) return;
+    // leave the structure's vicinity and come back later from the circle, block in hand
+    w_.lift_robot(id);
+    ++w_.counters.give_ups;
+    r.phase = RobotPhase::outside;
+    r.passed_left_corner = false;
+    r.stuck = 0;
+  }
+
+  void moved(Robot& r) {
+    r.stuck = 0;
+    ++w_.counters.robot_moves;
+  }
+
+  /// Move toward the marker's signal until the structure is within touch.
+  void approach(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    const LocalView view = sense(sc_, w_, r.pos);
+    if (view.touches_structure()) {
+      // reached the perimeter: start following it, and look at this very cell
+      r.phase = RobotPhase::follow;
+      r.heading = algorithms::arrival_heading(view);
+      r.evaluated_here = false;
+      r.passed_left_corner = false;
+      r.perimeter_moves = 0;
+      follow(id);
+      return;
+    }
+    Dir moves[2];
+    const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
+    for (int i = 0; i < n; ++i) {
+      const Cell to = neighbour(r.pos, moves[i]);
+      if (!free_cell(w_, to)) continue;
+      w_.move_robot(id, to);
+      moved(r);
+      return;
+    }
+    blocked(id);
+  }
+
+  /// Algorithm 1 or 2 at the current perimeter cell, then one counter-clockwise move.
+  void follow(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    const LocalView view = sense(sc_, w_, r.pos);
+    if (sc_.params.algorithm == Algorithm::inert) {
+      if (!r.evaluated_here) {
+        r.evaluated_here = true;
+        algorithms::inert::Memory mem{r.passed_left_corner};
+        const auto d = algorithms::inert::decide(view, r.heading, mem);
+        r.passed_left_corner = mem.passed_left_corner;
+        if (d == algorithms::inert::Decision::attach) {
+          begin_attach(id);
+          return;
+        }
+      }
+    } else if (view.touches_structure()) {
+      switch (ask_blocks(r.pos)) {
+        case comm::Decision::attach: begin_attach(id); return;
+        case comm::Decision::wait: return;
+        case comm::Decision::move: break;
+      }
+    }
+    const Dir d = algorithms::perimeter_move(view, r.heading);
+    const Cell to = neighbour(r.pos, d);
+    if (!free_cell(w_, to)) {
+      blocked(id);
+      return;
+    }
+    w_.move_robot(id, to);
+    r.heading = d;
+    r.evaluated_here = false;
+    ++r.perimeter_moves;
+    moved(r);
+  }
+
+  /// Algorithm 2, part B: ask every adjacent block; attach only if all say yes.
+  comm::Decision ask_blocks(Cell p) {
+    // a refusal from any block settles it before anyone starts consulting its row
+    bool any_block = false;
+    for (const Dir d : lattice::kAllDirs) {
+      const world::BlockId b = w_.block_at(neighbour(p, d));
+      if (!b.valid()) continue;
+      any_block = true;
+      if (comm::peek(sc_, w_, b, lattice::opposite(d)) == comm::Answer::no) return comm::Decision::move;
+    }
+    bool any_no = false;
+    bool any_wait = false;
+    for (const Dir d : lattice::kAllDirs) {
+      const world::BlockId b = w_.block_at(neighbour(p, d));
+      if (!b.valid()) continue;
+      const comm::Answer a = comm::answer(sc_, w_, b, lattice::opposite(d));
+      any_no = any_no || a == comm::Answer::no;
+      any_wait = any_wait || a == comm::Answer::wait;
+    }
+    return comm::decide(any_no, any_wait, any_block);
+  }
+
+  void begin_attach(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    if (sc_.params.algorithm == Algorithm::inert) {
+      // tell robots following within two cells to forget the left corner they passed (§4.1)
+      for (Robot& o : w_.robots)
+        if (&o != &r && o.phase == RobotPhase::follow && lattice::manhattan(o.pos, r.pos) <= 2)
+          o.passed_left_corner = false;
+    }
+    r.phase = RobotPhase::attaching;
+    r.timer = sc_.params.attach_time - 1;
+    if (r.timer <= 0) finish_attach(id);
+  }
+
+  void finish_attach(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    const Cell c = r.pos;
+    // the world enforces Fig. 2 and the target, whatever the algorithm decided
+    const bool legal = attachment_legal(w_, c) && sc_.target.contains(c);
+    if (!legal) {
+      ++w_.counters.refused_attachments;
+      for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
+      r.phase = RobotPhase::follow;
+      r.evaluated_here = true;
+      return;
+    }
+    w_.lift_robot(id);
+    const world::BlockId b = w_.add_block(c);
+    ++w_.counters.attachments;
+    w_.counters.last_attach_step = w_.step;
+    w_.counters.perimeter_moves_at_attach += r.perimeter_moves;
+    ++r.blocks_attached;
+    if (sc_.params.algorithm == Algorithm::communicative) comm::on_attached(sc_, w_, b);
+    notify_attach(obs_, sc_, w_, id, c);
+    leave_after_attach(id, c);
+  }
+
+  /// L = 0: fetch the next block at once and re-enter from the circle; with caches, step back
+  /// off the new block and head for the nearest cache.
+  void leave_after_attach(RobotId id, Cell c) {
+    Robot& r = w_.robots[id.value];
+    r.passed_left_corner = false;
+    r.stuck = 0;
+    r.wall_mode = false;
+    if (w_.caches.empty()) {
+      r.carrying = true;
+      r.phase = RobotPhase::outside;
+      return;
+    }
+    r.carrying = false;
+    r.phase = RobotPhase::outside;
+    for (const Dir d : lattice::kAllDirs) {
+      const Cell to = neighbour(c, d);
+      if (!free_cell(w_, to)) continue;
+      w_.put_robot(id, to);
+      r.origin = to;
+      r.phase = RobotPhase::to_cache;
+      r.cache = nearest_cache(w_, to);
+      return;
+    }
+  }
+
+  /// Head for the cache's signal; go round the structure when it is in the way (a Bug-style
+  /// wall follow that leaves the wall once closer to the goal than where it met it).
+  void navigate_to_cache(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    if (r.cache < 0) r.cache = nearest_cache(w_, r.pos);
+    const Cell goal = w_.caches[static_cast<std::size_t>(r.cache)];
+    const int dist = lattice::manhattan(r.pos, goal);
+    if (dist <= 1) {
+      r.phase = RobotPhase::picking;
+      r.timer = sc_.params.pickup_time;
+      r.wall_mode = false;
+      r.origin = r.pos;
+      if (r.timer <= 0) {
+        r.carrying = true;
+        r.phase = RobotPhase::approach;
+      }
+      return;
+    }
+    const LocalView view = sense(sc_, w_, r.pos);
+    Dir moves[2];
+    const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
+    const bool may_leave_wall =
+        !r.wall_mode || dist < r.wall_start_distance || r.wall_steps > 8 * (w_.structure_bounds().width() + w_.structure_bounds().height() + 4);
+    if (may_leave_wall) {
+      bool wall = false;
+      for (int i = 0; i < n; ++i) {
+        const Cell to = neighbour(r.pos, moves[i]);
+        if (w_.has_block(to)) {
+          wall = true;
+          continue;
+        }
+        if (!free_cell(w_, to)) continue;
+        if (r.wall_mode) r.origin = r.pos;
+        r.wall_mode = false;
+        w_.move_robot(id, to);
+        moved(r);
+        return;
+      }
+      if (!wall) {
+        blocked(id);
+        return;
+      }
+      if (!r.wall_mode) {
+        r.wall_mode = true;
+        r.wall_start_distance = dist;
+        r.wall_steps = 0;
+        r.heading = algorithms::arrival_heading(view);
+      }
+    }
+    const Dir d = algorithms::perimeter_move(view, r.heading);
+    const Cell to = neighbour(r.pos, d);
+    if (!free_cell(w_, to)) {
+      blocked(id);
+      return;
+    }
+    w_.move_robot(id, to);
+    r.heading = d;
+    ++r.wall_steps;
+    moved(r);
+  }
+
+  const Scenario& sc_;
+  World& w_;
+  std::span<Observer* const> obs_;
+};
+
+/// A random cell of the disc of radius `radius` outside `keep_out`, free of everything.
+Cell random_workspace_cell(World& w, double radius, lattice::Box keep_out) {
+  const auto span = static_cast<std::uint32_t>(2 * std::lround(radius) + 1);
+  for (;;) {
+    const Cell c{static_cast<std::int32_t>(w.rng.below(span)) - static_cast<std::int32_t>(std::lround(radius)),
+                 static_cast<std::int32_t>(w.rng.below(span)) - static_cast<std::int32_t>(std::lround(radius))};
+    if (std::hypot(c.x, c.y) > radius || keep_out.contains(c) || !free_cell(w, c)) continue;
+    return c;
+  }
+}
+
+}  // namespace
+
+double entry_radius(const Scenario& sc, const World& w) {
+  const lattice::Box b = sc.target.bounded() ? sc.target.bounds() : w.structure_bounds();
+  double extent = 0.0;
+  for (const Cell c : {b.min, b.max, Cell{b.min.x, b.max.y}, Cell{b.max.x, b.min.y}})
+    extent = std::max(extent, std::hypot(static_cast<double>(c.x), static_cast<double>(c.y)));
+  const double automatic = extent + 1.5 + sc.params.entry_margin;
+  if (sc.params.entry_radius > 0.0) return std::max(sc.params.entry_radius, extent + 2.0);
+  return automatic;
+}
+
+bool attachment_legal(const World& w, Cell c) {
+  if (w.has_block(c)) return false;
+  bool touches = false;
+  bool two_free = false;
+  for (const Dir d : lattice::kAllDirs) {
+    const bool here = w.has_block(neighbour(c, d));
+    touches = touches || here;
+    // two adjacent sides free: this side and the next one counter-clockwise
+    if (!here && !w.has_block(neighbour(c, lattice::left_of(d)))) two_free = true;
+  }
+  return touches && two_free;
+}
+
+World make_world(const Scenario& sc) {
+  World w;
+  w.rng.reseed(sc.params.seed);
+  const double radius = entry_radius(sc, w);
+  const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
+  w.reserve(lattice::Box{{-reach, -reach}, {reach, reach}});
+  // the marker is the seed block of the structure
+  const world::BlockId marker = w.add_block(Cell{0, 0});
+  if (sc.params.algorithm == Algorithm::communicative) comm::on_attached(sc, w, marker);
+  w.robots.resize(static_cast<std::size_t>(std::max(0, sc.params.robots)));
+  if (sc.params.caches <= 0) {
+    // L = 0: every robot holds a block and enters from the circle
+    for (Robot& r : w.robots) {
+      r.phase = RobotPhase::outside;
+      r.carrying = true;
+    }
+    return w;
+  }
+  // caches and robots deployed at random in the workspace, clear of the target
+  const lattice::Box keep_out = (sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}}).grown(3);
+  for (int k = 0; k < sc.params.caches; ++k) w.add_cache(random_workspace_cell(w, radius, keep_out));
+  for (std::size_t i = 0; i < w.robots.size(); ++i) {
+    const Cell c = random_workspace_cell(w, radius, keep_out.grown(-2));
+    w.put_robot(RobotId{static_cast<std::uint32_t>(i)}, c);
+    w.robots[i].phase = RobotPhase::to_cache;
+    w.robots[i].carrying = false;
+    w.robots[i].cache = nearest_cache(w, c);
+    w.robots[i].origin = c;
+  }
+  return w;
+}
+
+bool complete(const Scenario& sc, const World& w) {
+  return static_cast<std::int64_t>(w.block_count()) >= sc.goal_blocks();
+}
+
+void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
+  // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
+  const auto n = static_cast<std::uint32_t>(w.robots.size());
+  thread_local std::vector<std::uint32_t> order;
+  order.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
+  StepRunner runner(sc, w, observers);
+  for (const std::uint32_t i : order) {
+    if (complete(sc, w)) break;
+    runner.act(RobotId{i});
+  }
+  // deliver the block-to-block messages due this step
+  if (sc.params.algorithm == Algorithm::communicative) comm::deliver_due(sc, w);
+  // record
+  ++w.step;
+  for (Observer* o : observers) o->on_step(sc, w);
+}
+
+}  // namespace swarmbuild::sim
