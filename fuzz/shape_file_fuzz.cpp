@@ -4,7 +4,7 @@
 //   clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude src/lattice/cell.cpp \
 //     src/shape/shape.cpp src/shape/validate.cpp src/io/shape_file.cpp fuzz/shape_file_fuzz.cpp \
 //     -lpng -lfmt -o /tmp/shape_file_fuzz
-//   /tmp/shape_file_fuzz -max_total_time=60 -max_len=65536 /tmp/corpus examples/shapes
+//   mkdir -p /tmp/corpus && /tmp/shape_file_fuzz -max_total_time=60 -max_len=65536 /tmp/corpus examples/shapes
 
 #include <unistd.h>
 

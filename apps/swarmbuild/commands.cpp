@@ -64,6 +64,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, std::string& name,
   p.entry_radius = o.entry_radius;
   p.give_up_steps = o.give_up_steps;
   p.stall_steps = o.stall_steps;
+  p.literal_rules = o.literal_rules;
   const int given = (o.shape_file.empty() ? 0 : 1) + (o.square > 0 ? 1 : 0) + (o.blocks > 0 ? 1 : 0);
   if (given != 1) {
     error = "run: give exactly one of --shape FILE, --square N or --blocks N";
@@ -135,6 +136,8 @@ void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_flag("--watch", o.watch, "Animate the run in the terminal");
   run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   run.add_flag("--quiet", o.quiet, "Print nothing but what --json asks for");
+  run.add_flag("--literal-rules", o.literal_rules,
+               "Communicative blocks exactly as the paper states them (whole rows; fails on many compound shapes)");
 }
 
 int command_run(const RunOptions& o) {

@@ -29,6 +29,7 @@ struct RunOptions {
   bool watch = false;
   double watch_fps = 30.0;
   bool quiet = false;
+  bool literal_rules = false;
 };
 
 struct DemoOptions {

@@ -28,6 +28,10 @@ void raise(BlockSide& s, SideState to) { s.state = std::max(s.state, to); }
 /// Consultation priority: the site that is smaller in (y, x) wins.
 bool wins(Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; }
 
+/// Whether a cell counts as part of the row segment being followed. The paper's literal rules
+/// (params.literal_rules) follow whole lattice rows, straight across cells outside the target.
+bool in_scope(const Scenario& sc, Cell c) { return sc.params.literal_rules || sc.target.contains(c); }
+
 /// The site beyond side `side` of block `b`.
 Cell site_of(const World& w, BlockId b, Dir side) { return neighbour(w.block_cell(b), side); }
 
@@ -37,7 +41,7 @@ BlockId next_in_run(const Scenario& sc, const World& w, BlockId b, Dir side, Dir
   const Cell n = neighbour(w.block_cell(b), travel);
   const BlockId nb = w.block_at(n);
   if (!nb.valid()) return nb;
-  if (!sc.target.contains(neighbour(n, side))) return BlockId{};
+  if (!in_scope(sc, neighbour(n, side))) return BlockId{};
   return nb;
 }
 
@@ -177,7 +181,7 @@ void handle(const Scenario& sc, World& w, const Message& m) {
     }
     case MessageKind::attached:
       // mark the newly formed corner, if the facing cell is part of the target
-      if (sc.target.contains(site_of(w, m.to, m.side))) raise(s, SideState::corner);
+      if (in_scope(sc, site_of(w, m.to, m.side))) raise(s, SideState::corner);
       break;
   }
 }
@@ -242,7 +246,7 @@ void on_attached(const Scenario& sc, World& w, BlockId nb) {
       side.state = SideState::done;
       continue;
     }
-    if (!sc.target.contains(facing)) {
+    if (!in_scope(sc, facing)) {
       side.state = SideState::closed;
       continue;
     }
@@ -250,7 +254,7 @@ void on_attached(const Scenario& sc, World& w, BlockId nb) {
     for (const Dir a : {left_of(s), right_of(s)}) {
       const BlockId beside = w.block_at(neighbour(c, a));
       // only a neighbour whose same side faces the same row segment knows about it
-      if (!beside.valid() || !sc.target.contains(neighbour(neighbour(c, a), s))) continue;
+      if (!beside.valid() || !in_scope(sc, neighbour(neighbour(c, a), s))) continue;
       const BlockSide& known = w.sides[beside.value][lattice::index(s)];
       raise(side, f(known.state));
       if (known.state == SideState::open && known.has_claim &&
@@ -272,12 +276,24 @@ void deliver_due(const Scenario& sc, World& w) {
   }
 }
 
-bool any_grantable_site(const Scenario& sc, const World& w) {
+namespace {
+
+/// Calls `visit(site)` for each empty target cell touching the structure where every adjacent
+/// block would answer yes or consult; stops early when `visit` returns false.
+template <typename Visit>
+void for_each_grantable_site(const Scenario& sc, const World& w, Visit visit) {
   for (std::size_t i = 0; i < w.block_count(); ++i) {
     const Cell c = w.block_cells()[i];
     for (const Dir d : lattice::kAllDirs) {
       const Cell site = neighbour(c, d);
       if (w.has_block(site) || !sc.target.contains(site)) continue;
+      // count each site once: from its first neighbouring block in counter-clockwise order
+      bool first = true;
+      for (const Dir e : lattice::kAllDirs) {
+        if (e == opposite(d)) break;
+        if (w.has_block(neighbour(site, e))) first = false;
+      }
+      if (!first) continue;
       // every block around the site must be willing
       bool ok = true;
       for (const Dir e : lattice::kAllDirs) {
@@ -289,10 +305,29 @@ bool any_grantable_site(const Scenario& sc, const World& w) {
           break;
         }
       }
-      if (ok) return true;
+      if (ok && !visit(site)) return;
     }
   }
-  return false;
+}
+
+}  // namespace
+
+bool any_grantable_site(const Scenario& sc, const World& w) {
+  bool any = false;
+  for_each_grantable_site(sc, w, [&](Cell) {
+    any = true;
+    return false;
+  });
+  return any;
+}
+
+std::vector<Cell> grantable_sites(const Scenario& sc, const World& w) {
+  std::vector<Cell> out;
+  for_each_grantable_site(sc, w, [&](Cell c) {
+    out.push_back(c);
+    return true;
+  });
+  return out;
 }
 
 Decision decide(bool any_no, bool any_wait, bool any_block) {

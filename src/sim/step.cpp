@@ -23,20 +23,6 @@ namespace comm = algorithms::communicative;
 
 namespace {
 
-/// The robot's senses: the 3x3 neighbourhood of blocks, robots and the fence.
-LocalView sense(const Scenario& sc, const World& w, Cell p) {
-  LocalView v;
-  const bool fence = sc.params.algorithm == Algorithm::inert && sc.fenced();
-  for (int oy = -1; oy <= 1; ++oy)
-    for (int ox = -1; ox <= 1; ++ox) {
-      const Cell c{p.x + ox, p.y + oy};
-      if (w.has_block(c)) v.set_block(ox, oy);
-      if ((ox != 0 || oy != 0) && (w.has_robot(c) || w.is_cache(c))) v.set_robot(ox, oy);
-      if (fence && !sc.target.contains(c)) v.set_fenced_out(ox, oy);
-    }
-  return v;
-}
-
 Dir toward(int delta, Dir positive, Dir negative) { return delta > 0 ? positive : negative; }
 
 /// The moves that bring `p` closer to `goal`, best first (empty when there): of the two axis
@@ -152,7 +138,7 @@ class StepRunner {
   /// Move toward the marker's signal until the structure is within touch.
   void approach(RobotId id) {
     Robot& r = w_.robots[id.value];
-    const LocalView view = sense(sc_, w_, r.pos);
+    const LocalView view = algorithms::look(sc_, w_, r.pos);
     if (view.touches_structure()) {
       // reached the perimeter: start following it, and look at this very cell
       r.phase = RobotPhase::follow;
@@ -178,7 +164,7 @@ class StepRunner {
   /// Algorithm 1 or 2 at the current perimeter cell, then one counter-clockwise move.
   void follow(RobotId id) {
     Robot& r = w_.robots[id.value];
-    const LocalView view = sense(sc_, w_, r.pos);
+    const LocalView view = algorithms::look(sc_, w_, r.pos);
     if (sc_.params.algorithm == Algorithm::inert) {
       if (!r.evaluated_here) {
         r.evaluated_here = true;
@@ -311,7 +297,7 @@ class StepRunner {
       }
       return;
     }
-    const LocalView view = sense(sc_, w_, r.pos);
+    const LocalView view = algorithms::look(sc_, w_, r.pos);
     Dir moves[2];
     const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
     const bool may_leave_wall =

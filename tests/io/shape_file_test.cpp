@@ -518,6 +518,11 @@ TEST(ToTextGrid, RoundTripsAParsedGrid) {
 
 // ---- the sample shapes --------------------------------------------------------------------
 
+std::string read_whole_file(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 TEST(ExampleShapes, EveryExampleLoadsAndIsValid) {
   const fs::path dir = fs::path(SWARMBUILD_SOURCE_DIR) / "examples" / "shapes";
   std::set<std::string> names;
@@ -530,8 +535,12 @@ TEST(ExampleShapes, EveryExampleLoadsAndIsValid) {
     ASSERT_NO_THROW(s = load_shape_file(p));
     EXPECT_GT(s.shape.size(), 1);
     EXPECT_EQ(check_shape(s), std::vector<std::string>{});
-    // the text rendering holds the same cells
-    EXPECT_EQ(parse_text_grid(to_text_grid(s.shape.cells()), p).shape.cells(), s.shape.cells());
+    // the text rendering holds the same cells; a text example is its own rendering
+    const std::string text = to_text_grid(s.shape.cells());
+    EXPECT_EQ(parse_text_grid(text, p).shape.cells(), s.shape.cells());
+    if (entry.path().extension() == ".txt") {
+      EXPECT_EQ(text, read_whole_file(p));
+    }
   }
   for (const char* expected : {"square21.txt", "u.txt", "comb.txt", "spiral.txt", "ring_c.txt", "mit.txt",
                                "cross.rects", "arrow.png"})

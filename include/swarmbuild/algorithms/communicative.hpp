@@ -9,6 +9,8 @@
 /// whole lattice row. Messages and the f() initialisation never cross a cell outside the
 /// target, and sides facing cells outside the target refuse.
 
+#include <vector>
+
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/world/world.hpp"
 
@@ -48,6 +50,11 @@ void deliver_due(const Scenario& sc, World& w);
 /// adjacent block would answer yes or consult. With no message in flight and no attachment
 /// under way, false means the run can never progress.
 [[nodiscard]] bool any_grantable_site(const Scenario& sc, const World& w);
+
+/// Every empty target cell touching the structure where a robot could attach now or after a
+/// row consultation: all adjacent blocks would answer yes or consult (Fig. 11's "sites where
+/// attachment is permissible"). Each site once, in no particular order.
+[[nodiscard]] std::vector<lattice::Cell> grantable_sites(const Scenario& sc, const World& w);
 
 /// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
 enum class Decision : std::uint8_t { attach, wait, move };

@@ -3,6 +3,8 @@
 /// Algorithm 1 (§4.1): a robot holding an inert block follows the perimeter counter-clockwise
 /// and attaches at a right corner, or at a left corner reached after passing a left corner.
 
+#include <vector>
+
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
 
@@ -20,5 +22,10 @@ struct Memory {
 /// Cells outside the fence of a fenced build are never attachment sites; a left corner there
 /// still counts as a left corner passed (the fence plays the role of the structure's edge).
 [[nodiscard]] Decision decide(const LocalView& view, Dir heading, Memory& memory);
+
+/// Every cell where a robot following the perimeter could legally attach by Algorithm 1 now
+/// (Fig. 9, Fig. 11): the right corners, and the left corners whose previous corner on the
+/// counter-clockwise tour of the outer perimeter is a left corner, inside the fence if any.
+[[nodiscard]] std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::World& w);
 
 }  // namespace swarmbuild::algorithms::inert

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "swarmbuild/lattice/cell.hpp"
+#include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::algorithms {
 
@@ -45,5 +46,9 @@ class LocalView {
   std::uint16_t robots_ = 0;
   std::uint16_t fenced_out_ = 0;
 };
+
+/// The view of a robot at `p`: blocks, robots and caches (both obstacles), and for inert
+/// blocks on a finite target the fence. The one place where the world becomes a robot's senses.
+[[nodiscard]] LocalView look(const world::Scenario& sc, const world::World& w, Cell p);
 
 }  // namespace swarmbuild::algorithms

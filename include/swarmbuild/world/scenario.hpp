@@ -46,6 +46,10 @@ struct Params {
   /// Gridlock give-up (§4.1): a robot unable to move for k steps leaves with probability
   /// min(1, k / give_up_steps) each further step; 0 disables giving up.
   double give_up_steps = 50.0;
+  /// Run Algorithm 2 exactly as the paper states it: side states, close messages and f()
+  /// follow whole lattice rows, across cells outside the target. Fails on many compound
+  /// shapes (docs/decisions/0002-segment-scoped-side-states.md); kept to show why.
+  bool literal_rules = false;
   /// A run with no attachment for this many steps is reported stuck (§6.2 used 12000).
   std::int64_t stall_steps = 12000;
 };
