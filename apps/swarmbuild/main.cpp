@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   CLI::App* check = shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
   check->add_option("FILE", check_file, "Shape file (text grid, rectangles, or PNG)")->required();
 
+  // [experiments-hook: register] reproduce / sweep subcommands are added here
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   if (run->parsed()) return command_run(run_opts);
   if (demo->parsed()) return command_demo(demo_opts);
   if (check->parsed()) return command_shape_check(check_file);
+  // [experiments-hook: dispatch] reproduce / sweep run here
   std::cout << app.help();
   return 0;
 }

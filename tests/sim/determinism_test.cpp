@@ -1,0 +1,95 @@
+// Same seed, same run: the final structure (in placement order) and the step count are a
+// function of the scenario alone. Golden hashes pin the exact behaviour, so an optimisation
+// that changes what a run does (not just how fast) fails here.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "support/test_support.hpp"
+#include "swarmbuild/io/shape_file.hpp"
+#include "golden_values.hpp"
+
+namespace swarmbuild {
+namespace {
+
+/// FNV-1a over the blocks in placement order, the step count and the counters.
+std::uint64_t world_hash(const world::World& w) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](std::int64_t v) {
+    for (int i = 0; i < 8; ++i) {
+      h ^= static_cast<std::uint64_t>(v >> (8 * i)) & 0xffU;
+      h *= 1099511628211ULL;
+    }
+  };
+  for (const lattice::Cell c : w.block_cells()) {
+    mix(c.x);
+    mix(c.y);
+  }
+  mix(w.step);
+  mix(w.counters.messages_sent);
+  mix(w.counters.robot_moves);
+  mix(w.counters.give_ups);
+  return h;
+}
+
+world::Scenario scenario(world::Algorithm a, int robots, int delay) {
+  world::Params p;
+  p.algorithm = a;
+  p.robots = robots;
+  p.seed = 42;
+  p.message_delay = delay;
+  return sim::square_scenario(21, p);
+}
+
+TEST(Determinism, SameSeedGivesTheSameStructureStepsAndCounters) {
+  for (const auto a : {world::Algorithm::communicative, world::Algorithm::inert}) {
+    const world::Scenario sc = scenario(a, 20, 1);
+    world::World w1 = sim::make_world(sc);
+    world::World w2 = sim::make_world(sc);
+    const auto s1 = experiments::run(sc, w1);
+    const auto s2 = experiments::run(sc, w2);
+    EXPECT_EQ(s1.steps, s2.steps);
+    EXPECT_EQ(w1.block_cells(), w2.block_cells());
+    EXPECT_EQ(world_hash(w1), world_hash(w2));
+  }
+}
+
+TEST(Determinism, DifferentSeedsGiveDifferentRuns) {
+  world::Scenario a = scenario(world::Algorithm::communicative, 10, 1);
+  world::Scenario b = a;
+  b.params.seed = 43;
+  world::World wa = sim::make_world(a);
+  world::World wb = sim::make_world(b);
+  (void)experiments::run(a, wa);
+  (void)experiments::run(b, wb);
+  EXPECT_NE(world_hash(wa), world_hash(wb));
+}
+
+// The golden values below were recorded from this implementation; they change only when the
+// simulated behaviour changes, which must then be a deliberate, documented decision.
+TEST(Determinism, GoldenHashesOfReferenceRunsAreUnchanged) {
+  struct Golden {
+    world::Algorithm algorithm;
+    int robots;
+    int delay;
+    std::int64_t steps;
+    std::uint64_t hash;
+  };
+  const Golden golden[] = {
+      {world::Algorithm::communicative, 1, 0, GOLDEN_C1_STEPS, GOLDEN_C1_HASH},
+      {world::Algorithm::communicative, 30, 2, GOLDEN_C30_STEPS, GOLDEN_C30_HASH},
+      {world::Algorithm::inert, 10, 1, GOLDEN_I10_STEPS, GOLDEN_I10_HASH},
+  };
+  for (const Golden& g : golden) {
+    const world::Scenario sc = scenario(g.algorithm, g.robots, g.delay);
+    world::World w = sim::make_world(sc);
+    const auto s = experiments::run(sc, w);
+    EXPECT_TRUE(s.completed);
+    EXPECT_EQ(s.steps, g.steps) << world::to_string(g.algorithm) << " robots=" << g.robots;
+    EXPECT_EQ(world_hash(w), g.hash) << world::to_string(g.algorithm) << " robots=" << g.robots;
+  }
+}
+
+}  // namespace
+}  // namespace swarmbuild
