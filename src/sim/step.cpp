@@ -218,14 +218,19 @@ class StepRunner {
     return comm::decide(any_no, any_wait, any_block);
   }
 
+  /// Algorithm 1's multi-robot extension (§4.1): robots following within two cells forget the
+  /// left corner they passed. Signalled when a robot decides to attach and again when its block
+  /// is in place, so robots that closed up during a long attachment (A > 1) are told too.
+  void reset_followers(const Robot& r) {
+    if (sc_.params.algorithm != Algorithm::inert) return;
+    for (Robot& o : w_.robots)
+      if (&o != &r && o.phase == RobotPhase::follow && lattice::manhattan(o.pos, r.pos) <= 2)
+        o.passed_left_corner = false;
+  }
+
   void begin_attach(RobotId id) {
     Robot& r = w_.robots[id.value];
-    if (sc_.params.algorithm == Algorithm::inert) {
-      // tell robots following within two cells to forget the left corner they passed (§4.1)
-      for (Robot& o : w_.robots)
-        if (&o != &r && o.phase == RobotPhase::follow && lattice::manhattan(o.pos, r.pos) <= 2)
-          o.passed_left_corner = false;
-    }
+    reset_followers(r);
     r.phase = RobotPhase::attaching;
     r.timer = sc_.params.attach_time - 1;
     if (r.timer <= 0) finish_attach(id);
@@ -243,6 +248,7 @@ class StepRunner {
       r.evaluated_here = true;
       return;
     }
+    reset_followers(r);
     w_.lift_robot(id);
     const world::BlockId b = w_.add_block(c);
     ++w_.counters.attachments;
