@@ -26,3 +26,41 @@ int env_int(const char* name, int fallback) {
 }
 
 }  // namespace swarmbuild::testing
+
+#include "swarmbuild/algorithms/communicative.hpp"
+
+namespace swarmbuild::testing {
+
+world::World bare_world(const world::Scenario& sc) {
+  world::Scenario copy = sc;
+  copy.params.robots = 0;
+  return sim::make_world(copy);
+}
+
+world::BlockId place(const world::Scenario& sc, world::World& w, lattice::Cell c) {
+  const world::BlockId b = w.add_block(c);
+  if (sc.params.algorithm == world::Algorithm::communicative) algorithms::communicative::on_attached(sc, w, b);
+  return b;
+}
+
+std::int64_t deliver_one_step(const world::Scenario& sc, world::World& w) {
+  ++w.step;
+  const std::int64_t before = w.counters.messages_delivered;
+  algorithms::communicative::deliver_due(sc, w);
+  return w.counters.messages_delivered - before;
+}
+
+int deliver_until_idle(const world::Scenario& sc, world::World& w, int max_steps) {
+  int steps = 0;
+  while ((!w.messages.empty() || !w.immediate.empty()) && steps < max_steps) {
+    deliver_one_step(sc, w);
+    ++steps;
+  }
+  return steps;
+}
+
+world::SideState side(const world::World& w, lattice::Cell c, lattice::Dir d) {
+  return w.sides[w.block_at(c).value][lattice::index(d)].state;
+}
+
+}  // namespace swarmbuild::testing

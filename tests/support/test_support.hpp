@@ -30,3 +30,22 @@ std::string describe(const world::Scenario& sc);
 int env_int(const char* name, int fallback);
 
 }  // namespace swarmbuild::testing
+
+namespace swarmbuild::testing {
+
+/// A world holding only the marker, with no robots, for driving the block protocol by hand.
+world::World bare_world(const world::Scenario& sc);
+
+/// Attaches a block at `c` as the world would (no rule checked) and runs the blocks' part.
+world::BlockId place(const world::Scenario& sc, world::World& w, lattice::Cell c);
+
+/// Advances the clock one step and delivers the messages due; returns how many were delivered.
+std::int64_t deliver_one_step(const world::Scenario& sc, world::World& w);
+
+/// Delivers messages step by step until none is in flight; returns the steps taken.
+int deliver_until_idle(const world::Scenario& sc, world::World& w, int max_steps = 100000);
+
+/// The state of side `d` of the block at `c`.
+world::SideState side(const world::World& w, lattice::Cell c, lattice::Dir d);
+
+}  // namespace swarmbuild::testing
