@@ -92,8 +92,9 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, std::string& name,
   TargetOrError t = load_target(o.shape_file);
   if (!t.problems.empty()) {
     error = t.problems.front();
-    // every further problem on its own line, after the first
-    for (std::size_t i = 1; i < t.problems.size(); ++i) error += "\nerror: " + t.problems[i];
+    // one line: the first problem, and how many more `shape check` would list
+    if (t.problems.size() > 1)
+      error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " + o.shape_file + ")";
     return false;
   }
   sc = sim::shape_scenario(std::move(t.shape), p);

@@ -17,7 +17,9 @@ CheckedRun run_checked(const world::Scenario& sc, std::int64_t full_every) {
 
 std::string describe(const world::Scenario& sc) {
   if (!sc.target.bounded()) return "unbounded target";
-  return "\n" + io::to_text_grid(sc.target.cells());
+  std::string out(1, '\n');
+  out += io::to_text_grid(sc.target.cells());
+  return out;
 }
 
 int env_int(const char* name, int fallback) {
