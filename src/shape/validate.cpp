@@ -90,29 +90,31 @@ std::vector<Problem> validate(const Shape& s) {
   std::vector<Problem> problems;
   if (!s.bounded()) return problems;
   if (s.size() == 0) {
-    problems.push_back({"target has no cells", {}});
+    problems.push_back({"target has no cells", {}, Problem::Kind::empty});
     return problems;
   }
 
   // size limits: a box beyond kMaxExtent is not rasterised at all
   const Box b = s.bounds();
   if (s.size() > kMaxCells)
-    problems.push_back({fmt::format("target has {} cells, more than the limit of {}", s.size(), kMaxCells), {}});
+    problems.push_back({fmt::format("target has {} cells, more than the limit of {}", s.size(), kMaxCells), {},
+                        Problem::Kind::too_large});
   if (b.width() > kMaxExtent || b.height() > kMaxExtent) {
     problems.push_back({fmt::format("target's bounding box is {} by {} cells, more than the limit of {} in width or height",
                                     b.width(), b.height(), kMaxExtent),
-                        {}});
+                        {},
+                        Problem::Kind::too_large});
     return problems;
   }
 
   Raster r(s);
   const Cell marker = Shape::marker();
   const bool has_marker = b.contains(marker) && r.target(r.index(marker));
-  if (!has_marker) problems.push_back({"the marker cell (0, 0) is not a target cell", {}});
+  if (!has_marker) problems.push_back({"the marker cell (0, 0) is not a target cell", {}, Problem::Kind::no_marker});
 
   // connectivity: flood the marker's component, then name one cell of every other component
   if (has_marker) r.fill(r.index(marker));
-  Problem cut_off{"target is not connected: cell is cut off from the marker", {}};
+  Problem cut_off{"target is not connected: cell is cut off from the marker", {}, Problem::Kind::disconnected};
   scan_north_to_south(r, [&](std::size_t i) {
     if (r.target(i) && !r.seen(i)) {
       cut_off.where.push_back(r.cell(i));
@@ -129,7 +131,8 @@ std::vector<Problem> validate(const Shape& s) {
       const std::int64_t n = r.fill(i);
       problems.push_back({fmt::format("hole: {} empty cell{} enclosed by the target, unreachable by robots", n,
                                       n == 1 ? "" : "s"),
-                          {first}});
+                          {first},
+                          Problem::Kind::hole});
     }
   });
 
@@ -143,7 +146,7 @@ std::vector<Problem> validate(const Shape& s) {
         target_at(lattice::neighbour(c, lattice::Dir::south)) && target_at(lattice::neighbour(c, lattice::Dir::north));
     if (!row && !column) return;
     const char* along = row && column ? "its row and its column" : (row ? "its row" : "its column");
-    problems.push_back({fmt::format("gap one cell wide: empty cell between target cells along {}", along), {c}});
+    problems.push_back({fmt::format("gap one cell wide: empty cell between target cells along {}", along), {c}, Problem::Kind::gap});
   });
   return problems;
 }

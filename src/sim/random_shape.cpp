@@ -73,7 +73,7 @@ Shape repaired(const Shape& s) {
     bool changed = false;
     for (const Problem& p : shape::validate(current)) {
       // fill holes (flood from the named cell) and close one-cell gaps
-      if (p.what.find("hole") != std::string::npos) {
+      if (p.kind == Problem::Kind::hole) {
         std::vector<Cell> stack(p.where.begin(), p.where.end());
         while (!stack.empty()) {
           const Cell c = stack.back();

@@ -15,8 +15,11 @@ namespace swarmbuild::shape {
 /// One reason a target cannot be built, with the lattice cells it concerns (marker at (0, 0),
 /// y growing north). `where` may be empty when the problem concerns the shape as a whole.
 struct Problem {
+  /// What kind of problem it is, for code that mends shapes (sim::repaired()).
+  enum class Kind : std::uint8_t { empty, too_large, no_marker, disconnected, hole, gap };
   std::string what;
   std::vector<lattice::Cell> where;
+  Kind kind = Kind::empty;
 };
 
 /// The most target cells a finite target may have.
