@@ -7,3 +7,16 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARMBUILD
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
+
+# fuzz the shape-file parsers for a short while (libFuzzer needs clang)
+if command -v clang++ >/dev/null; then
+  mkdir -p build-asan/fuzz build-asan/fuzz-corpus
+  clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude \
+    src/lattice/cell.cpp src/shape/shape.cpp src/shape/validate.cpp src/io/shape_file.cpp fuzz/shape_file_fuzz.cpp \
+    -lpng -lfmt -o build-asan/fuzz/shape_file_fuzz
+  build-asan/fuzz/shape_file_fuzz -max_total_time="${SWARMBUILD_FUZZ_SECONDS:-30}" -max_len=65536 -rss_limit_mb=4096 \
+    build-asan/fuzz-corpus examples/shapes
+else
+  echo "clang++ not found: the parser fuzz run needs it" >&2
+  exit 1
+fi
