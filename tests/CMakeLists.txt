@@ -26,3 +26,12 @@ file(GLOB_RECURSE SWARMBUILD_TEST_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CON
 foreach(f ${SWARMBUILD_TEST_FILES})
   swarmbuild_test(${f})
 endforeach()
+
+# --- render: the HTML replay in Debian's headless Chromium (tests/browser) ---------------------
+# run.sh installs playwright-core from tests/browser/package-lock.json into the build folder (npm ci,
+# once) and fails with a clear message when node, npm or /usr/bin/chromium is missing.
+# Screenshots and measurements land in <build>/browser/artifacts.
+add_test(NAME render_browser_replay
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/browser)
+set_tests_properties(render_browser_replay PROPERTIES TIMEOUT 600 LABELS browser)
+# --- end render ---------------------------------------------------------------------------------

@@ -137,7 +137,7 @@ void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_flag("--watch", o.watch, "Animate the run in the terminal");
   run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   run.add_flag("--quiet", o.quiet, "Print nothing but what --json asks for");
-  // [render-hook: options] render options are added here
+  add_render_options(run, o.render);
   run.add_flag("--literal-rules", o.literal_rules,
                "Communicative blocks exactly as the paper states them (whole rows; fails on many compound shapes)");
 }
@@ -149,7 +149,7 @@ int command_run(const RunOptions& o) {
   if (!build_scenario(o, sc, name, error)) return fail(error);
   // outputs must be writable before a long run starts
   try {
-    // [render-hook: check] render outputs are checked for writability here too
+    render::check_outputs(o.render, sc.params.algorithm == world::Algorithm::communicative);
     if (!o.json_file.empty()) io::check_writable(o.json_file);
     if (!o.final_file.empty()) io::check_writable(o.final_file);
   } catch (const io::OutputError& e) {
@@ -160,7 +160,8 @@ int command_run(const RunOptions& o) {
   render::TerminalWatch watch(watch_out, o.watch_fps, ::isatty(::fileno(watch_out)) != 0);
   std::vector<sim::Observer*> observers;
   if (o.watch) observers.push_back(&watch);
-  // [render-hook: observers] outputs that record the run (snapshots, replay, video) join here
+  render::TraceRecorder recorder;
+  if (o.render.any()) observers.push_back(&recorder);
   const auto start = std::chrono::steady_clock::now();
   const experiments::Summary s = experiments::run(sc, w, observers);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -169,7 +170,7 @@ int command_run(const RunOptions& o) {
   try {
     if (!o.final_file.empty()) io::write_file_atomic(o.final_file, io::to_text_grid(w.block_cells()));
     if (!o.json_file.empty()) io::write_file_atomic(o.json_file, j.dump(2) + "\n");
-    // [render-hook: finish] recorded outputs are written here, after the run
+    if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
   } catch (const io::OutputError& e) {
     return fail(e.what());
   }

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "commands_render.hpp"
+
 namespace swarmbuild::app {
 
 inline constexpr const char* kVersion = "0.1.0";
@@ -30,6 +32,7 @@ struct RunOptions {
   double watch_fps = 30.0;
   bool quiet = false;
   bool literal_rules = false;
+  render::RenderOptions render;
 };
 
 struct DemoOptions {

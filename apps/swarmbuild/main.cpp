@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "commands_experiments.hpp"
 
 int main(int argc, char** argv) {
   using namespace swarmbuild::app;
@@ -31,7 +32,13 @@ int main(int argc, char** argv) {
   CLI::App* check = shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
   check->add_option("FILE", check_file, "Shape file (text grid, rectangles, or PNG)")->required();
 
-  // [experiments-hook: register] reproduce / sweep subcommands are added here
+  ReproduceCliOptions reproduce_opts;
+  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
+  add_reproduce_options(*reproduce, reproduce_opts);
+  SweepCliOptions sweep_opts;
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a grid of parameters (a TOML file) times R runs into one CSV");
+  add_sweep_options(*sweep, sweep_opts);
+  const auto render_commands = register_render_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -48,7 +55,9 @@ int main(int argc, char** argv) {
   if (run->parsed()) return command_run(run_opts);
   if (demo->parsed()) return command_demo(demo_opts);
   if (check->parsed()) return command_shape_check(check_file);
-  // [experiments-hook: dispatch] reproduce / sweep run here
+  if (reproduce->parsed()) return command_reproduce(reproduce_opts);
+  if (sweep->parsed()) return command_sweep(sweep_opts);
+  if (render_commands->parsed()) return render_commands->run();
   std::cout << app.help();
   return 0;
 }

@@ -54,6 +54,9 @@ int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
 
 bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has_robot(c) && !w.is_cache(c); }
 
+/// free_cell() for the neighbour in direction `d`, read from a view taken since nothing moved.
+bool free_in(const LocalView& v, Dir d) { return !v.block(d) && !v.robot(d); }
+
 void notify_attach(std::span<Observer* const> obs, const Scenario& sc, const World& w, RobotId id, Cell c) {
   for (Observer* o : obs) o->on_attach(sc, w, id, c);
 }
@@ -101,7 +104,9 @@ class StepRunner {
   /// Enter from a uniformly random point of the entry circle, if that cell is free.
   void enter(RobotId id) {
     Robot& r = w_.robots[id.value];
-    const double radius = entry_radius(sc_, w_);
+    // a finite target's circle never changes: work its radius out once a step
+    if (!sc_.target.bounded() || bounded_radius_ < 0.0) bounded_radius_ = entry_radius(sc_, w_);
+    const double radius = bounded_radius_;
     const double theta = 2.0 * std::numbers::pi * w_.rng.uniform();
     const Cell c{static_cast<std::int32_t>(std::lround(radius * std::cos(theta))),
                  static_cast<std::int32_t>(std::lround(radius * std::sin(theta)))};
@@ -152,9 +157,8 @@ class StepRunner {
     Dir moves[2];
     const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
     for (int i = 0; i < n; ++i) {
-      const Cell to = neighbour(r.pos, moves[i]);
-      if (!free_cell(w_, to)) continue;
-      w_.move_robot(id, to);
+      if (!free_in(view, moves[i])) continue;
+      w_.move_robot(id, neighbour(r.pos, moves[i]));
       moved(r);
       return;
     }
@@ -183,13 +187,13 @@ class StepRunner {
         case comm::Decision::move: break;
       }
     }
+    // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
-    const Cell to = neighbour(r.pos, d);
-    if (!free_cell(w_, to)) {
+    if (!free_in(view, d)) {
       blocked(id);
       return;
     }
-    w_.move_robot(id, to);
+    w_.move_robot(id, neighbour(r.pos, d));
     r.heading = d;
     r.evaluated_here = false;
     ++r.perimeter_moves;
@@ -349,6 +353,7 @@ class StepRunner {
   const Scenario& sc_;
   World& w_;
   std::span<Observer* const> obs_;
+  double bounded_radius_ = -1.0;
 };
 
 /// A random cell of the disc of radius `radius` outside `keep_out`, free of everything.

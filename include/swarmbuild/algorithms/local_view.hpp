@@ -23,6 +23,11 @@ class LocalView {
   void set_block(int ox, int oy) { blocks_ |= bit(ox, oy); }
   void set_robot(int ox, int oy) { robots_ |= bit(ox, oy); }
   void set_fenced_out(int ox, int oy) { fenced_out_ |= bit(ox, oy); }
+  /// Adds whole layers at once, one bit() per cell.
+  void add_layers(std::uint16_t blocks, std::uint16_t robots) {
+    blocks_ |= blocks;
+    robots_ |= robots;
+  }
 
   [[nodiscard]] bool block(int ox, int oy) const { return (blocks_ & bit(ox, oy)) != 0; }
   [[nodiscard]] bool robot(int ox, int oy) const { return (robots_ & bit(ox, oy)) != 0; }
@@ -47,8 +52,25 @@ class LocalView {
   std::uint16_t fenced_out_ = 0;
 };
 
+namespace detail {
+/// Marks the cells of the view at `p` that lie outside the target (the fence of a fenced build).
+void add_fence(const world::Scenario& sc, Cell p, LocalView& v);
+}  // namespace detail
+
 /// The view of a robot at `p`: blocks, robots and caches (both obstacles), and for inert
 /// blocks on a finite target the fence. The one place where the world becomes a robot's senses.
-[[nodiscard]] LocalView look(const world::Scenario& sc, const world::World& w, Cell p);
+/// Inline: it is the innermost call of every robot's step (docs/performance.md).
+[[nodiscard]] inline LocalView look(const world::Scenario& sc, const world::World& w, Cell p) {
+  LocalView v;
+  // each occupancy layer's 3x3 block as a bit mask, in one read without branches
+  const unsigned blocks = w.block_layer().mask3x3_not(p, -1);
+  unsigned obstacles = w.robot_layer().mask3x3_not(p, -1);
+  if (!w.caches.empty()) obstacles |= w.cache_layer().mask3x3_not(p, 0);
+  // the robot's own cell is not an obstacle to itself
+  obstacles &= ~static_cast<unsigned>(LocalView::bit(0, 0));
+  v.add_layers(static_cast<std::uint16_t>(blocks), static_cast<std::uint16_t>(obstacles));
+  if (sc.params.algorithm == world::Algorithm::inert && sc.fenced()) detail::add_fence(sc, p, v);
+  return v;
+}
 
 }  // namespace swarmbuild::algorithms

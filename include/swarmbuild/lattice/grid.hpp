@@ -50,12 +50,38 @@ class Grid {
     if (lx < 0 || ly < 0 || lx >= width_ || ly >= height_) return fill_;
     return data_[static_cast<std::size_t>(ly * width_ + lx)];
   }
+  /// A bit per cell of the 3x3 block around `c` whose value is not `value`: bit
+  /// (ox + 1) + 3 * (oy + 1) for offset (ox, oy). The robot's local view in one call.
+  [[nodiscard]] unsigned mask3x3_not(Cell c, T value) const {
+    const std::int64_t lx = std::int64_t{c.x} - origin_.x - 1;
+    const std::int64_t ly = std::int64_t{c.y} - origin_.y - 1;
+    if (lx < 0 || ly < 0 || lx + 3 > width_ || ly + 3 > height_) return mask3x3_not_slow(c, value);
+    const T* r0 = data_.data() + ly * width_ + lx;
+    const T* r1 = r0 + width_;
+    const T* r2 = r1 + width_;
+    const auto b = [value](T v, unsigned bit) { return static_cast<unsigned>(v != value) << bit; };
+    return b(r0[0], 0) | b(r0[1], 1) | b(r0[2], 2) | b(r1[0], 3) | b(r1[1], 4) | b(r1[2], 5) | b(r2[0], 6) |
+           b(r2[1], 7) | b(r2[2], 8);
+  }
   /// Sets the value at `c`, growing the box when `c` lies outside it.
   void set(Cell c, T v) {
+    const std::int64_t lx = std::int64_t{c.x} - origin_.x;
+    const std::int64_t ly = std::int64_t{c.y} - origin_.y;
+    if (lx >= 0 && ly >= 0 && lx < width_ && ly < height_) {
+      data_[static_cast<std::size_t>(ly * width_ + lx)] = v;
+      return;
+    }
     if (!allocated().contains(c)) {
-      Box b = allocated();
+      const Box old = allocated();
+      Box b = old;
       b.include(c);
-      reserve(b.grown(static_cast<int>(std::max<std::int64_t>(8, std::max(b.width(), b.height()) / 2))));
+      // grow by half its length only an axis along which `c` lies outside, so a long thin
+      // structure keeps a long thin grid
+      const bool out_x = old.empty() || c.x < old.min.x || c.x > old.max.x;
+      const bool out_y = old.empty() || c.y < old.min.y || c.y > old.max.y;
+      const auto mx = static_cast<std::int32_t>(out_x ? std::max<std::int64_t>(8, b.width() / 2) : 0);
+      const auto my = static_cast<std::int32_t>(out_y ? std::max<std::int64_t>(8, b.height() / 2) : 0);
+      reserve(Box{{b.min.x - mx, b.min.y - my}, {b.max.x + mx, b.max.y + my}});
     }
     data_[static_cast<std::size_t>((std::int64_t{c.y} - origin_.y) * width_ + (std::int64_t{c.x} - origin_.x))] = v;
   }
@@ -89,6 +115,14 @@ class Grid {
   [[nodiscard]] T fill() const { return fill_; }
 
  private:
+  [[gnu::noinline]] unsigned mask3x3_not_slow(Cell c, T value) const {
+    unsigned m = 0;
+    for (int oy = -1; oy <= 1; ++oy)
+      for (int ox = -1; ox <= 1; ++ox)
+        if (get(Cell{c.x + ox, c.y + oy}) != value) m |= 1U << ((ox + 1) + 3 * (oy + 1));
+    return m;
+  }
+
   T fill_;
   Cell origin_{0, 0};
   std::int64_t width_ = 0;

@@ -162,6 +162,10 @@ class World {
   std::deque<Message> immediate;
 
   Counters counters;
+  /// The occupancy layers, read-only (algorithms::look reads 3x3 blocks of them at once).
+  [[nodiscard]] const lattice::Grid<std::int32_t>& block_layer() const { return block_grid_; }
+  [[nodiscard]] const lattice::Grid<std::int32_t>& robot_layer() const { return robot_grid_; }
+  [[nodiscard]] const lattice::Grid<std::uint8_t>& cache_layer() const { return cache_grid_; }
   /// Set when the run can no longer progress.
   bool stuck = false;
   /// Reserves grid storage for `box` up front (avoids growth on the hot path).

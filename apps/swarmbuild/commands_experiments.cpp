@@ -1,0 +1,240 @@
+#include "commands_experiments.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "swarmbuild/experiments/reproduce.hpp"
+#include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/experiments/sweep_config.hpp"
+#include "swarmbuild/io/shape_file.hpp"
+
+namespace swarmbuild::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "error: %s\n", message.c_str());
+  return 2;
+}
+
+/// Makes the output folder (and its parents), or says why it cannot be.
+bool make_out_dir(const std::string& out, std::string& error) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    error = "--out: " + out + " exists and is not a folder";
+    return false;
+  }
+  fs::create_directories(out, ec);
+  if (ec) {
+    error = "--out: cannot create folder " + out + ": " + ec.message();
+    return false;
+  }
+  if (::access(out.c_str(), W_OK) != 0) {
+    error = "--out: cannot write into " + out;
+    return false;
+  }
+  return true;
+}
+
+/// The plotting script: $SWARMBUILD_SCRIPTS, or scripts/ of the source tree the binary was
+/// built in (bin/ sits in a build folder at the tree's top), or ./scripts.
+std::string find_script(const char* name) {
+  std::vector<fs::path> candidates;
+  if (const char* dir = std::getenv("SWARMBUILD_SCRIPTS")) candidates.emplace_back(fs::path(dir) / name);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path().parent_path().parent_path() / "scripts" / name);
+    candidates.push_back(exe.parent_path().parent_path() / "scripts" / name);
+  }
+  candidates.push_back(fs::path("scripts") / name);
+  for (const fs::path& p : candidates)
+    if (fs::is_regular_file(p, ec)) return p.string();
+  return {};
+}
+
+/// Runs /usr/bin/python3 (or $SWARMBUILD_PYTHON) on `script` with `args`; true on success.
+bool run_python(const std::string& script, const std::vector<std::string>& args, std::string& error) {
+  const char* env = std::getenv("SWARMBUILD_PYTHON");
+  const std::string python = env ? env : "/usr/bin/python3";
+  std::vector<std::string> argv_s = {python, script};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    error = "cannot start " + python;
+    return false;
+  }
+  if (pid == 0) {
+    ::execv(python.c_str(), argv.data());
+    std::fprintf(stderr, "error: cannot run %s\n", python.c_str());
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  error = python + " " + script + " failed (exit status " +
+          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) + ")";
+  return false;
+}
+
+bool load_shape(const std::string& path, shape::Shape& out, std::string& error) {
+  try {
+    io::LoadedShape loaded = io::load_shape_file(path);
+    const std::vector<std::string> problems = io::check_shape(loaded);
+    if (!problems.empty()) {
+      error = problems.front();
+      for (std::size_t i = 1; i < problems.size(); ++i) error += "\nerror: " + problems[i];
+      return false;
+    }
+    out = std::move(loaded.shape);
+    return true;
+  } catch (const io::ShapeFileError& e) {
+    error = e.what();
+    return false;
+  }
+}
+
+}  // namespace
+
+void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
+  cmd.add_option("--out", o.out, "Folder for the CSVs, figures, summary.json and REPORT.md")->required();
+  cmd.add_option("--runs", o.runs, "Runs per experiment and condition (the paper: 100)")
+      ->check(CLI::Range(1, 100'000))
+      ->capture_default_str();
+  cmd.add_option("--threads", o.threads, "Worker threads (0: every core); results do not depend on it")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  cmd.add_flag("--resume", o.resume, "Keep the runs already recorded in --out and run only the missing ones");
+  cmd.add_flag("--quiet", o.quiet, "No progress bar");
+  cmd.add_flag("--no-plots", o.no_plots, "Write the data and the report but do not draw the figures");
+  cmd.add_option("--seed", o.seed, "Base seed; each run's seed is a hash of it and the run")->capture_default_str();
+  cmd.add_option("--dn-max-blocks", o.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
+      ->check(CLI::Range(std::int64_t{2}, std::int64_t{1'000'000}))
+      ->capture_default_str();
+  cmd.add_option("--dn-radius", o.dn_radius, "Radius of the D(n) entry circle (the approach is fast-forwarded)")
+      ->check(CLI::Range(1.0, 1e8))
+      ->capture_default_str();
+  cmd.add_option("--dn-approach", o.dn_approach, "The D(n) robot's path to the structure: line (the simulator's) or axis_first")
+      ->capture_default_str();
+  cmd.add_option("--dn-approach-runs", o.dn_approach_runs, "Runs of D(n) with the other approach (dn_approach.csv)")
+      ->check(CLI::Range(1, 100'000))
+      ->capture_default_str();
+  cmd.add_option("--large-n-max-blocks", o.large_n_max_blocks,
+                 "The large-N growth of communicative blocks stops past this many blocks (Fig. 9)")
+      ->check(CLI::Range(std::int64_t{10}, std::int64_t{10'000'000}))
+      ->capture_default_str();
+  cmd.add_option("--large-n-inert-max-blocks", o.large_n_inert_max_blocks,
+                 "The large-N growth of inert blocks stops past this many blocks (Fig. 9)")
+      ->check(CLI::Range(std::int64_t{10}, std::int64_t{10'000'000}))
+      ->capture_default_str();
+  cmd.add_option("--large-n-runs", o.large_n_runs, "Runs of the large-N growth (at most --runs)")
+      ->check(CLI::Range(1, 100'000))
+      ->capture_default_str();
+  cmd.add_option("--give-up-steps", o.give_up_steps,
+                 "Fig. 10/11: a robot blocked k steps gives up with probability min(1, k/this) a step (§4.1); 0: it waits for ever")
+      ->check(CLI::Range(0.0, 1e12))
+      ->capture_default_str();
+}
+
+void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
+  cmd.add_option("CONFIG", o.config, "Sweep config (TOML; docs/reproduce.md, examples/sweeps/)")->required();
+  cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json")->required();
+  cmd.add_option("--threads", o.threads, "Worker threads (0: every core); results do not depend on it")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  cmd.add_flag("--resume", o.resume, "Keep the runs already recorded in --out and run only the missing ones");
+  cmd.add_flag("--quiet", o.quiet, "No progress bar");
+}
+
+int command_reproduce(const ReproduceCliOptions& c) {
+  experiments::ReproduceOptions o;
+  if (!experiments::parse_approach(c.dn_approach, o.dn_approach))
+    return fail("--dn-approach: must be 'line' or 'axis_first', not '" + c.dn_approach + "'");
+  o.out = c.out;
+  o.runs = c.runs;
+  o.threads = c.threads;
+  o.resume = c.resume;
+  o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
+  o.seed = c.seed;
+  o.version = kVersion;
+  o.dn_max_blocks = c.dn_max_blocks;
+  o.dn_radius = c.dn_radius;
+  o.dn_approach_runs = c.dn_approach_runs;
+  o.large_n_max_blocks = c.large_n_max_blocks;
+  o.large_n_inert_max_blocks = c.large_n_inert_max_blocks;
+  o.large_n_runs = c.large_n_runs;
+  o.give_up_steps = c.give_up_steps;
+  std::string error;
+  if (!make_out_dir(c.out, error)) return fail(error);
+  experiments::ReproduceResult r;
+  try {
+    r = experiments::reproduce(o);
+  } catch (const experiments::SweepError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(std::string("reproduce: ") + e.what());
+  }
+  int status = 0;
+  if (!c.no_plots) {
+    const std::string script = find_script("plot_reproduce.py");
+    if (script.empty()) {
+      std::fprintf(stderr, "warning: scripts/plot_reproduce.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
+      status = 1;
+    } else if (!run_python(script, {c.out}, error)) {
+      std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
+      status = 1;
+    }
+  }
+  if (!c.quiet) {
+    const auto& s = r.summary;
+    std::printf("D(n) exponent: inert %.3f ± %.3f, communicative %.3f ± %.3f (paper 0.994 ± 0.002, 0.61 ± 0.02)\n",
+                s["dn_exponent"]["inert"].get<double>(), s["dn_exponent_stderr"]["inert"].get<double>(),
+                s["dn_exponent"]["communicative"].get<double>(), s["dn_exponent_stderr"]["communicative"].get<double>());
+    std::printf("large-N exponent: inert %.3f, communicative %.3f (paper 1, 1/2)\n",
+                s["large_n_exponent"]["inert"].get<double>(), s["large_n_exponent"]["communicative"].get<double>());
+    std::printf("wrote %s (REPORT.md, summary.json, CSVs%s) in %.1f s\n", c.out.c_str(), status == 0 && !c.no_plots ? ", figures" : "",
+                s["wall_seconds"].get<double>());
+  }
+  return status;
+}
+
+int command_sweep(const SweepCliOptions& c) {
+  experiments::SweepConfig cfg;
+  try {
+    cfg = experiments::load_sweep_config(c.config, load_shape);
+  } catch (const experiments::ConfigError& e) {
+    return fail(e.what());
+  }
+  std::string error;
+  if (!make_out_dir(c.out, error)) return fail(error);
+  experiments::SweepOptions so;
+  so.threads = c.threads;
+  so.resume = c.resume;
+  so.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
+  so.label = "sweep";
+  try {
+    experiments::run_config_sweep(cfg, c.out, so, kVersion);
+  } catch (const experiments::SweepError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(std::string("sweep: ") + e.what());
+  }
+  if (!c.quiet)
+    std::printf("sweep: %zu points x %d runs into %s/results.csv\n", cfg.points.size(), cfg.runs, c.out.c_str());
+  return 0;
+}
+
+}  // namespace swarmbuild::app

@@ -1,0 +1,74 @@
+#include "commands_render.hpp"
+
+#include <cstdio>
+
+#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/render/trace.hpp"
+
+namespace swarmbuild::app {
+
+void add_render_options(CLI::App& cmd, render::RenderOptions& o, bool with_trace) {
+  cmd.add_option("--snapshots", o.snapshots_dir,
+                 "Write PNG snapshots of the world to DIR every --every steps and at the end");
+  cmd.add_option("--every", o.every, "Steps between snapshots (default: about 12 over the run)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
+  cmd.add_flag("--svg", o.svg, "Also write each snapshot as SVG");
+  cmd.add_option("--panel", o.panel_file,
+                 "Write one contact sheet of the snapshots (FILE.png or FILE.svg), like Figs. 5 and 7");
+  cmd.add_option("--panel-columns", o.panel_columns, "Tiles per row in the panel (default: about square)")
+      ->check(CLI::Range(1, 100));
+  cmd.add_option("--panel-max", o.panel_max, "Most tiles in the panel; more snapshots are thinned evenly (default: 36)")
+      ->check(CLI::Range(1, 400));
+  cmd.add_flag("--side-states", o.side_states,
+               "Colour each block side by its state, as in Fig. 6 (communicative blocks)");
+  cmd.add_option("--cell-px", o.cell_px, "Pixels per lattice cell in images and video (default: 16)")
+      ->check(CLI::Range(1, 256));
+  cmd.add_option("--html", o.html_file, "Write a self-contained replay of the run to open in a browser");
+  if (with_trace)
+    cmd.add_option("--trace", o.trace_file,
+                   "Record the run's compact trace to FILE (for `swarmbuild replay` or the viewer)");
+  cmd.add_option("--video", o.video_file, "Encode a video (FILE.mp4, .mkv, .mov or .webm) with ffmpeg");
+  cmd.add_option("--video-fps", o.video_fps, "Frames a second in the video (default: 30)")
+      ->check(CLI::Range(1.0, 240.0));
+  cmd.add_option("--video-every", o.video_every, "Steps per video frame (default: the run in at most 20 seconds)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
+}
+
+RenderCommands::RenderCommands(CLI::App& app)
+    : replay_(
+          app.add_subcommand("replay", "Draw snapshots, a panel, a browser replay or a video from a recorded trace")) {
+  replay_->add_option("TRACE", trace_file_, "Trace file written by `swarmbuild run --trace FILE`")->required();
+  add_render_options(*replay_, options_, false);
+  replay_->add_flag("--quiet", quiet_, "Print nothing on success");
+}
+
+int RenderCommands::run() const {
+  const auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "error: %s\n", message.c_str());
+    return 2;
+  };
+  if (!options_.any()) return fail("replay: give at least one of --html, --snapshots, --panel or --video");
+  render::Trace trace;
+  try {
+    trace = render::read_trace_file(trace_file_);
+  } catch (const render::TraceError& e) {
+    return fail(std::string("TRACE: ") + e.what());
+  }
+  try {
+    render::check_outputs(options_, trace.has_sides);
+    render::write_outputs(trace, options_, quiet_);
+  } catch (const io::OutputError& e) {
+    return fail(e.what());
+  }
+  if (!quiet_)
+    std::printf("replayed %s: %lld steps, %zu blocks, %d robots\n",
+                trace.info.value("name", std::string("trace")).c_str(), static_cast<long long>(trace.last_step()),
+                trace.blocks.size(), trace.robot_count);
+  return 0;
+}
+
+std::unique_ptr<RenderCommands> register_render_commands(CLI::App& app) {
+  return std::make_unique<RenderCommands>(app);
+}
+
+}  // namespace swarmbuild::app

@@ -1,0 +1,109 @@
+// The hot paths of a run: one robot's step (the sense-decide-act of sim::step), one perimeter
+// move (local view, corner rule, left-hand move), and block-to-block message delivery.
+
+#include <benchmark/benchmark.h>
+
+#include "swarmbuild/algorithms/communicative.hpp"
+#include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/sim/scenarios.hpp"
+#include "swarmbuild/sim/step.hpp"
+
+namespace swarmbuild {
+namespace {
+
+world::Scenario square(world::Algorithm a, int robots) {
+  world::Params p;
+  p.algorithm = a;
+  p.robots = robots;
+  p.seed = 7;
+  return sim::square_scenario(21, p);
+}
+
+/// sim::step on the 21x21 square, measured per robot turn; the world is rebuilt (untimed)
+/// whenever it completes.
+void BM_RobotStep(benchmark::State& state) {
+  const auto a = static_cast<world::Algorithm>(state.range(0));
+  const auto robots = static_cast<int>(state.range(1));
+  const world::Scenario sc = square(a, robots);
+  world::World w = sim::make_world(sc);
+  std::int64_t turns = 0;
+  for (auto _ : state) {
+    if (sim::complete(sc, w)) {
+      state.PauseTiming();
+      w = sim::make_world(sc);
+      state.ResumeTiming();
+    }
+    const std::int64_t before = w.counters.robot_steps;
+    sim::step(sc, w);
+    turns += w.counters.robot_steps - before;
+  }
+  state.SetItemsProcessed(turns);
+  state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(turns), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RobotStep)
+    ->ArgNames({"algorithm", "robots"})
+    ->Args({static_cast<int>(world::Algorithm::communicative), 100})
+    ->Args({static_cast<int>(world::Algorithm::inert), 100})
+    ->Args({static_cast<int>(world::Algorithm::communicative), 10});
+
+/// One perimeter move of a lone robot going round a fixed 21x21 structure: look, the corner
+/// rule of Algorithm 1, the left-hand move.
+void BM_PerimeterMove(benchmark::State& state) {
+  world::Params p;
+  p.algorithm = world::Algorithm::inert;
+  p.robots = 0;
+  const world::Scenario sc = sim::unbounded_scenario(1'000'000, p);
+  world::World w = sim::make_world(sc);
+  for (int y = -10; y <= 10; ++y)
+    for (int x = -10; x <= 10; ++x)
+      if (x != 0 || y != 0) (void)w.add_block(lattice::Cell{x, y});
+  lattice::Cell pos{-11, -11};
+  lattice::Dir heading = lattice::Dir::east;
+  for (auto _ : state) {
+    const algorithms::LocalView v = algorithms::look(sc, w, pos);
+    benchmark::DoNotOptimize(algorithms::corner_at(v, heading));
+    heading = algorithms::perimeter_move(v, heading);
+    pos = lattice::neighbour(pos, heading);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PerimeterMove);
+
+/// Message delivery: a row consultation along a row of `length` communicative blocks, from the
+/// request to the grant and the close messages reaching the ends (message delay 1).
+void BM_MessageDelivery(benchmark::State& state) {
+  const auto length = static_cast<int>(state.range(0));
+  world::Params p;
+  p.algorithm = world::Algorithm::communicative;
+  p.robots = 0;
+  p.message_delay = 1;
+  const world::Scenario sc = sim::unbounded_scenario(1'000'000, p);
+  std::int64_t delivered = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    world::World w = sim::make_world(sc);
+    for (int x = 1; x < length; ++x) {
+      const world::BlockId b = w.add_block(lattice::Cell{x, 0});
+      algorithms::communicative::on_attached(sc, w, b);
+    }
+    w.messages.clear();
+    const std::int64_t before = w.counters.messages_delivered;
+    state.ResumeTiming();
+    // the middle block is asked about the cell north of it, and the row is consulted
+    const world::BlockId mid = w.block_at(lattice::Cell{length / 2, 0});
+    benchmark::DoNotOptimize(algorithms::communicative::answer(sc, w, mid, lattice::Dir::north));
+    while (!w.messages.empty()) {
+      ++w.step;
+      algorithms::communicative::deliver_due(sc, w);
+    }
+    delivered += w.counters.messages_delivered - before;
+  }
+  state.SetItemsProcessed(delivered);
+  state.counters["messages_per_s"] = benchmark::Counter(static_cast<double>(delivered), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MessageDelivery)->Arg(21)->Arg(201);
+
+}  // namespace
+}  // namespace swarmbuild

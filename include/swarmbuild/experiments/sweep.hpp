@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// The parallel sweep engine: runs many independent jobs across threads, streams each job's
+/// CSV rows to its table's file as it finishes, and can resume a killed sweep.
+///
+/// Determinism: a job must compute its rows from its own inputs only (its seed comes from
+/// experiments::run_seed), so the rows are the same whatever the thread count. When the sweep
+/// ends, each file is rewritten atomically in job order, so its bytes are too.
+///
+/// The streamed file (docs/reproduce.md, "Partial files and --resume"): the header line, then
+/// each finished job's rows, in the order the jobs finished, every job's rows appended with one
+/// write. Every row begins with the job's key (its first `key_columns` fields). A file that
+/// does not end in a newline lost its last job mid-write: resuming drops that job's rows (and,
+/// when the cut fell inside the key, the job before it too), also any job with fewer rows than
+/// its Job::expected_rows, rewrites the file with the whole jobs and runs the missing ones.
+
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swarmbuild::experiments {
+
+/// A sweep cannot start or go on: bad resume file, unwritable output. what() names the file.
+class SweepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One unit of work, producing one or more CSV rows.
+struct Job {
+  /// The job's key columns joined by commas; every row it returns begins with key + ",".
+  std::string key;
+  /// Relative expected cost: jobs start longest first, which balances the threads.
+  double cost = 1.0;
+  /// Rows the job always produces (0: it varies); a recorded job with fewer is run again.
+  std::size_t expected_rows = 0;
+  /// Computes the rows, each ending in '\n'. Called once, on any thread.
+  std::function<std::string()> run;
+};
+
+/// One output CSV and the jobs that fill it.
+struct Table {
+  std::string path;
+  /// The header row, without the newline.
+  std::string header;
+  /// How many leading columns make a job's key.
+  std::size_t key_columns = 1;
+  std::vector<Job> jobs;
+};
+
+struct SweepOptions {
+  /// Worker threads; 0 uses every core.
+  int threads = 0;
+  /// Keep the rows already in the files and run only the missing jobs.
+  bool resume = false;
+  /// Draw a progress bar with an ETA on stderr (callers pass isatty(stderr) && !quiet).
+  bool progress = false;
+  /// A label for the progress bar.
+  std::string label = "runs";
+};
+
+/// What a sweep did, per table: the rows of every job, in job order.
+struct TableRows {
+  std::vector<std::string> rows_by_job;
+  std::size_t resumed = 0;  ///< jobs found already recorded
+  std::size_t ran = 0;      ///< jobs run now
+};
+
+/// Runs every job of every table not already recorded, streaming rows, then rewrites each
+/// file in job order. Throws SweepError for a file problem, or rethrows the first exception a
+/// job threw (after the other threads stop; the rows streamed so far stay, for --resume).
+[[nodiscard]] std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions& options);
+
+/// The number of threads `requested` stands for (0: every core, at least 1).
+[[nodiscard]] int resolve_threads(int requested);
+
+/// Splits one CSV line into fields (RFC 4180 quoting: a quoted field may hold commas, and
+/// a doubled quote inside it stands for one quote).
+[[nodiscard]] std::vector<std::string> split_csv(const std::string& line);
+
+/// A field as CSV writes it: quoted when it holds a comma, a quote or a line break.
+[[nodiscard]] std::string csv_field(const std::string& text);
+
+/// The raw text of the first `columns` fields of `line` (quotes kept), or the whole line when
+/// it has fewer fields.
+[[nodiscard]] std::string csv_prefix(const std::string& line, std::size_t columns);
+
+}  // namespace swarmbuild::experiments

@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// A researcher's own sweep (`swarmbuild sweep CONFIG.toml`): any run parameter over a list of
+/// values, times R runs. The TOML format (docs/reproduce.md, examples/sweeps/):
+///
+///     runs = 20                 # runs per grid point
+///     seed = 1                  # base seed: each run's seed is run_seed(seed, "sweep", point, run)
+///     [target]                  # exactly one of: square = N, blocks = N, shape = "FILE"
+///     square = 21
+///     [params]                  # fixed run parameters (world::Params names)
+///     algorithm = "inert"
+///     [grid]                    # lists of values; the sweep is their Cartesian product
+///     robots = [1, 5, 10]
+///
+/// A target key may also be swept in [grid]. Every problem is reported with the file, line and
+/// column of the value at fault.
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "swarmbuild/world/scenario.hpp"
+
+namespace swarmbuild::experiments {
+
+/// A bad sweep config; what() is "FILE:LINE:COLUMN: message" (or "FILE: message").
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One point of the grid: its scenario (seed 0; each run sets its own) and its grid values.
+struct SweepPoint {
+  world::Scenario scenario;
+  /// The grid's values at this point, in the grid's order, as CSV text.
+  std::vector<std::string> values;
+  /// Every parameter of the point, "key=value" joined by ';' in a fixed order (hashed for seeds).
+  std::string canonical;
+  /// A name for the target ("square 21", "unbounded, 500 blocks", the shape file).
+  std::string target_name;
+};
+
+struct SweepConfig {
+  std::string file;
+  int runs = 1;
+  std::uint64_t seed = 1;
+  std::vector<std::string> grid_keys;
+  std::vector<SweepPoint> points;
+  /// The fully resolved config: every parameter at every point, defaults filled in.
+  nlohmann::json resolved;
+};
+
+/// Reads a shape file for a target; returns false and sets `error` (one or more lines, each a
+/// full message naming the file) when the shape cannot be built.
+using ShapeLoader = std::function<bool(const std::string& path, shape::Shape& out, std::string& error)>;
+
+/// Parses and checks a sweep config. Shape paths are relative to the config's folder.
+/// Throws ConfigError.
+[[nodiscard]] SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape);
+
+/// The names of the parameters a config may set, in their canonical order.
+[[nodiscard]] const std::vector<std::string>& sweep_parameter_names();
+
+}  // namespace swarmbuild::experiments
+
+namespace swarmbuild::experiments {
+
+struct SweepOptions;
+
+/// Runs every point of `cfg` `cfg.runs` times into `out` (a folder that exists): results.csv
+/// (one row a run; docs/reproduce.md), and sweep.json beside it with the program's version,
+/// the fully resolved config and every run's seed. Throws SweepError.
+void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
+                      const std::string& version);
+
+/// The header of results.csv for a grid over `grid_keys`.
+[[nodiscard]] std::string sweep_header(const std::vector<std::string>& grid_keys);
+
+}  // namespace swarmbuild::experiments

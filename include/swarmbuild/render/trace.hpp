@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The compact record of a whole run, from which every picture, panel, video and browser replay
+/// is drawn (docs/visualisation.md, "Trace format"). Robots are stored as one code byte per robot
+/// per step (a unit move, a jump, a change of phase), blocks and block side states as events, the
+/// available-site count as deltas; the body is deflated. A trace file is the same bytes the HTML
+/// viewer embeds, so the viewer opens either.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "swarmbuild/lattice/cell.hpp"
+#include "swarmbuild/lattice/grid.hpp"
+#include "swarmbuild/shape/shape.hpp"
+#include "swarmbuild/world/world.hpp"
+
+namespace swarmbuild::render {
+
+/// The trace format's version; decode_trace() refuses any other.
+inline constexpr int kTraceVersion = 1;
+
+/// A block attached during the run (the marker is block 0, frame 0, no robot).
+struct BlockEvent {
+  std::int64_t frame = 0;  ///< the first frame that shows it
+  lattice::Cell cell{0, 0};
+  std::int32_t robot = -1;  ///< who attached it; -1 for the marker
+  friend bool operator==(const BlockEvent&, const BlockEvent&) = default;
+};
+
+/// A block side taking a new state (Fig. 6); a new block's four sides appear as events too.
+struct SideEvent {
+  std::int64_t frame = 0;
+  std::uint32_t block = 0;
+  lattice::Dir dir = lattice::Dir::east;
+  world::SideState state = world::SideState::open;
+  friend bool operator==(const SideEvent&, const SideEvent&) = default;
+};
+
+/// Robot stream codes: the low three bits move the robot, bit 3 says a state byte follows.
+namespace robot_code {
+inline constexpr std::uint8_t kStay = 0;  ///< 1..4: one cell east, north, west, south
+inline constexpr std::uint8_t kJump = 5;  ///< followed by zigzag varints x, y (absolute)
+inline constexpr std::uint8_t kMoveMask = 7;
+inline constexpr std::uint8_t kState = 8;  ///< followed by phase | carrying << 3 | on_grid << 4
+}  // namespace robot_code
+
+/// A recorded run. Frame f is the world after f steps; there are `frames` of them.
+struct Trace {
+  /// What was built and how: {"name", "params", "summary"} (the run's JSON summary).
+  nlohmann::json info = nlohmann::json::object();
+  shape::Shape target = shape::Shape::unbounded();
+  std::vector<lattice::Cell> caches;
+  std::int32_t robot_count = 0;
+  std::int64_t frames = 0;
+  /// The box pictures show by default: the target (or final structure) and a margin.
+  lattice::Box view;
+  /// Blocks a completed run holds (marker included).
+  std::int64_t goal_blocks = 0;
+  /// Block side states were recorded (communicative blocks).
+  bool has_sides = false;
+  /// Blocks in placement order.
+  std::vector<BlockEvent> blocks;
+  /// Side state changes, in frame order.
+  std::vector<SideEvent> sides;
+  /// Available sites at each frame.
+  std::vector<std::int32_t> sites;
+  /// Robot codes, frame after frame, robot after robot (see robot_code).
+  std::vector<std::uint8_t> robot_stream;
+
+  /// The step of the last frame (the run's step count).
+  [[nodiscard]] std::int64_t last_step() const { return frames - 1; }
+};
+
+/// Thrown by decode_trace() on bytes that are not a valid trace; what() says why.
+class TraceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The trace as file bytes: "SWBTRACE", version, header JSON, deflated body.
+[[nodiscard]] std::string encode_trace(const Trace& t);
+
+/// Reads bytes written by encode_trace(). Throws TraceError (naming `where`) when they are not.
+[[nodiscard]] Trace decode_trace(std::string_view bytes, const std::string& where = "trace");
+
+/// Reads and decodes a trace file. Throws TraceError when it cannot be read or decoded.
+[[nodiscard]] Trace read_trace_file(const std::string& path);
+
+}  // namespace swarmbuild::render

@@ -1,0 +1,60 @@
+#pragma once
+/// \file
+/// Records a run into a Trace as it happens (an Observer: the core knows nothing of pictures).
+
+#include <cstdint>
+#include <vector>
+
+#include "swarmbuild/render/frame.hpp"
+#include "swarmbuild/render/trace.hpp"
+#include "swarmbuild/sim/observer.hpp"
+
+namespace swarmbuild::render {
+
+/// Builds the trace of one run. Attach it to experiments::run(), then call finish().
+class TraceRecorder final : public sim::Observer {
+ public:
+  void on_start(const world::Scenario& sc, const world::World& w) override;
+  void on_attach(const world::Scenario& sc, const world::World& w, world::RobotId robot, lattice::Cell cell) override;
+  void on_step(const world::Scenario& sc, const world::World& w) override;
+  void on_finish(const world::Scenario& sc, const world::World& w) override;
+
+  /// The trace so far, with `name` and the run's JSON `summary` added. Precondition: the run
+  /// has finished.
+  [[nodiscard]] Trace finish(const std::string& name, const nlohmann::json& summary) const;
+  /// The trace so far (for tests that stop a run part-way).
+  [[nodiscard]] const Trace& trace() const { return trace_; }
+
+ private:
+  void record_frame(const world::Scenario& sc, const world::World& w);
+  void record_robots(const world::World& w);
+  void record_blocks(const world::World& w);
+  void record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new, bool changed);
+  void record_sites(const world::Scenario& sc, const world::World& w, bool changed);
+  void diff_side(const world::World& w, std::uint32_t b);
+  void touch(std::uint32_t b);
+  void frontier_add(lattice::Cell c);
+  void frontier_remove(lattice::Cell c);
+
+  Trace trace_;
+  /// Robots as a decoder of the stream sees them after the last frame, and the frame before.
+  std::vector<RobotMark> last_robots_;
+  std::vector<RobotMark> before_last_robots_;
+  std::size_t last_frame_offset_ = 0;
+  /// Who attached each block placed since on_start, in placement order.
+  std::vector<std::int32_t> attach_robots_;
+  std::size_t blocks_at_start_ = 0;
+  std::size_t last_blocks_ = 0;
+  /// Side states as last recorded (0xff: not yet recorded).
+  std::vector<std::array<std::uint8_t, 4>> last_sides_;
+  /// Blocks whose sides may have changed this step, and those messages were travelling to.
+  std::vector<std::uint32_t> touched_;
+  std::vector<std::uint8_t> touched_mark_;
+  std::vector<std::uint32_t> in_flight_;
+  world::Counters last_counters_{};
+  /// Empty target cells that touch the structure: the candidates for available sites.
+  std::vector<lattice::Cell> frontier_;
+  lattice::Grid<std::int32_t> frontier_index_{-1};
+};
+
+}  // namespace swarmbuild::render

@@ -1,0 +1,187 @@
+#!/usr/bin/python3
+"""Draws the four figures of the paper's §6 from the CSVs that `swarmbuild reproduce` writes.
+
+Usage: plot_reproduce.py DIR   (reads DIR/{dn,large_n,robots,sites}.csv and DIR/summary.json,
+writes DIR/fig8_dn.png, fig9_large_n.png, fig10_robots.png, fig11_sites.png)
+
+Laid out like the paper's figures: Fig. 8 and Fig. 10 on log-log axes, grey for inert blocks and
+black (dark grey) for communicative ones, dashed lines for the fits and the ideal t(1)/N.
+"""
+
+import csv
+import json
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+INERT = "#9a9a9a"
+COMM = "#202020"
+COLOURS = {"inert": INERT, "communicative": COMM}
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        yield from csv.DictReader(f)
+
+
+def fig8(d, summary):
+    """Mean D against n, log-log, with the least-squares fits (Fig. 8)."""
+    total = defaultdict(lambda: defaultdict(float))
+    count = defaultdict(lambda: defaultdict(int))
+    for r in rows(os.path.join(d, "dn.csv")):
+        total[r["algorithm"]][int(r["n"])] += float(r["d"])
+        count[r["algorithm"]][int(r["n"])] += 1
+    fig, ax = plt.subplots(figsize=(5.2, 4.2))
+    for alg in ("inert", "communicative"):
+        ns = np.array(sorted(total[alg]))
+        if len(ns) == 0:
+            continue
+        mean = np.array([total[alg][n] / count[alg][n] for n in ns])
+        keep = mean > 0
+        ax.plot(ns[keep], mean[keep], ".", ms=2.5, color=COLOURS[alg], label=f"{alg} blocks")
+        slope = summary["dn_exponent"][alg]
+        se = summary["dn_exponent_stderr"][alg]
+        intercept = summary["dn_fit_intercept_log10"][alg]
+        ax.plot(ns, 10 ** intercept * ns ** slope, "--", lw=1.2, color=COLOURS[alg],
+                label=f"fit $n^{{{slope:.3f}\\pm{se:.3f}}}$")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("blocks in the structure, n")
+    ax.set_ylabel("mean perimeter distance D")
+    runs = summary["conditions"]["runs"]
+    ax.set_title(f"Fig. 8: D(n), {runs} runs (paper: $n^{{0.994}}$, $n^{{0.61}}$)", fontsize=9)
+    ax.legend(fontsize=8, frameon=False)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "fig8_dn.png"), dpi=150)
+    plt.close(fig)
+
+
+def fig9(d, summary):
+    """The large-N limit: blocks attached per step, and the structure size against time (Fig. 9)."""
+    per = defaultdict(lambda: defaultdict(float))
+    size = defaultdict(lambda: defaultdict(float))
+    count = defaultdict(lambda: defaultdict(int))
+    for r in rows(os.path.join(d, "large_n.csv")):
+        step = int(r["step"])
+        per[r["algorithm"]][step] += float(r["attached"])
+        size[r["algorithm"]][step] += float(r["blocks"])
+        count[r["algorithm"]][step] += 1
+    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.8), gridspec_kw={"width_ratios": [1, 1, 1.25, 1.25]})
+    d1, d2, a1, a2 = axes
+    # the paper's diagrams: blocks attached at successive steps successively lighter
+    cells = defaultdict(list)
+    path = os.path.join(d, "large_n_cells.csv")
+    if os.path.exists(path):
+        for r in rows(path):
+            cells[r["algorithm"]].append((int(r["x"]), int(r["y"]), int(r["step"])))
+    for ax, alg in ((d1, "inert"), (d2, "communicative")):
+        pts = cells.get(alg, [])
+        if pts:
+            last = max(p[2] for p in pts)
+            for x, y, s in pts:
+                shade = 0.15 + 0.8 * s / max(1, last)
+                ax.add_patch(plt.Rectangle((x - 0.5, y - 0.5), 1, 1, facecolor=str(shade), edgecolor="black", lw=0.3))
+            ext = max(max(abs(p[0]), abs(p[1])) for p in pts) + 1
+            ax.set_xlim(-ext, ext)
+            ax.set_ylim(-ext, ext)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title(f"Fig. 9, {alg}: first {max((p[2] for p in pts), default=0)} steps", fontsize=9)
+    for alg in ("inert", "communicative"):
+        steps = np.array(sorted(per[alg]))
+        if len(steps) == 0:
+            continue
+        a1.plot(steps, [per[alg][s] / count[alg][s] for s in steps], "-", color=COLOURS[alg], label=f"{alg} blocks")
+        blocks = np.array([size[alg][s] / count[alg][s] for s in steps])
+        a2.plot(blocks, steps, "-", color=COLOURS[alg],
+                label=f"{alg}: t ~ n^{summary['large_n_exponent'][alg]:.3f}")
+    a1.set_xlabel("step (of length A)")
+    a1.set_ylabel("blocks attached in the step")
+    a1.set_yscale("log")
+    a1.set_xscale("log")
+    a1.set_title("Fig. 9: every legal site filled each step", fontsize=9)
+    a1.legend(fontsize=8, frameon=False)
+    a2.set_xscale("log")
+    a2.set_yscale("log")
+    a2.set_xlabel("blocks in the structure, n")
+    a2.set_ylabel("steps, t")
+    a2.set_title("Table 1, N → ∞: t(n) (paper: n and √n)", fontsize=9)
+    a2.legend(fontsize=8, frameon=False)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "fig9_large_n.png"), dpi=150)
+    plt.close(fig)
+
+
+def fig10(d, summary):
+    """Mean completion time against N, log-log, with standard errors and the ideal t(1)/N (Fig. 10)."""
+    fig, ax = plt.subplots(figsize=(5.2, 4.2))
+    for alg in ("inert", "communicative"):
+        t = summary["completion_time"][alg]
+        se = summary["completion_time_stderr"][alg]
+        ns = sorted(int(k) for k in t if t[k] > 0)
+        if not ns:
+            continue
+        ax.errorbar(ns, [t[str(n)] for n in ns], yerr=[se[str(n)] for n in ns], fmt="o-", ms=3, lw=1.2,
+                    capsize=2, color=COLOURS[alg], label=f"{alg} blocks")
+        if "1" in t and t["1"] > 0:
+            ax.plot(ns, [t["1"] / n for n in ns], "--", lw=1, color=COLOURS[alg], label=f"t(1)/N, {alg}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("number of robots, N")
+    ax.set_ylabel("mean time to completion (steps)")
+    c = summary["conditions"]
+    ax.set_title(f"Fig. 10: {c['side']}×{c['side']} square, {c['runs']} runs per point", fontsize=9)
+    ax.legend(fontsize=8, frameon=False)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "fig10_robots.png"), dpi=150)
+    plt.close(fig)
+
+
+def fig11(d, summary):
+    """Mean number of available sites against time scaled by N, for 5 and 50 robots (Fig. 11)."""
+    # sums over runs at each scaled time; a run that has ended adds 0 (the square is built)
+    total = defaultdict(lambda: defaultdict(float))
+    runs = defaultdict(set)
+    for r in rows(os.path.join(d, "sites.csv")):
+        key = (r["algorithm"], int(r["robots"]))
+        total[key][int(r["scaled_time"])] += float(r["sites"])
+        runs[key].add(int(r["run"]))
+    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fewest = min((k[1] for k in total), default=0)
+    for key in sorted(total, key=lambda k: (k[0] != "communicative", k[1])):
+        alg, n = key
+        times = sorted(total[key])
+        mean = [total[key][t] / len(runs[key]) for t in times]
+        ax.plot(times, mean, "-" if n == fewest else "--", lw=1.2, color=COLOURS[alg], label=f"{alg}, {n} robots")
+    ax.set_xlabel("time × number of robots")
+    ax.set_ylabel("mean number of available sites")
+    ax.set_title("Fig. 11: sites where attachment is permissible", fontsize=9)
+    ax.legend(fontsize=8, frameon=False)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "fig11_sites.png"), dpi=150)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        return 2
+    d = sys.argv[1]
+    with open(os.path.join(d, "summary.json")) as f:
+        summary = json.load(f)
+    fig8(d, summary)
+    fig9(d, summary)
+    fig10(d, summary)
+    fig11(d, summary)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

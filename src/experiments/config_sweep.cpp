@@ -1,0 +1,93 @@
+// A config sweep: the jobs of a SweepConfig, run through the sweep engine.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "swarmbuild/experiments/run.hpp"
+#include "swarmbuild/experiments/seeds.hpp"
+#include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/experiments/sweep_config.hpp"
+#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/sim/step.hpp"
+
+namespace swarmbuild::experiments {
+
+std::string sweep_header(const std::vector<std::string>& grid_keys) {
+  std::string h = "point";
+  for (const std::string& k : grid_keys) h += "," + k;
+  return h + ",run,seed,target,completed,stuck,steps,structure_blocks,target_blocks,refused_attachments,"
+             "messages_sent,give_ups,robot_moves,robot_steps,mean_perimeter_distance";
+}
+
+void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
+                      const std::string& version) {
+  const std::string csv = (std::filesystem::path(out) / "results.csv").string();
+  const std::string manifest_path = (std::filesystem::path(out) / "sweep.json").string();
+  Table table{csv, sweep_header(cfg.grid_keys), cfg.grid_keys.size() + 2, {}};
+  nlohmann::json seeds = nlohmann::json::array();
+  for (std::size_t p = 0; p < cfg.points.size(); ++p) {
+    const SweepPoint& point = cfg.points[p];
+    nlohmann::json point_seeds = nlohmann::json::array();
+    for (int r = 0; r < cfg.runs; ++r) {
+      std::string key = std::to_string(p);
+      for (const std::string& v : point.values) key.append(",").append(csv_field(v));
+      key.append(",").append(std::to_string(r));
+      const std::uint64_t seed = run_seed(cfg.seed, "sweep", point.canonical, static_cast<std::uint64_t>(r));
+      point_seeds.push_back(seed);
+      Job j;
+      j.key = key;
+      j.expected_rows = 1;
+      j.cost = static_cast<double>(std::max<std::int64_t>(1, point.scenario.goal_blocks())) *
+               (point.scenario.params.algorithm == world::Algorithm::inert ? 2.0 : 1.0);
+      j.run = [&point, seed, key] {
+        world::Scenario sc = point.scenario;
+        sc.params.seed = seed;
+        world::World w = sim::make_world(sc);
+        const Summary s = experiments::run(sc, w);
+        return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.6f}\n", key, seed, csv_field(point.target_name),
+                           s.completed ? 1 : 0, s.stuck ? 1 : 0, s.steps, s.structure_blocks, s.target_blocks,
+                           s.refused_attachments, s.messages_sent, s.give_ups, s.robot_moves, w.counters.robot_steps,
+                           s.mean_perimeter_distance);
+      };
+      table.jobs.push_back(std::move(j));
+    }
+    seeds.push_back(point_seeds);
+  }
+  nlohmann::json manifest;
+  manifest["program"] = "swarmbuild";
+  manifest["version"] = version;
+  manifest["config"] = cfg.resolved;
+  manifest["seeds"] = seeds;
+  manifest["seed_rule"] =
+      "seeds[point][run] = run_seed(seed, \"sweep\", canonical parameters of the point, run) "
+      "(include/swarmbuild/experiments/seeds.hpp)";
+  // a resumed sweep must be the same sweep
+  std::error_code ec;
+  if (options.resume && std::filesystem::exists(manifest_path, ec)) {
+    std::ifstream in(manifest_path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(ss.str());
+    } catch (const nlohmann::json::exception& e) {
+      throw SweepError(manifest_path + ": not a swarmbuild sweep manifest: " + e.what());
+    }
+    if (old.value("seeds", nlohmann::json()) != manifest["seeds"] ||
+        old["config"].value("points", nlohmann::json()) != manifest["config"]["points"])
+      throw SweepError("--resume: " + out + " holds another sweep (its sweep.json differs from this config); use "
+                       "another --out or run without --resume");
+  }
+  try {
+    io::write_file_atomic(manifest_path, manifest.dump(2) + "\n");
+  } catch (const io::OutputError& e) {
+    throw SweepError(e.what());
+  }
+  std::vector<Table> tables{std::move(table)};
+  (void)run_sweep(tables, options);
+}
+
+}  // namespace swarmbuild::experiments

@@ -1,0 +1,304 @@
+#include "swarmbuild/experiments/reproduce.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "reproduce_detail.hpp"
+#include "swarmbuild/experiments/large_n.hpp"
+#include "swarmbuild/experiments/seeds.hpp"
+#include "swarmbuild/experiments/square_build.hpp"
+#include "swarmbuild/io/files.hpp"
+
+namespace swarmbuild::experiments {
+
+namespace {
+
+using world::Algorithm;
+constexpr Algorithm kAlgorithms[] = {Algorithm::inert, Algorithm::communicative};
+
+int large_n_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs, o.large_n_runs)); }
+
+std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
+
+/// D(n) with the robots' approach `approach`: dn.csv (the main one) or dn_approach.csv.
+Table dn_table(const ReproduceOptions& o, const char* file, const char* experiment, Approach approach, int runs) {
+  Table t{path_in(o.out, file), detail::kDnHeader, 2, {}};
+  for (const Algorithm a : kAlgorithms)
+    for (int run = 0; run < runs; ++run) {
+      Job j;
+      j.key = fmt::format("{},{}", world::to_string(a), run);
+      // the axis-first approach grows inert blocks into a line: D ~ n/2, a quadratic run
+      const double n = static_cast<double>(o.dn_max_blocks);
+      j.cost = approach == Approach::axis_first && a == Algorithm::inert ? n * n / 200.0
+                                                                         : n * (a == Algorithm::inert ? 4.0 : 8.0);
+      j.expected_rows = static_cast<std::size_t>(o.dn_max_blocks);
+      const std::uint64_t seed = run_seed(o.seed, experiment, fmt::format("algorithm={}", world::to_string(a)),
+                                          static_cast<std::uint64_t>(run));
+      DnOptions d;
+      d.algorithm = a;
+      d.max_blocks = o.dn_max_blocks;
+      d.radius = o.dn_radius;
+      d.approach = approach;
+      j.run = [d, seed, key = j.key] {
+        const std::vector<DnSample> samples = measure_dn(d, seed);
+        std::string rows;
+        rows.reserve(samples.size() * 24);
+        for (const DnSample& s : samples)
+          rows += fmt::format("{},{},{},{},{}\n", key, s.n, s.d, s.width, s.height);
+        return rows;
+      };
+      t.jobs.push_back(std::move(j));
+    }
+  return t;
+}
+
+Approach other_approach(Approach a) { return a == Approach::line ? Approach::axis_first : Approach::line; }
+int approach_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs, o.dn_approach_runs)); }
+
+Table large_n_table(const ReproduceOptions& o) {
+  Table t{path_in(o.out, "large_n.csv"), detail::kLargeNHeader, 2, {}};
+  for (const Algorithm a : kAlgorithms)
+    for (int run = 0; run < large_n_runs(o); ++run) {
+      Job j;
+      j.key = fmt::format("{},{}", world::to_string(a), run);
+      const std::int64_t max = a == Algorithm::inert ? o.large_n_inert_max_blocks : o.large_n_max_blocks;
+      j.cost = a == Algorithm::inert ? static_cast<double>(max) * static_cast<double>(max) / 2000.0
+                                     : static_cast<double>(max) * 2.0;
+      const std::uint64_t seed = run_seed(o.seed, "large_n", fmt::format("algorithm={}", world::to_string(a)),
+                                          static_cast<std::uint64_t>(run));
+      j.run = [a, seed, max, key = j.key] {
+        std::string rows;
+        for (const LargeNStep& s : large_n_growth(a, max, seed))
+          rows += fmt::format("{},{},{},{},{}\n", key, s.step, s.sites, s.attached, s.blocks);
+        return rows;
+      };
+      t.jobs.push_back(std::move(j));
+    }
+  return t;
+}
+
+SquareBuild square_build(const ReproduceOptions& o, Algorithm a, int robots) {
+  SquareBuild b;
+  b.algorithm = a;
+  b.robots = robots;
+  b.side = o.side;
+  b.give_up_steps = o.give_up_steps;
+  b.stall_steps = o.stall_steps;
+  return b;
+}
+
+/// A rough cost: robot turns, more for crowded inert builds, which may gridlock.
+double square_cost(Algorithm a, int robots) {
+  const double base = a == Algorithm::inert ? 14000.0 : 10000.0;
+  const double crowd = a == Algorithm::inert && robots >= 50 ? 4.0 : 1.0;
+  return base * crowd * (1.0 + 0.02 * robots);
+}
+
+Table robots_table(const ReproduceOptions& o) {
+  Table t{path_in(o.out, "robots.csv"), detail::kRobotsHeader, 3, {}};
+  for (const Algorithm a : kAlgorithms)
+    for (const int n : o.robot_counts)
+      for (int run = 0; run < o.runs; ++run) {
+        Job j;
+        j.key = fmt::format("{},{},{}", world::to_string(a), n, run);
+        j.cost = square_cost(a, n) / 1000.0;
+        j.expected_rows = 1;
+        const std::uint64_t seed = run_seed(o.seed, "robots", fmt::format("algorithm={};robots={}", world::to_string(a), n),
+                                            static_cast<std::uint64_t>(run));
+        j.run = [b = square_build(o, a, n), seed, key = j.key] {
+          const SquareBuildResult r = run_square_build(b, seed);
+          return fmt::format("{},{},{},{},{},{},{},{},{:.4f}\n", key, seed, r.summary.steps, r.summary.completed ? 1 : 0,
+                             r.gridlocked ? 1 : 0, r.summary.structure_blocks, r.robot_steps, r.summary.give_ups,
+                             r.summary.mean_perimeter_distance);
+        };
+        t.jobs.push_back(std::move(j));
+      }
+  return t;
+}
+
+Table sites_table(const ReproduceOptions& o) {
+  Table t{path_in(o.out, "sites.csv"), detail::kSitesHeader, 3, {}};
+  for (const Algorithm a : kAlgorithms)
+    for (const int n : o.sites_robots)
+      for (int run = 0; run < o.runs; ++run) {
+        Job j;
+        j.key = fmt::format("{},{},{}", world::to_string(a), n, run);
+        j.cost = square_cost(a, n) / 500.0;
+        const std::uint64_t seed = run_seed(o.seed, "sites", fmt::format("algorithm={};robots={}", world::to_string(a), n),
+                                            static_cast<std::uint64_t>(run));
+        const std::int64_t every = std::max<std::int64_t>(1, o.sites_scaled_every / std::max(1, n));
+        j.run = [b = square_build(o, a, n), seed, every, n, key = j.key] {
+          SitesRecorder recorder(every);
+          sim::Observer* observers[] = {&recorder};
+          (void)run_square_build(b, seed, observers);
+          std::string rows;
+          for (const auto& [step, sites] : recorder.samples())
+            rows += fmt::format("{},{},{},{}\n", key, step, step * n, sites);
+          return rows;
+        };
+        t.jobs.push_back(std::move(j));
+      }
+  return t;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Fig. 9's diagrams: the cells of the first `steps` steps of large-N run 0, with the step that
+/// placed each (0 for the marker). Small, deterministic, and written whole.
+std::string large_n_cells(const ReproduceOptions& o, int steps) {
+  struct Recorder final : sim::Observer {
+    std::string rows;
+    const char* alg = "";
+    void on_attach(const world::Scenario& /*sc*/, const world::World& w, world::RobotId /*r*/, lattice::Cell c) override {
+      rows += fmt::format("{},{},{},{}\n", alg, c.x, c.y, w.step);
+    }
+  };
+  std::string out = "algorithm,x,y,step\n";
+  for (const Algorithm a : kAlgorithms) {
+    Recorder rec;
+    rec.alg = world::to_string(a);
+    rec.rows = fmt::format("{},0,0,0\n", rec.alg);
+    // the growth's first steps: stop once `steps` steps are done
+    const std::int64_t cap = a == Algorithm::inert ? 1 + 4 * steps : 1 + 2 * steps * (steps + 1);
+    (void)large_n_growth(a, cap, run_seed(o.seed, "large_n", fmt::format("algorithm={}", world::to_string(a)), 0), &rec);
+    out += rec.rows;
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json conditions_json(const ReproduceOptions& o) {
+  nlohmann::json c;
+  c["runs"] = o.runs;
+  c["seed"] = o.seed;
+  c["dn_max_blocks"] = o.dn_max_blocks;
+  c["dn_radius"] = o.dn_radius;
+  c["dn_approach"] = to_string(o.dn_approach);
+  c["dn_other_approach"] = to_string(other_approach(o.dn_approach));
+  c["dn_other_approach_runs"] = approach_runs(o);
+  c["large_n_max_blocks"] = o.large_n_max_blocks;
+  c["large_n_inert_max_blocks"] = o.large_n_inert_max_blocks;
+  c["large_n_runs"] = large_n_runs(o);
+  c["side"] = o.side;
+  c["robot_counts"] = o.robot_counts;
+  c["sites_robots"] = o.sites_robots;
+  c["give_up_steps"] = o.give_up_steps;
+  c["stall_steps"] = o.stall_steps;
+  c["sites_scaled_every"] = o.sites_scaled_every;
+  c["attach_time"] = 1;
+  c["message_delay"] = 1;
+  return c;
+}
+
+ReproduceResult reproduce(const ReproduceOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Table> tables = {dn_table(o, "dn.csv", "dn", o.dn_approach, o.runs), large_n_table(o), robots_table(o),
+                               sites_table(o),
+                               dn_table(o, "dn_approach.csv", other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
+                                        other_approach(o.dn_approach), approach_runs(o))};
+  // the manifest: conditions, version and every run's seed; a resume must match it
+  nlohmann::json manifest;
+  manifest["program"] = "swarmbuild";
+  manifest["version"] = o.version;
+  manifest["conditions"] = conditions_json(o);
+  const std::string manifest_path = path_in(o.out, "manifest.json");
+  std::error_code ec;
+  if (o.resume && std::filesystem::exists(manifest_path, ec)) {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(read_text(manifest_path));
+    } catch (const nlohmann::json::exception& e) {
+      throw SweepError(manifest_path + ": not a swarmbuild manifest: " + e.what());
+    }
+    if (!old.contains("conditions") || old["conditions"] != manifest["conditions"]) {
+      std::string diff;
+      for (auto it = manifest["conditions"].begin(); it != manifest["conditions"].end(); ++it)
+        if (!old.contains("conditions") || !old["conditions"].contains(it.key()) || old["conditions"][it.key()] != it.value())
+          diff += (diff.empty() ? "" : ", ") + it.key() + " " +
+                  (old.contains("conditions") && old["conditions"].contains(it.key()) ? old["conditions"][it.key()].dump()
+                                                                                      : "(none)") +
+                  " there, " + it.value().dump() + " now";
+      throw SweepError("--resume: " + o.out + " was written under other conditions (" + diff +
+                       "); use the same options or another --out");
+    }
+  }
+  manifest["seed_rule"] =
+      "run_seed(base, experiment, params, run): splitmix64 mixes of the base seed with FNV-1a of the experiment "
+      "name ('dn', 'large_n', 'robots', 'sites'), FNV-1a of the parameters ('algorithm=inert', "
+      "'algorithm=inert;robots=5') and the run index (include/swarmbuild/experiments/seeds.hpp)";
+  for (const Algorithm a : kAlgorithms) {
+    const std::string alg = world::to_string(a);
+    for (int run = 0; run < o.runs; ++run) {
+      const auto r = static_cast<std::uint64_t>(run);
+      manifest["seeds"]["dn.csv"][alg + "," + std::to_string(run)] = run_seed(o.seed, "dn", "algorithm=" + alg, r);
+      if (run < approach_runs(o))
+        manifest["seeds"]["dn_approach.csv"][alg + "," + std::to_string(run)] =
+            run_seed(o.seed, other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first", "algorithm=" + alg, r);
+      if (run < large_n_runs(o))
+        manifest["seeds"]["large_n.csv"][alg + "," + std::to_string(run)] =
+            run_seed(o.seed, "large_n", "algorithm=" + alg, r);
+      for (const int n : o.robot_counts)
+        manifest["seeds"]["robots.csv"][fmt::format("{},{},{}", alg, n, run)] =
+            run_seed(o.seed, "robots", fmt::format("algorithm={};robots={}", alg, n), r);
+      for (const int n : o.sites_robots)
+        manifest["seeds"]["sites.csv"][fmt::format("{},{},{}", alg, n, run)] =
+            run_seed(o.seed, "sites", fmt::format("algorithm={};robots={}", alg, n), r);
+    }
+  }
+  try {
+    io::write_file_atomic(manifest_path, manifest.dump(1) + "\n");
+  } catch (const io::OutputError& e) {
+    throw SweepError(e.what());
+  }
+
+  SweepOptions so;
+  so.threads = o.threads;
+  so.resume = o.resume;
+  so.progress = o.progress;
+  so.label = "reproduce";
+  const std::vector<TableRows> done = run_sweep(tables, so);
+  const detail::Rows rows{done[0].rows_by_job, done[1].rows_by_job, done[2].rows_by_job, done[3].rows_by_job,
+                          done[4].rows_by_job};
+
+  ReproduceResult result;
+  result.summary = detail::summarise(o, rows);
+  result.summary["program"] = "swarmbuild " + o.version;
+  result.summary["conditions"] = conditions_json(o);
+  std::size_t ran = 0;
+  std::size_t resumed = 0;
+  for (const TableRows& t : done) {
+    ran += t.ran;
+    resumed += t.resumed;
+  }
+  result.summary["jobs_run"] = ran;
+  result.summary["jobs_resumed"] = resumed;
+  result.summary["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string cells_path = path_in(o.out, "large_n_cells.csv");
+  const std::string summary_path = path_in(o.out, "summary.json");
+  const std::string report_path = path_in(o.out, "REPORT.md");
+  try {
+    io::write_file_atomic(cells_path, large_n_cells(o, 8));
+    io::write_file_atomic(summary_path, result.summary.dump(2) + "\n");
+    io::write_file_atomic(report_path, detail::report_markdown(o, result.summary));
+  } catch (const io::OutputError& e) {
+    throw SweepError(e.what());
+  }
+  for (const Table& t : tables) result.files.push_back(t.path);
+  result.files.push_back(manifest_path);
+  result.files.push_back(cells_path);
+  result.files.push_back(summary_path);
+  result.files.push_back(report_path);
+  return result;
+}
+
+}  // namespace swarmbuild::experiments

@@ -1,0 +1,315 @@
+#include "swarmbuild/render/trace.hpp"
+
+#include <zlib.h>
+
+#include <array>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+namespace swarmbuild::render {
+
+using lattice::Cell;
+
+namespace {
+
+constexpr std::string_view kMagic = "SWBTRACE";
+/// Inflated bodies above this are refused as corrupt (a 10^5-step, 10^3-robot run is ~100 MB).
+constexpr std::uint64_t kMaxBody = std::uint64_t{1} << 32;
+
+// --- byte writing
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xffU));
+}
+
+void put_varint(std::string& out, std::uint64_t v) {
+  while (v >= 0x80U) {
+    out.push_back(static_cast<char>((v & 0x7fU) | 0x80U));
+    v >>= 7;
+  }
+  out.push_back(static_cast<char>(v));
+}
+
+void put_zigzag(std::string& out, std::int64_t v) {
+  put_varint(out, (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63));
+}
+
+// --- byte reading, every read bounds-checked
+
+class Reader {
+ public:
+  Reader(std::string_view bytes, const std::string& where) : bytes_(bytes), where_(where) {}
+  [[nodiscard]] bool done() const { return pos_ == bytes_.size(); }
+  [[nodiscard]] std::size_t pos() const { return pos_; }
+  std::uint8_t byte() {
+    if (pos_ >= bytes_.size()) fail("ends early");
+    return static_cast<std::uint8_t>(bytes_[pos_++]);
+  }
+  std::uint32_t u32() {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= std::uint32_t{byte()} << (8 * i);
+    return v;
+  }
+  std::uint64_t varint() {
+    std::uint64_t v = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+      const std::uint8_t b = byte();
+      v |= std::uint64_t{b & 0x7fU} << shift;
+      if ((b & 0x80U) == 0) return v;
+    }
+    fail("has a malformed number");
+  }
+  std::int64_t zigzag() {
+    const std::uint64_t u = varint();
+    return static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1U);
+  }
+  std::int32_t coordinate() {
+    const std::int64_t v = zigzag();
+    if (v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
+      fail("has a coordinate out of range");
+    return static_cast<std::int32_t>(v);
+  }
+  std::string_view take(std::size_t n) {
+    if (n > bytes_.size() - pos_) fail("ends early");
+    const std::string_view s = bytes_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw TraceError(where_ + ": not a valid swarmbuild trace: " + why);
+  }
+
+ private:
+  std::string_view bytes_;
+  std::string where_;
+  std::size_t pos_ = 0;
+};
+
+// --- zlib
+
+std::string deflate_bytes(std::string_view raw) {
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  std::string out(size, '\0');
+  const int rc = compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
+                           static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION);
+  if (rc != Z_OK) throw TraceError("trace: compression failed");
+  out.resize(size);
+  return out;
+}
+
+std::string inflate_bytes(std::string_view packed, std::uint64_t raw_size, const Reader& r) {
+  if (raw_size > kMaxBody) r.fail("body too large");
+  std::string out(static_cast<std::size_t>(raw_size), '\0');
+  uLongf size = static_cast<uLongf>(raw_size);
+  const int rc = uncompress(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(packed.data()),
+                            static_cast<uLong>(packed.size()));
+  if (rc != Z_OK || size != raw_size) r.fail("body does not inflate");
+  return out;
+}
+
+// --- the target as row runs [y, x0, x1]
+
+nlohmann::json target_runs(const shape::Shape& s) {
+  nlohmann::json runs = nlohmann::json::array();
+  const std::vector<Cell>& cells = s.cells();  // sorted by (y, x)
+  for (std::size_t i = 0; i < cells.size();) {
+    std::size_t j = i;
+    while (j + 1 < cells.size() && cells[j + 1].y == cells[i].y && cells[j + 1].x == cells[j].x + 1) ++j;
+    runs.push_back({cells[i].y, cells[i].x, cells[j].x});
+    i = j + 1;
+  }
+  return runs;
+}
+
+/// Walks one frame of robot codes from `pos`; returns false when the stream is malformed.
+bool skip_robot_frame(const std::vector<std::uint8_t>& s, std::size_t& pos, std::int32_t robots) {
+  const auto varint = [&]() {
+    for (int k = 0; k < 10; ++k) {
+      if (pos >= s.size()) return false;
+      if ((s[pos++] & 0x80U) == 0) return true;
+    }
+    return false;
+  };
+  for (std::int32_t i = 0; i < robots; ++i) {
+    if (pos >= s.size()) return false;
+    const std::uint8_t code = s[pos++];
+    const std::uint8_t move = code & robot_code::kMoveMask;
+    if ((code & ~std::uint8_t{15}) != 0 || move > robot_code::kJump) return false;
+    if (move == robot_code::kJump && (!varint() || !varint())) return false;
+    if ((code & robot_code::kState) != 0) {
+      if (pos >= s.size()) return false;
+      const std::uint8_t st = s[pos++];
+      if ((st & 7U) > static_cast<std::uint8_t>(world::RobotPhase::idle) || st >= 32) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string encode_trace(const Trace& t) {
+  // body sections: robots, blocks, sides, sites
+  std::string robots(t.robot_stream.begin(), t.robot_stream.end());
+  std::string blocks;
+  put_varint(blocks, t.blocks.size());
+  std::int64_t prev = 0;
+  for (const BlockEvent& b : t.blocks) {
+    put_varint(blocks, static_cast<std::uint64_t>(b.frame - prev));
+    put_zigzag(blocks, b.cell.x);
+    put_zigzag(blocks, b.cell.y);
+    put_varint(blocks, static_cast<std::uint64_t>(b.robot + 1));
+    prev = b.frame;
+  }
+  std::string sides;
+  put_varint(sides, t.sides.size());
+  prev = 0;
+  for (const SideEvent& e : t.sides) {
+    put_varint(sides, static_cast<std::uint64_t>(e.frame - prev));
+    put_varint(sides, e.block);
+    sides.push_back(static_cast<char>((lattice::index(e.dir) << 2) | static_cast<int>(e.state)));
+    prev = e.frame;
+  }
+  std::string sites;
+  std::int64_t last = 0;
+  for (const std::int32_t s : t.sites) {
+    put_zigzag(sites, s - last);
+    last = s;
+  }
+  // the header says what the body holds
+  nlohmann::json h;
+  h["format"] = "swarmbuild-trace";
+  h["version"] = kTraceVersion;
+  h["info"] = t.info;
+  h["frames"] = t.frames;
+  h["robots"] = t.robot_count;
+  h["goal_blocks"] = t.goal_blocks;
+  h["has_sides"] = t.has_sides;
+  h["target"] = {{"bounded", t.target.bounded()}, {"runs", target_runs(t.target)}};
+  nlohmann::json caches = nlohmann::json::array();
+  for (const Cell c : t.caches) caches.push_back({c.x, c.y});
+  h["caches"] = caches;
+  h["view"] = {t.view.min.x, t.view.min.y, t.view.max.x, t.view.max.y};
+  h["body"] = {{"robots", robots.size()}, {"blocks", blocks.size()}, {"sides", sides.size()}, {"sites", sites.size()}};
+  const std::string header = h.dump();
+  const std::string body = robots + blocks + sides + sites;
+  // magic, version, header, inflated size, deflated body
+  std::string out(kMagic);
+  put_u32(out, static_cast<std::uint32_t>(kTraceVersion));
+  put_u32(out, static_cast<std::uint32_t>(header.size()));
+  out += header;
+  put_u32(out, static_cast<std::uint32_t>(body.size()));
+  out += deflate_bytes(body);
+  return out;
+}
+
+Trace decode_trace(std::string_view bytes, const std::string& where) {
+  Reader r(bytes, where);
+  if (bytes.substr(0, kMagic.size()) != kMagic) r.fail("it does not start with SWBTRACE");
+  (void)r.take(kMagic.size());
+  const std::uint32_t version = r.u32();
+  if (version != kTraceVersion)
+    throw TraceError(where + ": trace format version " + std::to_string(version) + ", this swarmbuild reads version " +
+                     std::to_string(kTraceVersion));
+  const std::string_view header_text = r.take(r.u32());
+  const std::uint32_t raw_size = r.u32();
+  const std::string_view packed = bytes.substr(r.pos());
+  Trace t;
+  // header
+  std::size_t n_robots = 0, n_blocks = 0, n_sides = 0, n_sites = 0;
+  try {
+    const nlohmann::json h = nlohmann::json::parse(header_text);
+    if (h.at("format") != "swarmbuild-trace") r.fail("wrong format name");
+    t.info = h.at("info");
+    t.frames = h.at("frames").get<std::int64_t>();
+    t.robot_count = h.at("robots").get<std::int32_t>();
+    t.goal_blocks = h.at("goal_blocks").get<std::int64_t>();
+    t.has_sides = h.at("has_sides").get<bool>();
+    if (t.frames < 1 || t.robot_count < 0) r.fail("no frames");
+    if (h.at("target").at("bounded").get<bool>()) {
+      std::vector<Cell> cells;
+      for (const auto& run : h.at("target").at("runs")) {
+        const auto y = run.at(0).get<std::int32_t>();
+        const auto x0 = run.at(1).get<std::int32_t>();
+        const auto x1 = run.at(2).get<std::int32_t>();
+        if (x1 < x0 || std::int64_t{x1} - x0 > 1'000'000) r.fail("bad target run");
+        for (std::int32_t x = x0; x <= x1; ++x) cells.push_back({x, y});
+      }
+      bool has_marker = false;
+      for (const Cell c : cells) has_marker = has_marker || c == Cell{0, 0};
+      if (!has_marker) r.fail("target lacks the marker cell");
+      t.target = shape::Shape::from_cells(cells, Cell{0, 0});
+    }
+    for (const auto& c : h.at("caches")) t.caches.push_back({c.at(0).get<std::int32_t>(), c.at(1).get<std::int32_t>()});
+    const auto& v = h.at("view");
+    t.view = lattice::Box{{v.at(0).get<std::int32_t>(), v.at(1).get<std::int32_t>()},
+                          {v.at(2).get<std::int32_t>(), v.at(3).get<std::int32_t>()}};
+    const auto& b = h.at("body");
+    n_robots = b.at("robots").get<std::size_t>();
+    n_blocks = b.at("blocks").get<std::size_t>();
+    n_sides = b.at("sides").get<std::size_t>();
+    n_sites = b.at("sites").get<std::size_t>();
+  } catch (const nlohmann::json::exception& e) {
+    r.fail(std::string("bad header: ") + e.what());
+  }
+  if (n_robots + n_blocks + n_sides + n_sites != raw_size) r.fail("section sizes do not add up");
+  // body
+  const std::string body = inflate_bytes(packed, raw_size, r);
+  t.robot_stream.assign(body.begin(), body.begin() + static_cast<std::ptrdiff_t>(n_robots));
+  Reader blocks(std::string_view(body).substr(n_robots, n_blocks), where);
+  const std::uint64_t nb = blocks.varint();
+  if (nb > n_blocks) blocks.fail("too many blocks");
+  std::int64_t frame = 0;
+  for (std::uint64_t i = 0; i < nb; ++i) {
+    BlockEvent e;
+    frame += static_cast<std::int64_t>(blocks.varint());
+    e.frame = frame;
+    e.cell.x = blocks.coordinate();
+    e.cell.y = blocks.coordinate();
+    e.robot = static_cast<std::int32_t>(blocks.varint()) - 1;
+    if (e.frame >= t.frames || e.robot >= t.robot_count) blocks.fail("block event out of range");
+    t.blocks.push_back(e);
+  }
+  Reader sides(std::string_view(body).substr(n_robots + n_blocks, n_sides), where);
+  const std::uint64_t ns = sides.varint();
+  if (ns > n_sides) sides.fail("too many side events");
+  frame = 0;
+  for (std::uint64_t i = 0; i < ns; ++i) {
+    SideEvent e;
+    frame += static_cast<std::int64_t>(sides.varint());
+    e.frame = frame;
+    const std::uint64_t block = sides.varint();
+    const std::uint8_t ds = sides.byte();
+    if (block >= t.blocks.size() || e.frame >= t.frames || ds >= 16) sides.fail("side event out of range");
+    e.block = static_cast<std::uint32_t>(block);
+    e.dir = lattice::dir_from_index(ds >> 2);
+    e.state = static_cast<world::SideState>(ds & 3U);
+    t.sides.push_back(e);
+  }
+  Reader sites(std::string_view(body).substr(n_robots + n_blocks + n_sides, n_sites), where);
+  std::int64_t s = 0;
+  for (std::int64_t f = 0; f < t.frames; ++f) {
+    s += sites.zigzag();
+    if (s < 0 || s > std::numeric_limits<std::int32_t>::max()) sites.fail("site count out of range");
+    t.sites.push_back(static_cast<std::int32_t>(s));
+  }
+  if (!blocks.done() || !sides.done() || !sites.done()) r.fail("trailing bytes in a section");
+  // the robot stream must hold exactly one code per robot per frame
+  std::size_t pos = 0;
+  for (std::int64_t f = 0; f < t.frames; ++f)
+    if (!skip_robot_frame(t.robot_stream, pos, t.robot_count))
+      r.fail("robot stream malformed at frame " + std::to_string(f));
+  if (pos != t.robot_stream.size()) r.fail("robot stream has trailing bytes");
+  return t;
+}
+
+Trace read_trace_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw TraceError(path + ": cannot read: " + std::strerror(errno));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw TraceError(path + ": cannot read: " + std::strerror(errno));
+  return decode_trace(bytes, path);
+}
+
+}  // namespace swarmbuild::render

@@ -1,0 +1,257 @@
+#include "swarmbuild/render/trace_recorder.hpp"
+
+#include "swarmbuild/algorithms/communicative.hpp"
+#include "swarmbuild/algorithms/inert.hpp"
+
+namespace swarmbuild::render {
+
+using lattice::Cell;
+using lattice::Dir;
+
+namespace {
+
+constexpr std::uint8_t kUnrecorded = 0xff;
+
+void put_varint(std::vector<std::uint8_t>& out, std::uint64_t v) {
+  while (v >= 0x80U) {
+    out.push_back(static_cast<std::uint8_t>((v & 0x7fU) | 0x80U));
+    v >>= 7;
+  }
+  out.push_back(static_cast<std::uint8_t>(v));
+}
+
+void put_zigzag(std::vector<std::uint8_t>& out, std::int64_t v) {
+  put_varint(out, (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63));
+}
+
+std::uint8_t state_byte(const RobotMark& m) {
+  return static_cast<std::uint8_t>(static_cast<unsigned>(m.phase) | (m.carrying ? 8U : 0U) | (m.on_grid ? 16U : 0U));
+}
+
+/// 1..4 for a unit move east, north, west, south; 0 for anything else.
+std::uint8_t unit_move(Cell from, Cell to) {
+  for (const Dir d : lattice::kAllDirs)
+    if (lattice::neighbour(from, d) == to) return static_cast<std::uint8_t>(lattice::index(d) + 1);
+  return 0;
+}
+
+nlohmann::json params_json(const world::Params& p) {
+  return {{"algorithm", world::to_string(p.algorithm)},
+          {"robots", p.robots},
+          {"seed", p.seed},
+          {"max_steps", p.max_steps},
+          {"message_delay", p.message_delay},
+          {"attach_time", p.attach_time},
+          {"entry_radius", p.entry_radius},
+          {"entry_margin", p.entry_margin},
+          {"caches", p.caches},
+          {"pickup_time", p.pickup_time},
+          {"block_limit", p.block_limit},
+          {"give_up_steps", p.give_up_steps},
+          {"literal_rules", p.literal_rules},
+          {"stall_steps", p.stall_steps}};
+}
+
+bool counters_moved(const world::Counters& a, const world::Counters& b) {
+  return a.attachments != b.attachments || a.messages_sent != b.messages_sent ||
+         a.messages_delivered != b.messages_delivered || a.refused_attachments != b.refused_attachments;
+}
+
+}  // namespace
+
+void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
+  trace_ = Trace{};
+  trace_.target = sc.target;
+  trace_.caches = w.caches;
+  trace_.robot_count = static_cast<std::int32_t>(w.robots.size());
+  trace_.goal_blocks = sc.goal_blocks();
+  trace_.has_sides = sc.params.algorithm == world::Algorithm::communicative;
+  trace_.info["params"] = params_json(sc.params);
+  last_robots_.assign(w.robots.size(), RobotMark{});
+  before_last_robots_ = last_robots_;
+  attach_robots_.clear();
+  blocks_at_start_ = w.block_count();
+  last_blocks_ = 0;
+  last_sides_.clear();
+  touched_.clear();
+  touched_mark_.clear();
+  in_flight_.clear();
+  frontier_.clear();
+  frontier_index_ = lattice::Grid<std::int32_t>(-1);
+  last_counters_ = w.counters;
+  record_frame(sc, w);
+}
+
+void TraceRecorder::on_attach(const world::Scenario& /*sc*/, const world::World& /*w*/, world::RobotId robot,
+                              lattice::Cell /*cell*/) {
+  attach_robots_.push_back(static_cast<std::int32_t>(robot.value));
+}
+
+void TraceRecorder::on_step(const world::Scenario& sc, const world::World& w) { record_frame(sc, w); }
+
+void TraceRecorder::on_finish(const world::Scenario& /*sc*/, const world::World& w) {
+  // the run may have changed robots after the last step (idle on completion): re-record it
+  trace_.robot_stream.resize(last_frame_offset_);
+  last_robots_ = before_last_robots_;
+  record_robots(w);
+  // the default view: the target, or the structure grown, with the caches and a margin
+  lattice::Box view = trace_.target.bounded() ? trace_.target.bounds() : w.structure_bounds();
+  for (const Cell c : w.block_cells()) view.include(c);
+  for (const Cell c : w.caches) view.include(c);
+  trace_.view = view.grown(3);
+}
+
+Trace TraceRecorder::finish(const std::string& name, const nlohmann::json& summary) const {
+  Trace t = trace_;
+  t.info["name"] = name;
+  t.info["summary"] = summary;
+  return t;
+}
+
+void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& w) {
+  const bool changed = trace_.frames == 0 || counters_moved(w.counters, last_counters_);
+  const std::size_t first_new = last_blocks_;
+  record_robots(w);
+  record_blocks(w);
+  if (trace_.has_sides) record_sides(sc, w, first_new, changed);
+  record_sites(sc, w, changed);
+  last_counters_ = w.counters;
+  ++trace_.frames;
+}
+
+void TraceRecorder::record_robots(const world::World& w) {
+  before_last_robots_ = last_robots_;
+  last_frame_offset_ = trace_.robot_stream.size();
+  std::vector<std::uint8_t>& out = trace_.robot_stream;
+  const std::vector<RobotMark> now = robot_marks(w);
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    RobotMark& was = last_robots_[i];
+    const RobotMark& is = now[i];
+    // the position counts only on the grid; off it the decoder keeps the last one
+    std::uint8_t code = robot_code::kStay;
+    const bool moved = is.on_grid && is.pos != was.pos;
+    if (moved) code = unit_move(was.pos, is.pos);
+    if (moved && code == 0) code = robot_code::kJump;
+    const bool state = is.phase != was.phase || is.carrying != was.carrying || is.on_grid != was.on_grid;
+    if (state) code |= robot_code::kState;
+    out.push_back(code);
+    if ((code & robot_code::kMoveMask) == robot_code::kJump) {
+      put_zigzag(out, is.pos.x);
+      put_zigzag(out, is.pos.y);
+    }
+    if (state) out.push_back(state_byte(is));
+    if (moved) was.pos = is.pos;
+    was.phase = is.phase;
+    was.carrying = is.carrying;
+    was.on_grid = is.on_grid;
+  }
+}
+
+void TraceRecorder::record_blocks(const world::World& w) {
+  for (std::size_t b = last_blocks_; b < w.block_count(); ++b) {
+    const Cell c = w.block_cells()[b];
+    const std::size_t k = b - std::min(b, blocks_at_start_);
+    const std::int32_t robot =
+        b >= blocks_at_start_ && k < attach_robots_.size() ? attach_robots_[k] : std::int32_t{-1};
+    trace_.blocks.push_back(BlockEvent{trace_.frames, c, robot});
+    // the new block is no longer a site; its empty target neighbours may become ones
+    frontier_remove(c);
+    for (const Dir d : lattice::kAllDirs) {
+      const Cell n = lattice::neighbour(c, d);
+      if (!w.has_block(n) && trace_.target.contains(n)) frontier_add(n);
+    }
+  }
+  last_blocks_ = w.block_count();
+}
+
+void TraceRecorder::record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new,
+                                 bool changed) {
+  last_sides_.resize(w.block_count(), {kUnrecorded, kUnrecorded, kUnrecorded, kUnrecorded});
+  touched_mark_.resize(w.block_count(), 0);
+  if (trace_.frames == 0 || (sc.params.message_delay <= 0 && changed)) {
+    // messages delivered at once may have run anywhere along the rows: look at every block
+    for (std::uint32_t b = 0; b < w.block_count(); ++b) diff_side(w, b);
+  } else {
+    // a side changes only when a block is attached beside it or a message is delivered to
+    // it, and with delay >= 1 every message delivered now was in flight at the last frame
+    for (std::size_t b = first_new; b < w.block_count(); ++b) {
+      touch(static_cast<std::uint32_t>(b));
+      for (const Dir d : lattice::kAllDirs) {
+        const world::BlockId n = w.block_at(lattice::neighbour(w.block_cells()[b], d));
+        if (n.valid()) touch(n.value);
+      }
+    }
+    if (w.counters.messages_delivered != last_counters_.messages_delivered)
+      for (const std::uint32_t b : in_flight_) touch(b);
+    for (const std::uint32_t b : touched_) {
+      diff_side(w, b);
+      touched_mark_[b] = 0;
+    }
+    touched_.clear();
+  }
+  in_flight_.clear();
+  for (const world::Message& m : w.messages) in_flight_.push_back(m.to.value);
+}
+
+void TraceRecorder::touch(std::uint32_t b) {
+  if (b >= touched_mark_.size() || touched_mark_[b] != 0) return;
+  touched_mark_[b] = 1;
+  touched_.push_back(b);
+}
+
+void TraceRecorder::diff_side(const world::World& w, std::uint32_t b) {
+  for (const Dir d : lattice::kAllDirs) {
+    const world::SideState s = w.sides[b][lattice::index(d)].state;
+    std::uint8_t& last = last_sides_[b][lattice::index(d)];
+    if (last == static_cast<std::uint8_t>(s)) continue;
+    last = static_cast<std::uint8_t>(s);
+    trace_.sides.push_back(SideEvent{trace_.frames, b, d, s});
+  }
+}
+
+void TraceRecorder::record_sites(const world::Scenario& sc, const world::World& w, bool changed) {
+  // sites change only when blocks are attached or blocks talk; otherwise repeat the last count
+  if (!changed && !trace_.sites.empty()) {
+    trace_.sites.push_back(trace_.sites.back());
+    return;
+  }
+  std::int32_t n = 0;
+  if (sc.params.algorithm == world::Algorithm::communicative) {
+    // Algorithm 2: a frontier cell every adjacent block would grant (grantable_sites, by the frontier)
+    namespace comm = algorithms::communicative;
+    for (const Cell site : frontier_) {
+      bool ok = true;
+      for (const Dir e : lattice::kAllDirs) {
+        const world::BlockId b = w.block_at(lattice::neighbour(site, e));
+        if (!b.valid()) continue;
+        const comm::Answer a = comm::peek(sc, w, b, lattice::opposite(e));
+        if (a != comm::Answer::yes && a != comm::Answer::consult) {
+          ok = false;
+          break;
+        }
+      }
+      n += ok ? 1 : 0;
+    }
+  } else {
+    n = static_cast<std::int32_t>(algorithms::inert::permissible_sites(sc, w).size());
+  }
+  trace_.sites.push_back(n);
+}
+
+void TraceRecorder::frontier_add(Cell c) {
+  if (frontier_index_.get(c) != -1) return;
+  frontier_index_.set(c, static_cast<std::int32_t>(frontier_.size()));
+  frontier_.push_back(c);
+}
+
+void TraceRecorder::frontier_remove(Cell c) {
+  const std::int32_t i = frontier_index_.get(c);
+  if (i == -1) return;
+  const Cell moved = frontier_.back();
+  frontier_[static_cast<std::size_t>(i)] = moved;
+  frontier_index_.set(moved, i);
+  frontier_.pop_back();
+  frontier_index_.set(c, -1);
+}
+
+}  // namespace swarmbuild::render

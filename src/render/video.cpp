@@ -1,0 +1,183 @@
+#include "swarmbuild/render/video.hpp"
+
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "swarmbuild/io/files.hpp"
+
+extern char** environ;
+
+namespace swarmbuild::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+/// Ignores SIGPIPE while it lives, so a dying ffmpeg shows up as EPIPE, not as our death.
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGPIPE, &ignore, &old_);
+  }
+  ~IgnoreSigpipe() { sigaction(SIGPIPE, &old_, nullptr); }
+  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
+  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+
+ private:
+  struct sigaction old_ {};
+};
+
+}  // namespace
+
+std::string find_program(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return {};
+  const std::string all(path);
+  std::size_t start = 0;
+  while (start <= all.size()) {
+    const std::size_t end = std::min(all.find(':', start), all.size());
+    const std::string dir = end > start ? all.substr(start, end - start) : ".";
+    const std::string candidate = dir + "/" + program;
+    struct stat st {};
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+    start = end + 1;
+  }
+  return {};
+}
+
+bool video_extension_supported(const std::string& path) {
+  const std::string e = lower_extension(path);
+  return e == ".mp4" || e == ".mkv" || e == ".mov" || e == ".webm";
+}
+
+VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
+    : path_(path), width_(width), height_(height) {
+  const std::string ffmpeg = find_program("ffmpeg");
+  if (ffmpeg.empty()) throw io::OutputError("--video needs ffmpeg, which is not installed");
+  // ffmpeg writes a hidden file beside the target (same extension, so the same container)
+  const fs::path p(path);
+  const std::string ext = lower_extension(path);
+  tmp_ = (p.parent_path() / fmt::format(".{}.tmp-{}{}", p.stem().string(), ::getpid(), ext)).string();
+  std::vector<std::string> args = {"ffmpeg",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   fmt::format("{}x{}", width, height),
+                                   "-r",
+                                   fmt::format("{}", fps),
+                                   "-i",
+                                   "-"};
+  if (ext == ".webm") {
+    args.insert(args.end(), {"-c:v", "libvpx-vp9", "-b:v", "0", "-crf", "32", "-pix_fmt", "yuv420p"});
+  } else {
+    args.insert(args.end(), {"-c:v", "libx264", "-preset", "medium", "-crf", "18", "-pix_fmt", "yuv420p"});
+    if (ext == ".mp4" || ext == ".mov") args.insert(args.end(), {"-movflags", "+faststart"});
+  }
+  args.push_back(tmp_);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // a pipe into ffmpeg's standard input
+  int fds[2];
+  if (::pipe(fds) != 0) throw io::OutputError(path + ": cannot write: " + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  posix_spawn_file_actions_addclose(&actions, fds[1]);
+  const int rc = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (rc != 0) {
+    ::close(fds[1]);
+    pid_ = -1;
+    throw io::OutputError(path + ": cannot write: cannot start ffmpeg: " + std::strerror(rc));
+  }
+  fd_ = fds[1];
+}
+
+VideoWriter::~VideoWriter() {
+  if (!closed_) abandon();
+}
+
+void VideoWriter::abandon() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (pid_ > 0) {
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+  pid_ = -1;
+  std::remove(tmp_.c_str());
+  closed_ = true;
+}
+
+void VideoWriter::write(const Raster& frame) {
+  if (frame.width != width_ || frame.height != height_)
+    throw io::OutputError(path_ + ": cannot write: frames of different sizes");
+  const IgnoreSigpipe guard;
+  const auto* data = reinterpret_cast<const char*>(frame.rgb.data());
+  std::size_t left = frame.rgb.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? std::strerror(errno) : "short write";
+      abandon();
+      throw io::OutputError(path_ + ": cannot write: ffmpeg stopped reading frames (" + why + ")");
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+void VideoWriter::close() {
+  ::close(fd_);
+  fd_ = -1;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  closed_ = true;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::remove(tmp_.c_str());
+    throw io::OutputError(path_ + ": cannot write: ffmpeg failed (" +
+                          (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : "killed") + ")");
+  }
+  std::error_code ec;
+  fs::rename(tmp_, path_, ec);
+  if (ec) {
+    std::remove(tmp_.c_str());
+    throw io::OutputError(path_ + ": cannot write: " + ec.message());
+  }
+}
+
+}  // namespace swarmbuild::render

@@ -1,0 +1,257 @@
+// The HTML replay in a real browser: Debian's headless Chromium, driven by playwright-core.
+// A generated replay plays to its end and its last frame holds the run's JSON summary; each
+// control responds; the canvas shows the paper's colours; trace files open by button and by
+// drop; a 100,000-step trace scrubs quickly. No console errors, no network. Screenshots are
+// saved in $SWARMBUILD_ARTIFACTS. Run through tests/browser/run.sh (CTest: render_browser_replay).
+
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const BIN = process.env.SWARMBUILD_BINARY;
+const ARTIFACTS = process.env.SWARMBUILD_ARTIFACTS || mkdtempSync(join(tmpdir(), 'swarmbuild-artifacts-'));
+assert.ok(BIN, 'SWARMBUILD_BINARY must name the swarmbuild binary');
+const work = mkdtempSync(join(tmpdir(), 'swarmbuild-browser-'));
+const measurements = {};
+
+function swarmbuild(...args) {
+  return execFileSync(BIN, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+}
+
+/// A run with a replay page, a trace file and its JSON summary.
+function record(name, ...args) {
+  const files = { html: join(work, name + '.html'), trace: join(work, name + '.swbtrace'), json: join(work, name + '.json') };
+  swarmbuild('run', ...args, '--quiet', '--json', files.json, '--html', files.html, '--trace', files.trace);
+  return { ...files, summary: JSON.parse(readFileSync(files.json, 'utf8')) };
+}
+
+let context;
+before(async () => {
+  context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), 'swarmbuild-chromium-')), {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+           '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+    viewport: { width: 1280, height: 820 },
+  });
+});
+
+after(async () => {
+  await context?.close();
+  writeFileSync(join(ARTIFACTS, 'browser-measurements.json'), JSON.stringify(measurements, null, 2) + '\n');
+});
+
+/// Opens a page; collects console errors, page errors and any request that leaves the file.
+async function open(file) {
+  const page = await context.newPage();
+  const errors = [], external = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) external.push(r.url()); });
+  await page.goto(pathToFileURL(file).href);
+  await page.evaluate(() => window.swarmbuild.ready);
+  return { page, errors, external };
+}
+
+const api = (page, body) => page.evaluate(body);
+const frame = (page) => api(page, () => window.swarmbuild.frame);
+const canvasShot = (page) => page.locator('#view').screenshot();
+
+const square = record('square15', '--square', '15', '--robots', '40', '--seed', '5');
+
+test('a replay plays to its end and the last frame holds the run summary', async () => {
+  const { page, errors, external } = await open(square.html);
+  assert.equal(await page.getAttribute('body', 'data-state'), 'ready');
+  const frames = await api(page, () => window.swarmbuild.frames);
+  assert.equal(frames, square.summary.steps + 1);
+  // frame 0: the marker only; a target cell dark grey, a cell outside it black (real pixels)
+  assert.equal(await frame(page), 0);
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [64, 64, 64]);
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(9, 9)), [0, 0, 0]);
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(0, 0).length), 3);
+  // play at the fastest speed and wait for the end
+  await page.selectOption('#speed', '10000');
+  await page.click('#play');
+  await page.waitForFunction(() => !window.swarmbuild.playing && window.swarmbuild.frame === window.swarmbuild.frames - 1,
+                             null, { timeout: 60000 });
+  const c = await api(page, () => window.swarmbuild.counters());
+  assert.equal(c.step, square.summary.steps);
+  assert.equal(c.blocks, square.summary.structure_blocks);
+  assert.equal(await page.textContent('#c-blocks'), `${square.summary.structure_blocks} / ${square.summary.target_blocks}`);
+  assert.equal(await page.textContent('#c-step'), `${square.summary.steps} / ${square.summary.steps}`);
+  // the finished square: blocks white on the canvas
+  for (const [x, y] of [[1, 0], [-7, -7], [7, 7], [0, 5]])
+    assert.deepEqual(await page.evaluate(([a, b]) => window.swarmbuild.pixelAt(a, b), [x, y]), [255, 255, 255], `block at ${x},${y}`);
+  // the run's summary and parameters are shown
+  const summary = await page.textContent('#summary');
+  assert.match(summary, new RegExp(`structure blocks${square.summary.structure_blocks}`));
+  assert.match(await page.textContent('#params'), /robots40/);
+  assert.match(await page.textContent('#title'), /square 15/);
+  await page.screenshot({ path: join(ARTIFACTS, 'replay-final.png') });
+  assert.deepEqual(errors, []);
+  assert.deepEqual(external, []);
+  await page.close();
+});
+
+test('every control responds: steps, scrubber, speed, play, zoom, pan and the toggles', async () => {
+  const { page, errors } = await open(square.html);
+  const last = square.summary.steps;
+  await page.click('#end');
+  assert.equal(await frame(page), last);
+  await page.click('#start');
+  assert.equal(await frame(page), 0);
+  await page.click('#forward');
+  await page.click('#forward');
+  assert.equal(await frame(page), 2);
+  await page.click('#back');
+  assert.equal(await frame(page), 1);
+  const mid = Math.floor(last / 2);
+  await page.locator('#scrubber').fill(String(mid));
+  assert.equal(await frame(page), mid);
+  assert.match(await page.textContent('#step-label'), new RegExp(`step ${mid} of ${last}`));
+  // the keyboard steps too
+  await page.locator('#view').click();
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await frame(page), mid + 1);
+  await page.keyboard.press('ArrowLeft');
+  assert.equal(await frame(page), mid);
+  // speed and play / pause (button and space bar)
+  await page.selectOption('#speed', '1');
+  assert.equal(await page.inputValue('#speed'), '1');
+  await page.click('#play');
+  assert.equal(await api(page, () => window.swarmbuild.playing), true);
+  await page.click('#play');
+  assert.equal(await api(page, () => window.swarmbuild.playing), false);
+  await page.keyboard.press(' ');
+  assert.equal(await api(page, () => window.swarmbuild.playing), true);
+  await page.keyboard.press(' ');
+  assert.equal(await api(page, () => window.swarmbuild.playing), false);
+  await page.locator('#scrubber').fill(String(mid));
+  // zoom buttons, the wheel, fit, and a drag to pan
+  const cam0 = await api(page, () => window.swarmbuild.camera());
+  await page.click('#zoom-in');
+  const cam1 = await api(page, () => window.swarmbuild.camera());
+  assert.ok(cam1.scale > cam0.scale * 1.2, 'zoom in');
+  await page.click('#zoom-out');
+  await page.click('#zoom-out');
+  assert.ok((await api(page, () => window.swarmbuild.camera())).scale < cam1.scale, 'zoom out');
+  const box = await page.locator('#view').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const before = (await api(page, () => window.swarmbuild.camera())).scale;
+  await page.mouse.wheel(0, -400);
+  await page.waitForFunction((s) => window.swarmbuild.camera().scale > s, before);
+  await page.click('#zoom-fit');
+  assert.deepEqual(await api(page, () => window.swarmbuild.camera()), cam0);
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 4 });
+  await page.mouse.up();
+  const panned = await api(page, () => window.swarmbuild.camera());
+  assert.ok(panned.cx < cam0.cx && panned.cy > cam0.cy, 'a drag right and down moves the view');
+  await page.click('#zoom-fit');
+  // each toggle changes what the canvas shows
+  for (const id of ['#toggle-target', '#toggle-sides', '#toggle-trails']) {
+    const was = await page.isChecked(id);
+    const shot = await canvasShot(page);
+    await page.click(id);
+    assert.equal(await page.isChecked(id), !was, id);
+    assert.notDeepEqual(await canvasShot(page), shot, `${id} changes the picture`);
+    if (id === '#toggle-sides') await page.screenshot({ path: join(ARTIFACTS, 'replay-side-states.png') });
+    await page.click(id);
+  }
+  // with the target hidden, a cell still to build is black
+  await page.click('#start');
+  await page.click('#toggle-target');
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [0, 0, 0]);
+  await page.click('#toggle-target');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the viewer opens trace files from its button and by drag and drop', async () => {
+  const small = record('square9', '--square', '9', '--robots', '10', '--seed', '2');
+  const { page, errors } = await open(square.html);
+  await page.setInputFiles('#open-trace', small.trace);
+  await page.waitForFunction((n) => window.swarmbuild.frames === n && document.body.dataset.state === 'ready', small.summary.steps + 1);
+  assert.match(await page.textContent('#title'), /square 9/);
+  await page.click('#end');
+  assert.equal((await api(page, () => window.swarmbuild.counters())).blocks, small.summary.structure_blocks);
+  // a file dropped on the page
+  const bytes = readFileSync(square.trace).toString('base64');
+  await page.evaluate((b64) => {
+    const bin = atob(b64), u8 = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) u8[i] = bin.charCodeAt(i);
+    const dt = new DataTransfer();
+    dt.items.add(new File([u8], 'square15.swbtrace'));
+    document.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, bytes);
+  await page.waitForFunction((n) => window.swarmbuild.frames === n && document.body.dataset.state === 'ready', square.summary.steps + 1);
+  assert.match(await page.textContent('#title'), /square 15/);
+  assert.deepEqual(errors, []);
+  // a file that is not a trace is refused with a message, and the viewer recovers
+  const junk = join(work, 'junk.swbtrace');
+  writeFileSync(junk, 'this is not a trace');
+  await page.setInputFiles('#open-trace', junk);
+  await page.waitForFunction(() => document.body.dataset.state === 'error');
+  assert.match(await page.textContent('#message'), /not a swarmbuild trace/);
+  assert.equal(errors.length, 1);
+  await page.setInputFiles('#open-trace', small.trace);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  await page.close();
+});
+
+test('a 100,000-step trace of 100 robots scrubs smoothly', async () => {
+  const big = record('square301', '--square', '301', '--robots', '100', '--max-steps', '100000', '--seed', '1');
+  assert.equal(big.summary.steps, 100000);
+  const { page, errors } = await open(big.html);
+  assert.equal(await api(page, () => window.swarmbuild.frames), 100001);
+  // random seeks through the API: the time to rebuild the frame and draw it
+  const seeks = await page.evaluate(() => {
+    let seed = 12345;
+    const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const times = [];
+    for (let i = 0; i < 200; i++) {
+      const t0 = performance.now();
+      window.swarmbuild.seek(Math.floor(rnd() * window.swarmbuild.frames));
+      times.push(performance.now() - t0);
+    }
+    return times.sort((a, b) => a - b);
+  });
+  // and through the scrubber itself, as a user drags it: the input event's handling, in the page
+  const scrubs = await page.evaluate(() => {
+    const sc = document.getElementById('scrubber'), times = [];
+    for (let i = 0; i < 100; i++) {
+      const t0 = performance.now();
+      sc.value = String(Math.floor(((i * 7919) % 100) / 100 * (window.swarmbuild.frames - 1)));
+      sc.dispatchEvent(new Event('input', { bubbles: true }));
+      times.push(performance.now() - t0);
+    }
+    return times.sort((a, b) => a - b);
+  });
+  for (const target of [99999, 123, 50000]) {
+    await page.locator('#scrubber').fill(String(target));
+    assert.equal(await frame(page), target);
+  }
+  const pct = (xs, p) => xs[Math.min(xs.length - 1, Math.floor(p * xs.length))];
+  Object.assign(measurements, {
+    big_trace: { steps: big.summary.steps, robots: 100, blocks: big.summary.structure_blocks,
+                 trace_bytes: statSync(big.trace).size, html_bytes: statSync(big.html).size },
+    decode_ms: await api(page, () => window.swarmbuild.decodeMs),
+    seek_ms: { median: pct(seeks, 0.5), p95: pct(seeks, 0.95), max: seeks[seeks.length - 1] },
+    scrubber_event_ms: { median: pct(scrubs, 0.5), p95: pct(scrubs, 0.95), max: scrubs[scrubs.length - 1] },
+    square21_100_robots: null,
+  });
+  const sq = record('square21', '--square', '21', '--robots', '100', '--seed', '1');
+  measurements.square21_100_robots = { steps: sq.summary.steps, trace_bytes: statSync(sq.trace).size, html_bytes: statSync(sq.html).size };
+  console.log('[measure]', JSON.stringify(measurements));
+  await page.click('#end');
+  await page.screenshot({ path: join(ARTIFACTS, 'replay-100k-steps.png') });
+  assert.ok(pct(seeks, 0.95) < 100, `95% of random seeks under 100 ms (saw ${pct(seeks, 0.95).toFixed(1)} ms)`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -1,0 +1,89 @@
+// The §6.2 square builds (Fig. 10, Fig. 11) at small sizes.
+
+#include <gtest/gtest.h>
+
+#include "swarmbuild/experiments/square_build.hpp"
+
+namespace swarmbuild {
+namespace {
+
+using experiments::SquareBuild;
+
+TEST(SquareBuild, CommunicativeBlocksFinishTheSquareAndNeverGridlock) {
+  for (const int robots : {1, 5, 40}) {
+    SquareBuild b;
+    b.algorithm = world::Algorithm::communicative;
+    b.robots = robots;
+    b.side = 11;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const auto r = experiments::run_square_build(b, seed);
+      EXPECT_TRUE(r.summary.completed) << robots << " robots, seed " << seed;
+      EXPECT_FALSE(r.gridlocked);
+      EXPECT_EQ(r.summary.structure_blocks, 121);
+    }
+  }
+}
+
+TEST(SquareBuild, CrowdedInertRobotsThatOnlyWaitGridlockAndAreCounted) {
+  SquareBuild b;
+  b.algorithm = world::Algorithm::inert;
+  b.robots = 60;
+  b.side = 11;
+  b.give_up_steps = 0.0;  // nobody ever gives up
+  b.stall_steps = 500;
+  int gridlocked = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) gridlocked += experiments::run_square_build(b, seed).gridlocked ? 1 : 0;
+  EXPECT_GT(gridlocked, 0);
+  // with the give-up rule of §4.1 the same builds finish
+  b.give_up_steps = 50.0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) EXPECT_TRUE(experiments::run_square_build(b, seed).summary.completed);
+}
+
+TEST(SquareBuild, TheSitesRecorderSamplesEveryKStepsAndEndsAtZero) {
+  for (const auto a : {world::Algorithm::inert, world::Algorithm::communicative}) {
+    SquareBuild b;
+    b.algorithm = a;
+    b.robots = 5;
+    b.side = 9;
+    experiments::SitesRecorder rec(4);
+    sim::Observer* obs[] = {&rec};
+    const auto r = experiments::run_square_build(b, 3, obs);
+    ASSERT_TRUE(r.summary.completed);
+    ASSERT_GE(rec.samples().size(), 3U);
+    EXPECT_EQ(rec.samples().front().first, 0);
+    EXPECT_EQ(rec.samples().front().second, 4) << "the lone marker has four sites";
+    for (const auto& [step, sites] : rec.samples()) {
+      EXPECT_EQ(step % 4, 0);
+      EXPECT_GE(sites, 0);
+    }
+    if (r.summary.steps % 4 == 0) {
+      EXPECT_EQ(rec.samples().back().second, 0);
+    }
+  }
+}
+
+TEST(SquareBuild, CommunicativeBlocksOpenMoreSitesThanInertOnes) {
+  double mean[2] = {0.0, 0.0};
+  for (const auto a : {world::Algorithm::inert, world::Algorithm::communicative}) {
+    double total = 0.0;
+    double count = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      SquareBuild b;
+      b.algorithm = a;
+      b.robots = 5;
+      b.side = 15;
+      experiments::SitesRecorder rec(1);
+      sim::Observer* obs[] = {&rec};
+      (void)experiments::run_square_build(b, seed, obs);
+      for (const auto& [step, sites] : rec.samples()) {
+        total += static_cast<double>(sites);
+        count += 1.0;
+      }
+    }
+    mean[a == world::Algorithm::inert ? 0 : 1] = total / count;
+  }
+  EXPECT_GT(mean[1], 1.5 * mean[0]);
+}
+
+}  // namespace
+}  // namespace swarmbuild

@@ -1,0 +1,195 @@
+// A recorded trace plays back every frame of the run exactly: every robot's cell, phase and
+// load, the blocks placed, every block side's state (Fig. 6) and the available-site count
+// (Fig. 11), through the compact encoding and back. Corrupt trace bytes are refused.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "support/test_support.hpp"
+#include "swarmbuild/algorithms/communicative.hpp"
+#include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/io/shape_file.hpp"
+#include "swarmbuild/render/trace_player.hpp"
+#include "swarmbuild/render/trace_recorder.hpp"
+
+namespace swarmbuild {
+namespace {
+
+using render::Frame;
+
+/// The world as it really was at every frame, read straight from it (the ground truth).
+class Truth final : public sim::Observer {
+ public:
+  void on_start(const world::Scenario& sc, const world::World& w) override { frames.push_back(capture(sc, w)); }
+  void on_step(const world::Scenario& sc, const world::World& w) override { frames.push_back(capture(sc, w)); }
+  void on_finish(const world::Scenario& sc, const world::World& w) override { frames.back() = capture(sc, w); }
+  std::vector<Frame> frames;
+
+ private:
+  static Frame capture(const world::Scenario& sc, const world::World& w) {
+    Frame f;
+    f.step = w.step;
+    f.blocks = w.block_count();
+    f.robots = render::robot_marks(w);
+    if (sc.params.algorithm == world::Algorithm::communicative) {
+      for (const auto& s : w.sides) f.sides.push_back({s[0].state, s[1].state, s[2].state, s[3].state});
+      f.available_sites = static_cast<std::int32_t>(algorithms::communicative::grantable_sites(sc, w).size());
+    } else {
+      f.available_sites = static_cast<std::int32_t>(algorithms::inert::permissible_sites(sc, w).size());
+    }
+    return f;
+  }
+};
+
+struct Recorded {
+  render::Trace trace;
+  std::vector<Frame> truth;
+  experiments::Summary summary;
+};
+
+Recorded record(const world::Scenario& sc) {
+  world::World w = sim::make_world(sc);
+  render::TraceRecorder recorder;
+  Truth truth;
+  sim::Observer* observers[] = {&recorder, &truth};
+  Recorded r;
+  r.summary = experiments::run(sc, w, observers);
+  r.trace = recorder.finish("test", nlohmann::json::object());
+  r.truth = std::move(truth.frames);
+  return r;
+}
+
+/// Plays `t` frame by frame and compares each frame with the ground truth.
+void expect_replays_exactly(const render::Trace& t, const std::vector<Frame>& truth, const std::string& what) {
+  ASSERT_EQ(t.frames, static_cast<std::int64_t>(truth.size())) << what;
+  render::TracePlayer player(t);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    player.seek(static_cast<std::int64_t>(i));
+    const Frame& got = player.frame();
+    const Frame& want = truth[i];
+    ASSERT_EQ(got.step, want.step) << what;
+    ASSERT_EQ(got.blocks, want.blocks) << what << " frame " << i;
+    ASSERT_EQ(got.available_sites, want.available_sites) << what << " frame " << i;
+    ASSERT_EQ(got.robots.size(), want.robots.size()) << what;
+    for (std::size_t r = 0; r < want.robots.size(); ++r) {
+      const render::RobotMark& a = got.robots[r];
+      const render::RobotMark& b = want.robots[r];
+      ASSERT_EQ(a.on_grid, b.on_grid) << what << " frame " << i << " robot " << r;
+      ASSERT_EQ(a.phase, b.phase) << what << " frame " << i << " robot " << r;
+      ASSERT_EQ(a.carrying, b.carrying) << what << " frame " << i << " robot " << r;
+      if (b.on_grid) {
+        ASSERT_EQ(a.pos, b.pos) << what << " frame " << i << " robot " << r;
+      }
+    }
+    ASSERT_EQ(got.sides.size(), want.sides.size()) << what << " frame " << i;
+    for (std::size_t b = 0; b < want.sides.size(); ++b)
+      for (int d = 0; d < 4; ++d)
+        ASSERT_EQ(got.sides[b][d], want.sides[b][d]) << what << " frame " << i << " block " << b << " side " << d;
+  }
+}
+
+world::Params params(world::Algorithm a, int robots, int delay, std::uint64_t seed) {
+  world::Params p;
+  p.algorithm = a;
+  p.robots = robots;
+  p.message_delay = delay;
+  p.seed = seed;
+  return p;
+}
+
+TEST(Trace, ReplaysEveryFrameOfCommunicativeRunsExactlyAtAnyMessageDelay) {
+  for (const int delay : {0, 1, 3}) {
+    for (const std::uint64_t seed : {1ULL, 7ULL}) {
+      const world::Scenario sc = sim::square_scenario(11, params(world::Algorithm::communicative, 25, delay, seed));
+      const Recorded r = record(sc);
+      ASSERT_TRUE(r.summary.completed);
+      const std::string what = "delay " + std::to_string(delay) + " seed " + std::to_string(seed);
+      expect_replays_exactly(r.trace, r.truth, what + " (recorded)");
+      expect_replays_exactly(render::decode_trace(render::encode_trace(r.trace)), r.truth, what + " (decoded)");
+    }
+  }
+}
+
+TEST(Trace, ReplaysACompoundShapeWithCachesAndSlowAttachment) {
+  const io::LoadedShape mit = io::load_shape_file(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/mit.txt");
+  world::Params p = params(world::Algorithm::communicative, 30, 2, 5);
+  p.caches = 3;
+  p.attach_time = 3;
+  const world::Scenario sc = sim::shape_scenario(mit.shape, p);
+  const Recorded r = record(sc);
+  ASSERT_TRUE(r.summary.completed);
+  EXPECT_FALSE(r.trace.caches.empty());
+  expect_replays_exactly(render::decode_trace(render::encode_trace(r.trace)), r.truth, "MIT with caches");
+}
+
+TEST(Trace, ReplaysInertBlocksInAFencedSquareAndUnboundedGrowth) {
+  const Recorded fenced = record(sim::square_scenario(9, params(world::Algorithm::inert, 10, 1, 3)));
+  EXPECT_FALSE(fenced.trace.has_sides);
+  expect_replays_exactly(render::decode_trace(render::encode_trace(fenced.trace)), fenced.truth, "inert square");
+  const Recorded sheet = record(sim::unbounded_scenario(150, params(world::Algorithm::inert, 10, 1, 4)));
+  EXPECT_EQ(sheet.trace.goal_blocks, 150);
+  expect_replays_exactly(render::decode_trace(render::encode_trace(sheet.trace)), sheet.truth, "unbounded");
+}
+
+TEST(Trace, KeepsTheRunsFactsAndTheBlocksRobots) {
+  const world::Scenario sc = sim::square_scenario(7, params(world::Algorithm::communicative, 5, 1, 2));
+  const Recorded r = record(sc);
+  const render::Trace t = render::decode_trace(render::encode_trace(r.trace));
+  EXPECT_EQ(t.last_step(), r.summary.steps);
+  EXPECT_EQ(static_cast<std::int64_t>(t.blocks.size()), r.summary.structure_blocks);
+  EXPECT_EQ(t.goal_blocks, 49);
+  EXPECT_EQ(t.robot_count, 5);
+  EXPECT_EQ(t.info["params"]["robots"], 5);
+  EXPECT_EQ(t.info["name"], "test");
+  EXPECT_EQ(t.blocks.front().cell, (lattice::Cell{0, 0}));
+  EXPECT_EQ(t.blocks.front().robot, -1);
+  for (std::size_t i = 1; i < t.blocks.size(); ++i) {
+    EXPECT_GE(t.blocks[i].robot, 0);
+    EXPECT_LT(t.blocks[i].robot, 5);
+    EXPECT_GE(t.blocks[i].frame, t.blocks[i - 1].frame);
+  }
+  EXPECT_EQ(t.view.min, (lattice::Cell{-6, -6}));
+  EXPECT_EQ(t.view.max, (lattice::Cell{6, 6}));
+  EXPECT_EQ(t.blocks, r.trace.blocks);
+  EXPECT_EQ(t.sides, r.trace.sides);
+  EXPECT_EQ(t.sites, r.trace.sites);
+  EXPECT_EQ(t.robot_stream, r.trace.robot_stream);
+}
+
+TEST(Trace, HundredRobotsOnTheTwentyOneSquareStayUnderAFewMegabytes) {
+  const world::Scenario sc = sim::square_scenario(21, params(world::Algorithm::communicative, 100, 1, 1));
+  const Recorded r = record(sc);
+  const std::string bytes = render::encode_trace(r.trace);
+  std::printf("[ measure ] 100 robots, 21x21, %lld steps: trace %zu bytes (robot stream %zu bytes raw)\n",
+              static_cast<long long>(r.summary.steps), bytes.size(), r.trace.robot_stream.size());
+  EXPECT_LT(bytes.size(), 1'000'000U);
+}
+
+TEST(Trace, RefusesBytesThatAreNotAValidTrace) {
+  const world::Scenario sc = sim::square_scenario(5, params(world::Algorithm::communicative, 3, 1, 1));
+  const std::string good = render::encode_trace(record(sc).trace);
+  const auto refused = [](const std::string& bytes, const std::string& why) {
+    try {
+      (void)render::decode_trace(bytes, "t.swbtrace");
+    } catch (const render::TraceError& e) {
+      EXPECT_NE(std::string(e.what()).find("t.swbtrace"), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << why;
+  };
+  refused("", "empty");
+  refused("PNG.....", "wrong magic");
+  refused(good.substr(0, good.size() / 2), "truncated body");
+  refused(good.substr(0, 20), "truncated header");
+  std::string version = good;
+  version[8] = 9;
+  refused(version, "future version");
+  std::string body = good;
+  body[body.size() - 5] = static_cast<char>(body[body.size() - 5] ^ 0x5a);
+  refused(body, "flipped body byte");
+  EXPECT_NO_THROW((void)render::decode_trace(good));
+}
+
+}  // namespace
+}  // namespace swarmbuild
