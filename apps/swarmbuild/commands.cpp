@@ -49,29 +49,18 @@ TargetOrError load_target(const std::string& file) {
 
 /// The scenario the options describe, or a message saying what is wrong with them.
 bool build_scenario(const RunOptions& o, world::Scenario& sc, std::string& name, std::string& error) {
-  world::Params p;
+  world::Params p = o.params;
   if (!world::parse_algorithm(o.algorithm, p.algorithm)) {
     error = "--algorithm: must be 'communicative' or 'inert', not '" + o.algorithm + "'";
     return false;
   }
-  p.robots = o.robots;
-  p.seed = o.seed;
-  p.max_steps = o.max_steps;
-  p.message_delay = o.message_delay;
-  p.caches = o.caches;
-  p.attach_time = o.attach_time;
-  p.pickup_time = o.pickup_time;
-  p.entry_radius = o.entry_radius;
-  p.give_up_steps = o.give_up_steps;
-  p.stall_steps = o.stall_steps;
-  p.literal_rules = o.literal_rules;
   const int given = (o.shape_file.empty() ? 0 : 1) + (o.square > 0 ? 1 : 0) + (o.blocks > 0 ? 1 : 0);
   if (given != 1) {
     error = "run: give exactly one of --shape FILE, --square N or --blocks N";
     return false;
   }
   if (o.blocks > 0) {
-    if (o.caches > 0) {
+    if (p.caches > 0) {
       error = "--caches: caches need a finite target (--shape or --square); unbounded growth (--blocks) would engulf them";
       return false;
     }
@@ -111,25 +100,25 @@ void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--blocks", o.blocks, "Unbounded growth until N blocks (marker included) are placed")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10'000'000}));
   run.add_option("--algorithm", o.algorithm, "communicative (Algorithm 2) or inert (Algorithm 1)")->capture_default_str();
-  run.add_option("--robots", o.robots, "Number of robots")->check(CLI::Range(1, 100'000))->capture_default_str();
-  run.add_option("--seed", o.seed, "Random seed")->capture_default_str();
-  run.add_option("--max-steps", o.max_steps, "Stop unfinished after this many steps (default: a bound from the target size)")
+  run.add_option("--robots", o.params.robots, "Number of robots")->check(CLI::Range(1, 100'000))->capture_default_str();
+  run.add_option("--seed", o.params.seed, "Random seed")->capture_default_str();
+  run.add_option("--max-steps", o.params.max_steps, "Stop unfinished after this many steps (default: a bound from the target size)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
-  run.add_option("--message-delay", o.message_delay, "Steps per block-to-block hop; 0 is instantaneous")
+  run.add_option("--message-delay", o.params.message_delay, "Steps per block-to-block hop; 0 is instantaneous")
       ->check(CLI::Range(0, 100'000))
       ->capture_default_str();
-  run.add_option("--caches", o.caches, "Caches placed at random in the workspace (0: robots enter from a circle, L = 0)")
+  run.add_option("--caches", o.params.caches, "Caches placed at random in the workspace (0: robots enter from a circle, L = 0)")
       ->check(CLI::Range(0, 10'000))
       ->capture_default_str();
-  run.add_option("--attach-time", o.attach_time, "A: steps to attach a block")->check(CLI::Range(1, 100'000))->capture_default_str();
-  run.add_option("--pickup-time", o.pickup_time, "Steps to pick a block up at a cache")->check(CLI::Range(0, 100'000))->capture_default_str();
-  run.add_option("--entry-radius", o.entry_radius, "Radius of the entry circle (0: a margin beyond the target)")
+  run.add_option("--attach-time", o.params.attach_time, "A: steps to attach a block")->check(CLI::Range(1, 100'000))->capture_default_str();
+  run.add_option("--pickup-time", o.params.pickup_time, "Steps to pick a block up at a cache")->check(CLI::Range(0, 100'000))->capture_default_str();
+  run.add_option("--entry-radius", o.params.entry_radius, "Radius of the entry circle (0: a margin beyond the target)")
       ->check(CLI::Range(0.0, 100'000.0));
-  run.add_option("--give-up-steps", o.give_up_steps,
+  run.add_option("--give-up-steps", o.params.give_up_steps,
                  "A robot stuck k steps leaves with probability min(1, k/this) each step; 0 never gives up")
       ->check(CLI::Range(0.0, 1e12))
       ->capture_default_str();
-  run.add_option("--stall-steps", o.stall_steps, "Report the run stuck after this many steps without an attachment")
+  run.add_option("--stall-steps", o.params.stall_steps, "Report the run stuck after this many steps without an attachment")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}))
       ->capture_default_str();
   run.add_option("--json", o.json_file, "Write the summary as JSON to FILE, or '-' for standard output");
@@ -138,7 +127,7 @@ void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   run.add_flag("--quiet", o.quiet, "Print nothing but what --json asks for");
   add_render_options(run, o.render);
-  run.add_flag("--literal-rules", o.literal_rules,
+  run.add_flag("--literal-rules", o.params.literal_rules,
                "Communicative blocks exactly as the paper states them (whole rows; fails on many compound shapes)");
 }
 

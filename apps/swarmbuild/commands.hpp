@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands_render.hpp"
+#include "swarmbuild/world/scenario.hpp"
 
 namespace swarmbuild::app {
 
@@ -16,22 +17,13 @@ struct RunOptions {
   int square = 0;
   std::int64_t blocks = 0;
   std::string algorithm = "communicative";
-  int robots = 10;
-  std::uint64_t seed = 1;
-  std::int64_t max_steps = 0;
-  int message_delay = 1;
-  int caches = 0;
-  int attach_time = 1;
-  int pickup_time = 1;
-  double entry_radius = 0.0;
-  double give_up_steps = 50.0;
-  std::int64_t stall_steps = 12000;
+  /// The run parameters, bound to their options directly (the algorithm from `algorithm`).
+  world::Params params;
   std::string json_file;
   std::string final_file;
   bool watch = false;
   double watch_fps = 30.0;
   bool quiet = false;
-  bool literal_rules = false;
   render::RenderOptions render;
 };
 
