@@ -12,22 +12,13 @@
 
 #include "swarmbuild/io/shape_file.hpp"
 
+#include "support/test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using Result = swarmbuild::testing::CommandResult;
 
 class Cli : public ::testing::Test {
  protected:
@@ -39,15 +30,7 @@ class Cli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Result run(const std::string& args) {
-    const fs::path out = dir_ / "stdout";
-    const fs::path err = dir_ / "stderr";
-    const std::string cmd = std::string(SWARMBUILD_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    return swarmbuild::testing::run_shell(std::string(SWARMBUILD_BINARY) + " " + args, dir_);
   }
   fs::path write(const std::string& name, const std::string& content) {
     const fs::path p = dir_ / name;
@@ -90,7 +73,7 @@ TEST_F(Cli, TheFinalStructureOfACompletedRunIsTheTarget) {
   const Result r = run("run --shape " + examples("comb.txt") + " --robots 25 --message-delay 2 --final " + final.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("completed"), std::string::npos);
-  EXPECT_EQ(slurp(final), slurp(examples("comb.txt")));
+  EXPECT_EQ(swarmbuild::testing::read_file(final), swarmbuild::testing::read_file(examples("comb.txt")));
 }
 
 TEST_F(Cli, InertBlocksGrowAnUnboundedSheetAndTheDefaultsAreTheIssuesOnes) {
@@ -158,7 +141,7 @@ TEST_F(Cli, TheDemoNeedsNoArgumentsAndWritesItsOutputs) {
   const Result r = run("demo --out " + (dir_ / "demo").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "final.txt"));
-  const nlohmann::json j = nlohmann::json::parse(slurp(dir_ / "demo" / "summary.json"));
+  const nlohmann::json j = nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "demo" / "summary.json"));
   EXPECT_TRUE(j["completed"].get<bool>());
   EXPECT_EQ(j["structure_blocks"], j["target_blocks"]);
 }

@@ -11,17 +11,12 @@
 #include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 
+#include "support/test_support.hpp"
+
 namespace swarmbuild {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 experiments::ReproduceOptions small(const fs::path& out, int threads) {
   experiments::ReproduceOptions o;
@@ -47,13 +42,13 @@ TEST(Reproduce, WritesEveryTableTheSummaryAndTheReportTheSameWithOneAndTwoThread
   const auto one = experiments::reproduce(small(base / "one", 1));
   (void)experiments::reproduce(small(base / "two", 2));
   for (const char* t : kTables) {
-    const std::string a = slurp(base / "one" / t);
+    const std::string a = testing::read_file(base / "one" / t);
     EXPECT_FALSE(a.empty()) << t;
-    EXPECT_EQ(a, slurp(base / "two" / t)) << t;
+    EXPECT_EQ(a, testing::read_file(base / "two" / t)) << t;
   }
-  EXPECT_EQ(slurp(base / "one" / "REPORT.md").size(), slurp(base / "two" / "REPORT.md").size());
-  EXPECT_EQ(slurp(base / "one" / "large_n_cells.csv"), slurp(base / "two" / "large_n_cells.csv"));
-  EXPECT_EQ(slurp(base / "one" / "large_n_cells.csv").rfind("algorithm,x,y,step\ninert,0,0,0\n", 0), 0U);
+  EXPECT_EQ(testing::read_file(base / "one" / "REPORT.md").size(), testing::read_file(base / "two" / "REPORT.md").size());
+  EXPECT_EQ(testing::read_file(base / "one" / "large_n_cells.csv"), testing::read_file(base / "two" / "large_n_cells.csv"));
+  EXPECT_EQ(testing::read_file(base / "one" / "large_n_cells.csv").rfind("algorithm,x,y,step\ninert,0,0,0\n", 0), 0U);
   // the public keys of summary.json
   const auto& s = one.summary;
   for (const char* k : {"dn_exponent", "dn_exponent_stderr", "large_n_exponent"})
@@ -63,8 +58,8 @@ TEST(Reproduce, WritesEveryTableTheSummaryAndTheReportTheSameWithOneAndTwoThread
       EXPECT_TRUE(s["completion_time"][a][n].is_number()) << a << " " << n;
       EXPECT_TRUE(s["gridlocked_runs"][a][n].is_number_integer()) << a << " " << n;
     }
-  EXPECT_EQ(slurp(base / "one" / "robots.csv").substr(0, 10), "algorithm,");
-  EXPECT_NE(slurp(base / "one" / "REPORT.md").find("| 1 | D(n) for inert blocks"), std::string::npos);
+  EXPECT_EQ(testing::read_file(base / "one" / "robots.csv").substr(0, 10), "algorithm,");
+  EXPECT_NE(testing::read_file(base / "one" / "REPORT.md").find("| 1 | D(n) for inert blocks"), std::string::npos);
   fs::remove_all(base);
 }
 
@@ -75,12 +70,12 @@ TEST(Reproduce, AResumedReproductionEndsWithTheRowsOfAnUninterruptedOne) {
   (void)experiments::reproduce(o);
   // as if killed: each table keeps its header and its first rows, the last one cut mid-line
   for (const char* t : kTables) {
-    const std::string full = slurp(base / "cut" / t);
+    const std::string full = testing::read_file(base / "cut" / t);
     std::ofstream(base / "cut" / t, std::ios::trunc) << full.substr(0, full.size() / 3);
   }
   o.resume = true;
   const auto r = experiments::reproduce(o);
-  for (const char* t : kTables) EXPECT_EQ(slurp(base / "cut" / t), slurp(base / "whole" / t)) << t;
+  for (const char* t : kTables) EXPECT_EQ(testing::read_file(base / "cut" / t), testing::read_file(base / "whole" / t)) << t;
   EXPECT_GT(r.summary["jobs_resumed"].get<int>(), 0);
   // a resume under other conditions is refused
   o.seed = 2;

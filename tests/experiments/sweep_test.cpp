@@ -14,17 +14,12 @@
 
 #include "swarmbuild/experiments/sweep.hpp"
 
+#include "support/test_support.hpp"
+
 namespace swarmbuild {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -95,11 +90,11 @@ TEST(Sweep, TheCsvIsIdenticalWithOneAndTwoThreads) {
   spit(d / "config.toml", "runs = 6\nseed = 9\n[target]\nsquare = 15\n[grid]\nrobots = [1, 4, 20]\nalgorithm = [\"inert\", \"communicative\"]\n");
   ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "one").string(), "--threads", "1", "--quiet"}), 0);
   ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "two").string(), "--threads", "2", "--quiet"}), 0);
-  const std::string one = slurp(d / "one" / "results.csv");
+  const std::string one = testing::read_file(d / "one" / "results.csv");
   EXPECT_EQ(count_lines(one), 1U + 3 * 2 * 6);
-  EXPECT_EQ(one, slurp(d / "two" / "results.csv"));
+  EXPECT_EQ(one, testing::read_file(d / "two" / "results.csv"));
   // the version, the resolved config and the seeds are written beside the results
-  const std::string manifest = slurp(d / "one" / "sweep.json");
+  const std::string manifest = testing::read_file(d / "one" / "sweep.json");
   EXPECT_NE(manifest.find("\"version\""), std::string::npos);
   EXPECT_NE(manifest.find("\"seeds\""), std::string::npos);
   EXPECT_NE(manifest.find("\"give_up_steps\""), std::string::npos);
@@ -110,19 +105,19 @@ TEST(Sweep, AKilledSweepResumesToTheRowsOfAnUninterruptedOne) {
   const fs::path d = fresh_dir("kill");
   spit(d / "config.toml", kConfig);
   ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "whole").string(), "--quiet"}), 0);
-  const std::string whole = slurp(d / "whole" / "results.csv");
+  const std::string whole = testing::read_file(d / "whole" / "results.csv");
   ASSERT_EQ(count_lines(whole), 1U + 2 * 120);
   // start again with one thread, and kill it once some runs are recorded
   pid_t pid = 0;
   (void)swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "killed").string(), "--threads", "1", "--quiet"}, &pid);
   const fs::path csv = d / "killed" / "results.csv";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline && count_lines(slurp(csv)) < 12)
+  while (std::chrono::steady_clock::now() < deadline && count_lines(testing::read_file(csv)) < 12)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  const std::string partial = slurp(csv);
+  const std::string partial = testing::read_file(csv);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
   ASSERT_LT(count_lines(partial), count_lines(whole));
   // the partial file holds whole rows, each also a row of the uninterrupted sweep
@@ -130,7 +125,7 @@ TEST(Sweep, AKilledSweepResumesToTheRowsOfAnUninterruptedOne) {
   std::string line;
   while (std::getline(rows, line)) EXPECT_NE(whole.find(line + "\n"), std::string::npos) << line;
   ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "killed").string(), "--resume", "--quiet"}), 0);
-  EXPECT_EQ(slurp(csv), whole);
+  EXPECT_EQ(testing::read_file(csv), whole);
   fs::remove_all(d);
 }
 
@@ -140,13 +135,13 @@ TEST(Sweep, ResumingDropsARunWhoseRowsWereCutShortAndRunsItAgain) {
   experiments::SweepOptions o;
   o.threads = 2;
   (void)experiments::run_sweep(tables, o);
-  const std::string whole = slurp(d / "toy.csv");
+  const std::string whole = testing::read_file(d / "toy.csv");
   // a file killed mid-write: a few whole jobs, then half a row
   const std::size_t cut = whole.find("x,5,");
   spit(d / "toy.csv", whole.substr(0, cut + 6));
   o.resume = true;
   const auto result = experiments::run_sweep(tables, o);
-  EXPECT_EQ(slurp(d / "toy.csv"), whole);
+  EXPECT_EQ(testing::read_file(d / "toy.csv"), whole);
   EXPECT_EQ(result[0].resumed, 5U);
   EXPECT_EQ(result[0].ran, 35U);
   fs::remove_all(d);
@@ -177,7 +172,7 @@ TEST(Sweep, RowsAreStreamedToTheFileBeforeTheSweepEnds) {
   std::size_t seen = 0;
   tables[0].jobs[0].cost = -1.0;
   tables[0].jobs[0].run = [&] {
-    seen = count_lines(slurp(path));
+    seen = count_lines(testing::read_file(path));
     return std::string("x,0,0\n");
   };
   experiments::SweepOptions o;

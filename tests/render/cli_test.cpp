@@ -17,23 +17,14 @@
 #include "swarmbuild/render/trace.hpp"
 #include "swarmbuild/render/video.hpp"
 
+#include "support/test_support.hpp"
+
 namespace swarmbuild {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = testing::CommandResult;
 
 class RenderCli : public ::testing::Test {
  protected:
@@ -48,17 +39,9 @@ class RenderCli : public ::testing::Test {
   }
   /// Runs the binary with `args` (shell words), optionally with another PATH.
   Result cli(const std::string& args, const std::string& path_env = "") {
-    const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
     std::string cmd = path_env.empty() ? "" : "env PATH='" + path_env + "' ";
-    cmd += std::string("'") + SWARMBUILD_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int rc = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    cmd += std::string("'") + SWARMBUILD_BINARY + "' " + args;
+    return testing::run_shell(cmd, dir_);
   }
   [[nodiscard]] std::string at(const std::string& name) const { return (dir_ / name).string(); }
   /// Every file left in the test folder.
@@ -76,7 +59,7 @@ TEST_F(RenderCli, SnapshotsComeEveryKStepsAndAtTheEndAsPngAndSvg) {
   const Result r = cli("run --square 9 --robots 12 --seed 3 --quiet --json " + at("s.json") + " --snapshots " +
                        at("snaps") + " --every 25 --svg");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto summary = nlohmann::json::parse(slurp(at("s.json")));
+  const auto summary = nlohmann::json::parse(testing::read_file(at("s.json")));
   const std::int64_t steps = summary["steps"];
   std::vector<std::string> want;
   for (const std::int64_t s : render::snapshot_steps(steps, 25))
@@ -90,7 +73,7 @@ TEST_F(RenderCli, SnapshotsComeEveryKStepsAndAtTheEndAsPngAndSvg) {
   // every PNG is a PNG
   for (const auto& f : want) {
     if (f.ends_with(".png")) {
-      EXPECT_EQ(slurp(at(f)).substr(1, 3), "PNG") << f;
+      EXPECT_EQ(testing::read_file(at(f)).substr(1, 3), "PNG") << f;
     }
   }
 }
@@ -100,15 +83,15 @@ TEST_F(RenderCli, TraceReplaysToTheSamePanelAndThePageEmbedsTheTrace) {
                        at("run.png") + " --trace " + at("t.swbtrace") + " --html " + at("run.html") + " --side-states");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "") << "--quiet prints nothing";
-  const std::string trace = slurp(at("t.swbtrace"));
+  const std::string trace = testing::read_file(at("t.swbtrace"));
   const render::Trace t = render::decode_trace(trace);
-  const auto summary = nlohmann::json::parse(slurp(at("s.json")));
+  const auto summary = nlohmann::json::parse(testing::read_file(at("s.json")));
   EXPECT_EQ(t.last_step(), summary["steps"]);
   EXPECT_EQ(static_cast<std::int64_t>(t.blocks.size()), summary["structure_blocks"]);
   EXPECT_EQ(t.info["summary"]["structure_blocks"], summary["structure_blocks"]);
   EXPECT_EQ(t.info["name"], "square 11");
   // the page is self-contained: the trace inside, no address to fetch anything from
-  const std::string html = slurp(at("run.html"));
+  const std::string html = testing::read_file(at("run.html"));
   EXPECT_NE(html.find("<script id=\"swarmbuild-trace\""), std::string::npos);
   EXPECT_EQ(html.find("__SWARMBUILD_TRACE__"), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);
@@ -119,8 +102,8 @@ TEST_F(RenderCli, TraceReplaysToTheSamePanelAndThePageEmbedsTheTrace) {
       cli("replay " + at("t.swbtrace") + " --panel " + at("replay.png") + " --side-states --html " + at("replay.html"));
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.out.find("replayed square 11"), std::string::npos) << again.out;
-  EXPECT_EQ(slurp(at("run.png")), slurp(at("replay.png")));
-  EXPECT_EQ(slurp(at("run.html")), slurp(at("replay.html")));
+  EXPECT_EQ(testing::read_file(at("run.png")), testing::read_file(at("replay.png")));
+  EXPECT_EQ(testing::read_file(at("run.html")), testing::read_file(at("replay.html")));
 }
 
 TEST_F(RenderCli, VideoIsEncodedByFfmpegFromPipedFrames) {
@@ -129,8 +112,8 @@ TEST_F(RenderCli, VideoIsEncodedByFfmpegFromPipedFrames) {
   const Result r = cli("run --square 7 --robots 8 --seed 2 --quiet --json " + at("s.json") + " --video " +
                        at("run.mp4") + " --video-fps 10");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::int64_t steps = nlohmann::json::parse(slurp(at("s.json")))["steps"];
-  const std::string mp4 = slurp(at("run.mp4"));
+  const std::int64_t steps = nlohmann::json::parse(testing::read_file(at("s.json")))["steps"];
+  const std::string mp4 = testing::read_file(at("run.mp4"));
   ASSERT_GT(mp4.size(), 1000U);
   EXPECT_EQ(mp4.substr(4, 4), "ftyp");
   // one frame per step (short run), the start, and the end held a second
@@ -140,7 +123,7 @@ TEST_F(RenderCli, VideoIsEncodedByFfmpegFromPipedFrames) {
       "-of csv=p=0 '" +
       at("run.mp4") + "' > '" + at("probe.txt") + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string probed = slurp(at("probe.txt"));
+  const std::string probed = testing::read_file(at("probe.txt"));
   int w = 0, h = 0;
   long long n = 0;
   ASSERT_EQ(std::sscanf(probed.c_str(), "%d,%d,%lld", &w, &h, &n), 3) << probed;
@@ -197,7 +180,7 @@ TEST_F(RenderCli, BadRenderOptionsGiveOneErrorLineNamingTheOptionAndExitTwo) {
 
 TEST_F(RenderCli, ReplayRefusesACorruptTraceAndWritesNothing) {
   ASSERT_EQ(cli("run --square 5 --robots 3 --quiet --trace " + at("t.swbtrace")).status, 0);
-  std::string bytes = slurp(at("t.swbtrace"));
+  std::string bytes = testing::read_file(at("t.swbtrace"));
   bytes.resize(bytes.size() - 7);
   std::ofstream(at("cut.swbtrace"), std::ios::binary) << bytes;
   const Result r = cli("replay " + at("cut.swbtrace") + " --html " + at("x.html") + " --panel " + at("p.png"));

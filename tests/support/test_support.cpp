@@ -1,6 +1,10 @@
 #include "support/test_support.hpp"
 
+#include <sys/wait.h>
+
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "swarmbuild/io/shape_file.hpp"
 
@@ -63,6 +67,31 @@ int deliver_until_idle(const world::Scenario& sc, world::World& w, int max_steps
 
 world::SideState side(const world::World& w, lattice::Cell c, lattice::Dir d) {
   return w.sides[w.block_at(c).value][lattice::index(d)].state;
+}
+
+}  // namespace swarmbuild::testing
+
+namespace swarmbuild::testing {
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CommandResult run_shell(const std::string& command, const std::filesystem::path& scratch) {
+  const std::filesystem::path out = scratch / ".stdout";
+  const std::filesystem::path err = scratch / ".stderr";
+  const std::string cmd = command + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int raw = std::system(cmd.c_str());
+  CommandResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
 }
 
 }  // namespace swarmbuild::testing

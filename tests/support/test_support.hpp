@@ -2,6 +2,7 @@
 // Shared test helpers: running a scenario under the invariant checker.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,22 @@ int deliver_until_idle(const world::Scenario& sc, world::World& w, int max_steps
 
 /// The state of side `d` of the block at `c`.
 world::SideState side(const world::World& w, lattice::Cell c, lattice::Dir d);
+
+}  // namespace swarmbuild::testing
+
+namespace swarmbuild::testing {
+
+/// The whole content of a file ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& p);
+
+/// What a shell command did: its exit status (-1 if it did not exit) and what it printed.
+struct CommandResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `command` through the shell, capturing stdout and stderr through files in `scratch`.
+CommandResult run_shell(const std::string& command, const std::filesystem::path& scratch);
 
 }  // namespace swarmbuild::testing
