@@ -28,7 +28,7 @@ Dir toward(int delta, Dir positive, Dir negative) { return delta > 0 ? positive 
 /// The moves that bring `p` closer to `goal`, best first (empty when there): of the two axis
 /// moves toward the goal, the one that keeps the robot nearer the straight line from `origin`
 /// to `goal` comes first, so a robot travels a digital straight line (like Bresenham's).
-int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
+inline int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
   const int ddx = goal.x - p.x;
   const int ddy = goal.y - p.y;
   int n = 0;
@@ -42,11 +42,11 @@ int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
   // distance (times the line's length) of a cell from the line origin -> goal
   const std::int64_t lx = std::int64_t{goal.x} - origin.x;
   const std::int64_t ly = std::int64_t{goal.y} - origin.y;
-  const auto off = [&](Cell c) {
-    const std::int64_t v = (std::int64_t{c.x} - origin.x) * ly - (std::int64_t{c.y} - origin.y) * lx;
-    return v < 0 ? -v : v;
-  };
-  const bool x_first = off(neighbour(p, mx)) <= off(neighbour(p, my));
+  // the cross product at p, and at its two candidate neighbours by one step either way
+  const std::int64_t e = (std::int64_t{p.x} - origin.x) * ly - (std::int64_t{p.y} - origin.y) * lx;
+  const std::int64_t ex = e + (ddx > 0 ? ly : -ly);
+  const std::int64_t ey = e - (ddy > 0 ? lx : -lx);
+  const bool x_first = (ex < 0 ? -ex : ex) <= (ey < 0 ? -ey : ey);
   out[n++] = x_first ? mx : my;
   out[n++] = x_first ? my : mx;
   return n;
@@ -77,7 +77,8 @@ int nearest_cache(const World& w, Cell p) {
 
 class StepRunner {
  public:
-  StepRunner(const Scenario& sc, World& w, std::span<Observer* const> obs) : sc_(sc), w_(w), obs_(obs) {}
+  StepRunner(const Scenario& sc, World& w, std::span<Observer* const> obs)
+      : sc_(sc), w_(w), obs_(obs), near_structure_(w.structure_bounds().grown(1)) {}
 
   void act(RobotId id) {
     Robot& r = w_.robots[id.value];
@@ -143,6 +144,21 @@ class StepRunner {
   /// Move toward the marker's signal until the structure is within touch.
   void approach(RobotId id) {
     Robot& r = w_.robots[id.value];
+    if (!near_structure_.contains(r.pos)) {
+      // more than one cell beyond the structure's box: no block in sight, so the full view
+      // would say no more than whether the next cell holds a robot or a cache
+      Dir moves[2];
+      const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
+      for (int i = 0; i < n; ++i) {
+        const Cell to = neighbour(r.pos, moves[i]);
+        if (!w_.is_free_of_robots_and_caches(to)) continue;
+        w_.move_robot(id, to);
+        moved(r);
+        return;
+      }
+      blocked(id);
+      return;
+    }
     const LocalView view = algorithms::look(sc_, w_, r.pos);
     if (view.touches_structure()) {
       // reached the perimeter: start following it, and look at this very cell
@@ -181,7 +197,7 @@ class StepRunner {
         }
       }
     } else if (view.touches_structure()) {
-      switch (ask_blocks(r.pos)) {
+      switch (ask_blocks(r.pos, view)) {
         case comm::Decision::attach: begin_attach(id); return;
         case comm::Decision::wait: return;
         case comm::Decision::move: break;
@@ -201,21 +217,24 @@ class StepRunner {
   }
 
   /// Algorithm 2, part B: ask every adjacent block; attach only if all say yes.
-  comm::Decision ask_blocks(Cell p) {
-    // a refusal from any block settles it before anyone starts consulting its row
-    bool any_block = false;
+  comm::Decision ask_blocks(Cell p, const LocalView& view) {
+    // the view says which sides hold blocks; only those are looked up
+    world::BlockId blocks[4];
+    Dir sides[4];
+    int n = 0;
     for (const Dir d : lattice::kAllDirs) {
-      const world::BlockId b = w_.block_at(neighbour(p, d));
-      if (!b.valid()) continue;
-      any_block = true;
-      if (comm::peek(sc_, w_, b, lattice::opposite(d)) == comm::Answer::no) return comm::Decision::move;
+      if (!view.block(d)) continue;
+      blocks[n] = w_.block_at(neighbour(p, d));
+      sides[n++] = lattice::opposite(d);
     }
+    // a refusal from any block settles it before anyone starts consulting its row
+    for (int i = 0; i < n; ++i)
+      if (comm::peek(sc_, w_, blocks[i], sides[i]) == comm::Answer::no) return comm::Decision::move;
+    const bool any_block = n > 0;
     bool any_no = false;
     bool any_wait = false;
-    for (const Dir d : lattice::kAllDirs) {
-      const world::BlockId b = w_.block_at(neighbour(p, d));
-      if (!b.valid()) continue;
-      const comm::Answer a = comm::answer(sc_, w_, b, lattice::opposite(d));
+    for (int i = 0; i < n; ++i) {
+      const comm::Answer a = comm::answer(sc_, w_, blocks[i], sides[i]);
       any_no = any_no || a == comm::Answer::no;
       any_wait = any_wait || a == comm::Answer::wait;
     }
@@ -255,6 +274,7 @@ class StepRunner {
     reset_followers(r);
     w_.lift_robot(id);
     const world::BlockId b = w_.add_block(c);
+    near_structure_ = w_.structure_bounds().grown(1);
     ++w_.counters.attachments;
     w_.counters.last_attach_step = w_.step;
     w_.counters.perimeter_moves_at_attach += r.perimeter_moves;
@@ -353,6 +373,8 @@ class StepRunner {
   const Scenario& sc_;
   World& w_;
   std::span<Observer* const> obs_;
+  /// The cells within one step of the structure's box: only there can a robot touch it.
+  lattice::Box near_structure_;
   double bounded_radius_ = -1.0;
 };
 

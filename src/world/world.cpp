@@ -58,33 +58,27 @@ BlockId World::add_block(Cell c) {
   block_cells_.push_back(c);
   placed_steps_.push_back(step);
   sides.emplace_back();
-  block_grid_.set(c, static_cast<std::int32_t>(id.value));
+  const std::int64_t i = slot(c);
+  block_grid_.at_index(i) = static_cast<std::int32_t>(id.value);
+  occupancy_.at_index(i) |= kBlockFlag;
   structure_bounds_.include(c);
   return id;
 }
 
-void World::put_robot(RobotId r, Cell c) {
-  assert(!has_robot(c) && !has_block(c));
-  robots[r.value].pos = c;
-  robot_grid_.set(c, static_cast<std::int32_t>(r.value));
-}
-
-void World::lift_robot(RobotId r) { robot_grid_.set(robots[r.value].pos, -1); }
-
-void World::move_robot(RobotId r, Cell to) {
-  robot_grid_.set(robots[r.value].pos, -1);
-  put_robot(r, to);
+std::int64_t World::grow_to_hold(Cell c) {
+  reserve(lattice::Grid<std::uint8_t>::grown_to_hold(occupancy_.allocated(), c));
+  return occupancy_.index(c);
 }
 
 void World::add_cache(Cell c) {
   caches.push_back(c);
-  cache_grid_.set(c, 1);
+  occupancy_.at_index(slot(c)) |= kCacheFlag;
 }
 
 void World::reserve(Box box) {
   block_grid_.reserve(box);
   robot_grid_.reserve(box);
-  cache_grid_.reserve(box);
+  occupancy_.reserve(box);
 }
 
 }  // namespace swarmbuild::world

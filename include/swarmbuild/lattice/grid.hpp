@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "swarmbuild/lattice/cell.hpp"
@@ -63,6 +65,55 @@ class Grid {
     return b(r0[0], 0) | b(r0[1], 1) | b(r0[2], 2) | b(r1[0], 3) | b(r1[1], 4) | b(r1[2], 5) | b(r2[0], 6) |
            b(r2[1], 7) | b(r2[2], 8);
   }
+  /// Two 9-bit masks of the 3x3 block around `c` (bits as in mask3x3_not): the cells whose value
+  /// shares a bit with `a`, and those that share one with `b`. For byte grids of flags in bits
+  /// 0-2: each row is one 4-byte load folded into 3 + 3 bits without branches.
+  struct Masks {
+    unsigned a = 0;
+    unsigned b = 0;
+  };
+  [[nodiscard]] Masks flags3x3(Cell c, T a, T b) const
+    requires std::is_same_v<T, std::uint8_t>
+  {
+    const std::int64_t lx = std::int64_t{c.x} - origin_.x - 1;
+    const std::int64_t ly = std::int64_t{c.y} - origin_.y - 1;
+    if (lx < 0 || ly < 0 || lx + 3 > width_ || ly + 3 > height_) return flags3x3_slow(c, a, b);
+    const std::uint8_t* r0 = data_.data() + ly * width_ + lx;
+    const std::uint32_t spread_a = (a & 7U) * 0x010101U;
+    const std::uint32_t spread_b = (b & 7U) * 0x010101U;
+    unsigned ma = 0;
+    unsigned mb = 0;
+    for (int row = 0; row < 3; ++row) {
+      std::uint32_t x = 0;
+      std::memcpy(&x, r0 + row * width_, sizeof x);  // the storage is padded: never past its end
+      // a's cells to bits 0-2, b's to bits 4-6
+      const unsigned both = fold(any_bit(x & spread_a) | (any_bit(x & spread_b) << 4));
+      ma |= (both & 7U) << (3 * row);
+      mb |= ((both >> 4) & 7U) << (3 * row);
+    }
+    return Masks{ma, mb};
+  }
+  /// The storage index of `c`, or -1 outside the allocated box (for layers that share one box).
+  [[nodiscard]] std::int64_t index(Cell c) const {
+    const std::int64_t lx = std::int64_t{c.x} - origin_.x;
+    const std::int64_t ly = std::int64_t{c.y} - origin_.y;
+    if (lx < 0 || ly < 0 || lx >= width_ || ly >= height_) return -1;
+    return ly * width_ + lx;
+  }
+  /// The value at a storage index from index() (not -1).
+  [[nodiscard]] T& at_index(std::int64_t i) { return data_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] T at_index(std::int64_t i) const { return data_[static_cast<std::size_t>(i)]; }
+  /// The box a grid allocated over `old` grows to so that it holds `c`: by half its length,
+  /// only along an axis on which `c` lies outside, so a long thin structure keeps a long thin grid.
+  [[nodiscard]] static Box grown_to_hold(Box old, Cell c) {
+    Box b = old;
+    b.include(c);
+    const bool out_x = old.empty() || c.x < old.min.x || c.x > old.max.x;
+    const bool out_y = old.empty() || c.y < old.min.y || c.y > old.max.y;
+    const auto mx = static_cast<std::int32_t>(out_x ? std::max<std::int64_t>(8, b.width() / 2) : 0);
+    const auto my = static_cast<std::int32_t>(out_y ? std::max<std::int64_t>(8, b.height() / 2) : 0);
+    return Box{{b.min.x - mx, b.min.y - my}, {b.max.x + mx, b.max.y + my}};
+  }
   /// Sets the value at `c`, growing the box when `c` lies outside it.
   void set(Cell c, T v) {
     const std::int64_t lx = std::int64_t{c.x} - origin_.x;
@@ -71,18 +122,7 @@ class Grid {
       data_[static_cast<std::size_t>(ly * width_ + lx)] = v;
       return;
     }
-    if (!allocated().contains(c)) {
-      const Box old = allocated();
-      Box b = old;
-      b.include(c);
-      // grow by half its length only an axis along which `c` lies outside, so a long thin
-      // structure keeps a long thin grid
-      const bool out_x = old.empty() || c.x < old.min.x || c.x > old.max.x;
-      const bool out_y = old.empty() || c.y < old.min.y || c.y > old.max.y;
-      const auto mx = static_cast<std::int32_t>(out_x ? std::max<std::int64_t>(8, b.width() / 2) : 0);
-      const auto my = static_cast<std::int32_t>(out_y ? std::max<std::int64_t>(8, b.height() / 2) : 0);
-      reserve(Box{{b.min.x - mx, b.min.y - my}, {b.max.x + mx, b.max.y + my}});
-    }
+    if (!allocated().contains(c)) reserve(grown_to_hold(allocated(), c));
     data_[static_cast<std::size_t>((std::int64_t{c.y} - origin_.y) * width_ + (std::int64_t{c.x} - origin_.x))] = v;
   }
   /// Makes sure `box` is allocated, keeping the current contents.
@@ -96,7 +136,8 @@ class Grid {
     }
     if (!allocated().empty() && target.min == origin_ && target.width() == width_ && target.height() == height_)
       return;
-    std::vector<T> next(static_cast<std::size_t>(target.width() * target.height()), fill_);
+    // kPad spare elements at the end let flags3x3 load a whole word at the last cell
+    std::vector<T> next(static_cast<std::size_t>(target.width() * target.height()) + kPad, fill_);
     for (std::int64_t y = 0; y < height_; ++y)
       for (std::int64_t x = 0; x < width_; ++x) {
         const std::int64_t nx = x + origin_.x - target.min.x;
@@ -120,6 +161,24 @@ class Grid {
     for (int oy = -1; oy <= 1; ++oy)
       for (int ox = -1; ox <= 1; ++ox)
         if (get(Cell{c.x + ox, c.y + oy}) != value) m |= 1U << ((ox + 1) + 3 * (oy + 1));
+    return m;
+  }
+
+  static constexpr std::size_t kPad = sizeof(std::uint32_t);
+
+  /// Bit 0 of each byte of `x`: whether any of that byte's bits 0-2 is set.
+  static std::uint32_t any_bit(std::uint32_t x) { return (x | (x >> 1) | (x >> 2)) & 0x010101U; }
+  /// Bits 0, 8, 16 (and 4, 12, 20) of `x` gathered into bits 0-2 (and 4-6).
+  static unsigned fold(std::uint32_t x) { return (x | (x >> 7) | (x >> 14)) & 0x77U; }
+  [[gnu::noinline]] Masks flags3x3_slow(Cell c, T a, T b) const {
+    Masks m;
+    for (int oy = -1; oy <= 1; ++oy)
+      for (int ox = -1; ox <= 1; ++ox) {
+        const T v = get(Cell{c.x + ox, c.y + oy});
+        const unsigned bit = 1U << ((ox + 1) + 3 * (oy + 1));
+        if ((v & a) != 0) m.a |= bit;
+        if ((v & b) != 0) m.b |= bit;
+      }
     return m;
   }
 

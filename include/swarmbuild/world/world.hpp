@@ -5,6 +5,7 @@
 /// it live in algorithms/ and sim/.
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <deque>
 #include <vector>
@@ -128,7 +129,7 @@ class World {
 
   // --- blocks
   [[nodiscard]] BlockId block_at(Cell c) const { return BlockId{static_cast<std::uint32_t>(block_grid_.get(c))}; }
-  [[nodiscard]] bool has_block(Cell c) const { return block_grid_.get(c) != -1; }
+  [[nodiscard]] bool has_block(Cell c) const { return (occupancy_.get(c) & kBlockFlag) != 0; }
   [[nodiscard]] std::size_t block_count() const { return block_cells_.size(); }
   [[nodiscard]] Cell block_cell(BlockId b) const { return block_cells_[b.value]; }
   [[nodiscard]] const std::vector<Cell>& block_cells() const { return block_cells_; }
@@ -143,17 +144,34 @@ class World {
   // --- robots
   std::vector<Robot> robots;
   [[nodiscard]] RobotId robot_at(Cell c) const { return RobotId{static_cast<std::uint32_t>(robot_grid_.get(c))}; }
-  [[nodiscard]] bool has_robot(Cell c) const { return robot_grid_.get(c) != -1; }
+  [[nodiscard]] bool has_robot(Cell c) const { return (occupancy_.get(c) & kRobotFlag) != 0; }
+  /// Neither a robot nor a cache at `c` (a block may be there).
+  [[nodiscard]] bool is_free_of_robots_and_caches(Cell c) const {
+    return (occupancy_.get(c) & (kRobotFlag | kCacheFlag)) == 0;
+  }
   /// Places robot `r` on the grid at `c` (must be free).
-  void put_robot(RobotId r, Cell c);
+  void put_robot(RobotId r, Cell c) {
+    assert(!has_robot(c) && !has_block(c));
+    robots[r.value].pos = c;
+    const std::int64_t i = slot(c);
+    robot_grid_.at_index(i) = static_cast<std::int32_t>(r.value);
+    occupancy_.at_index(i) |= kRobotFlag;
+  }
   /// Takes robot `r` off the grid.
-  void lift_robot(RobotId r);
+  void lift_robot(RobotId r) {
+    const std::int64_t i = occupancy_.index(robots[r.value].pos);
+    robot_grid_.at_index(i) = -1;
+    occupancy_.at_index(i) &= static_cast<std::uint8_t>(~kRobotFlag);
+  }
   /// Moves robot `r` one cell (destination must be free).
-  void move_robot(RobotId r, Cell to);
+  void move_robot(RobotId r, Cell to) {
+    lift_robot(r);
+    put_robot(r, to);
+  }
 
   // --- caches (§3)
   std::vector<Cell> caches;
-  [[nodiscard]] bool is_cache(Cell c) const { return cache_grid_.get(c) != 0; }
+  [[nodiscard]] bool is_cache(Cell c) const { return (occupancy_.get(c) & kCacheFlag) != 0; }
   void add_cache(Cell c);
 
   // --- block-to-block messages in flight, in delivery order
@@ -162,19 +180,29 @@ class World {
   std::deque<Message> immediate;
 
   Counters counters;
-  /// The occupancy layers, read-only (algorithms::look reads 3x3 blocks of them at once).
-  [[nodiscard]] const lattice::Grid<std::int32_t>& block_layer() const { return block_grid_; }
-  [[nodiscard]] const lattice::Grid<std::int32_t>& robot_layer() const { return robot_grid_; }
-  [[nodiscard]] const lattice::Grid<std::uint8_t>& cache_layer() const { return cache_grid_; }
+  /// What occupies each cell, one byte of flags a cell, read-only: algorithms::look reads its
+  /// 3x3 blocks at once (docs/performance.md).
+  static constexpr std::uint8_t kBlockFlag = 1;
+  static constexpr std::uint8_t kRobotFlag = 2;
+  static constexpr std::uint8_t kCacheFlag = 4;
+  [[nodiscard]] const lattice::Grid<std::uint8_t>& occupancy() const { return occupancy_; }
   /// Set when the run can no longer progress.
   bool stuck = false;
   /// Reserves grid storage for `box` up front (avoids growth on the hot path).
   void reserve(Box box);
 
  private:
+  /// The storage index of `c` in every layer, growing them all when `c` lies outside: the
+  /// layers always share one allocated box, so one index serves all three.
+  std::int64_t slot(Cell c) {
+    const std::int64_t i = occupancy_.index(c);
+    return i >= 0 ? i : grow_to_hold(c);
+  }
+  std::int64_t grow_to_hold(Cell c);
+
   lattice::Grid<std::int32_t> block_grid_{-1};
   lattice::Grid<std::int32_t> robot_grid_{-1};
-  lattice::Grid<std::uint8_t> cache_grid_{0};
+  lattice::Grid<std::uint8_t> occupancy_{0};
   std::vector<Cell> block_cells_;
   std::vector<std::int64_t> placed_steps_;
   Box structure_bounds_;
