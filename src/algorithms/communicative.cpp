@@ -196,6 +196,12 @@ void drain_immediate(const Scenario& sc, World& w) {
 
 Answer answer_from(const Scenario& sc, const World& w, BlockId b, Dir side) {
   if (!sc.target.contains(site_of(w, b, side))) return Answer::no;
+  return peek_in_target(w, b, side);
+}
+
+}  // namespace
+
+Answer peek_in_target(const World& w, BlockId b, Dir side) {
   const BlockSide& s = w.sides[b.value][lattice::index(side)];
   switch (s.state) {
     case SideState::done:
@@ -208,8 +214,6 @@ Answer answer_from(const Scenario& sc, const World& w, BlockId b, Dir side) {
   if (s.granted) return Answer::yes;
   return s.failed ? Answer::no : Answer::wait;
 }
-
-}  // namespace
 
 Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side) { return answer_from(sc, w, b, side); }
 

@@ -3,8 +3,6 @@
 namespace swarmbuild::algorithms {
 
 using lattice::left_of;
-using lattice::opposite;
-using lattice::right_of;
 
 Dir arrival_heading(const LocalView& view) {
   // prefer a wall on the left with the way ahead open
@@ -14,13 +12,6 @@ Dir arrival_heading(const LocalView& view) {
   for (const Dir d : lattice::kAllDirs)
     if (!view.block(d)) return d;
   return Dir::east;
-}
-
-Dir perimeter_move(const LocalView& view, Dir heading) {
-  const Dir order[4] = {left_of(heading), heading, right_of(heading), opposite(heading)};
-  for (const Dir d : order)
-    if (!view.block(d)) return d;
-  return heading;
 }
 
 Corner corner_at(const LocalView& view, Dir heading) {

@@ -1,6 +1,7 @@
 #include "swarmbuild/sim/step.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -23,7 +24,9 @@ namespace comm = algorithms::communicative;
 
 namespace {
 
-Dir toward(int delta, Dir positive, Dir negative) { return delta > 0 ? positive : negative; }
+/// East or west (north or south) toward a goal `delta` away along x (y), without a branch.
+Dir toward_x(int delta) { return static_cast<Dir>(2 * static_cast<int>(delta <= 0)); }
+Dir toward_y(int delta) { return static_cast<Dir>(1 + 2 * static_cast<int>(delta <= 0)); }
 
 /// The moves that bring `p` closer to `goal`, best first (empty when there): of the two axis
 /// moves toward the goal, the one that keeps the robot nearer the straight line from `origin`
@@ -32,8 +35,8 @@ inline int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
   const int ddx = goal.x - p.x;
   const int ddy = goal.y - p.y;
   int n = 0;
-  const Dir mx = toward(ddx, Dir::east, Dir::west);
-  const Dir my = toward(ddy, Dir::north, Dir::south);
+  const Dir mx = toward_x(ddx);
+  const Dir my = toward_y(ddy);
   if (ddx == 0 || ddy == 0) {
     if (ddx != 0) out[n++] = mx;
     if (ddy != 0) out[n++] = my;
@@ -47,9 +50,13 @@ inline int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
   const std::int64_t ex = e + (ddx > 0 ? ly : -ly);
   const std::int64_t ey = e - (ddy > 0 ? lx : -lx);
   const bool x_first = (ex < 0 ? -ex : ex) <= (ey < 0 ? -ey : ey);
-  out[n++] = x_first ? mx : my;
-  out[n++] = x_first ? my : mx;
-  return n;
+  // the two moves in order, swapped without a branch when the y move comes first
+  const auto a = static_cast<unsigned>(mx);
+  const auto b = static_cast<unsigned>(my);
+  const unsigned flip = (a ^ b) & (0U - static_cast<unsigned>(!x_first));
+  out[0] = static_cast<Dir>(a ^ flip);
+  out[1] = static_cast<Dir>(b ^ flip);
+  return 2;
 }
 
 bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has_robot(c) && !w.is_cache(c); }
@@ -222,14 +229,16 @@ class StepRunner {
     world::BlockId blocks[4];
     Dir sides[4];
     int n = 0;
-    for (const Dir d : lattice::kAllDirs) {
-      if (!view.block(d)) continue;
+    for (unsigned m = view.side_blocks(); m != 0; m &= m - 1) {
+      const Dir d = lattice::dir_from_index(std::countr_zero(m));
       blocks[n] = w_.block_at(neighbour(p, d));
       sides[n++] = lattice::opposite(d);
     }
-    // a refusal from any block settles it before anyone starts consulting its row
+    // a refusal from any block settles it before anyone starts consulting its row (every
+    // block refuses a site outside the target)
+    if (n > 0 && !sc_.target.contains(p)) return comm::Decision::move;
     for (int i = 0; i < n; ++i)
-      if (comm::peek(sc_, w_, blocks[i], sides[i]) == comm::Answer::no) return comm::Decision::move;
+      if (comm::peek_in_target(w_, blocks[i], sides[i]) == comm::Answer::no) return comm::Decision::move;
     const bool any_block = n > 0;
     bool any_no = false;
     bool any_wait = false;

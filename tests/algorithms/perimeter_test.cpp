@@ -91,5 +91,23 @@ TEST(Perimeter, EveryCellOfTheTourTouchesTheStructureOrItsCorner) {
   EXPECT_GE(seen.size(), 14U);
 }
 
+TEST(PerimeterMove, TableAgreesWithTheLeftHandRuleForEveryNeighbourhood) {
+  for (unsigned blocks = 0; blocks < 512; ++blocks)
+    for (const Dir heading : lattice::kAllDirs) {
+      algorithms::LocalView v;
+      for (int oy = -1; oy <= 1; ++oy)
+        for (int ox = -1; ox <= 1; ++ox)
+          if ((blocks & algorithms::LocalView::bit(ox, oy)) != 0) v.set_block(ox, oy);
+      // the rule as §4.1 states it: left if free, else ahead, else right, else back
+      Dir expected = heading;
+      for (const Dir d : {lattice::left_of(heading), heading, lattice::right_of(heading), lattice::opposite(heading)})
+        if (!v.block(d)) {
+          expected = d;
+          break;
+        }
+      ASSERT_EQ(algorithms::perimeter_move(v, heading), expected) << "blocks " << blocks << " heading " << lattice::to_string(heading);
+    }
+}
+
 }  // namespace
 }  // namespace swarmbuild

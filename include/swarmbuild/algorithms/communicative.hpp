@@ -34,6 +34,9 @@ enum class Answer : std::uint8_t {
 
 /// What block `b` would answer about the site beyond its side `side`, without acting on it.
 [[nodiscard]] Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side);
+/// peek() for a site already known to lie in the target (a robot asking all the blocks round
+/// its cell checks that once).
+[[nodiscard]] Answer peek_in_target(const World& w, BlockId b, Dir side);
 
 /// Block `b`'s answer to a robot at the site beyond `side` (Algorithm 2, part A): may start a
 /// row consultation, and with message delay 0 completes it before returning.

@@ -39,6 +39,11 @@ class LocalView {
   [[nodiscard]] bool block(Dir a, Dir b) const {
     return block(lattice::dx(a) + lattice::dx(b), lattice::dy(a) + lattice::dy(b));
   }
+  /// The four sides as 4 bits, bit index(d) set when a block lies one step in direction d.
+  [[nodiscard]] unsigned side_blocks() const {
+    const std::uint32_t m = bits_ >> kBlocks;
+    return ((m >> 5) & 1U) | (((m >> 7) & 1U) << 1) | (((m >> 3) & 1U) << 2) | (((m >> 1) & 1U) << 3);
+  }
   /// The robot's own cell lies outside the fence (no attachment there).
   [[nodiscard]] bool here_fenced_out() const { return fenced_out(0, 0); }
   /// Touches the structure: a block on at least one of the four sides.

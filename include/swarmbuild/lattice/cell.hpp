@@ -39,8 +39,13 @@ enum class Axis : std::uint8_t { row = 0, column = 1 };
 }
 [[nodiscard]] constexpr Axis other(Axis a) { return a == Axis::row ? Axis::column : Axis::row; }
 
-[[nodiscard]] constexpr int dx(Dir d) { return d == Dir::east ? 1 : (d == Dir::west ? -1 : 0); }
-[[nodiscard]] constexpr int dy(Dir d) { return d == Dir::north ? 1 : (d == Dir::south ? -1 : 0); }
+namespace detail {
+// lookups rather than comparisons: a robot's direction is data, and branches on it mispredict
+inline constexpr std::array<int, 4> kDx = {1, 0, -1, 0};
+inline constexpr std::array<int, 4> kDy = {0, 1, 0, -1};
+}  // namespace detail
+[[nodiscard]] constexpr int dx(Dir d) { return detail::kDx[static_cast<std::size_t>(d) & 3U]; }
+[[nodiscard]] constexpr int dy(Dir d) { return detail::kDy[static_cast<std::size_t>(d) & 3U]; }
 
 /// The neighbour of `c` one step in direction `d`.
 [[nodiscard]] constexpr Cell neighbour(Cell c, Dir d) { return Cell{c.x + dx(d), c.y + dy(d)}; }
