@@ -62,7 +62,7 @@ inline int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
 bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has_robot(c) && !w.is_cache(c); }
 
 /// free_cell() for the neighbour in direction `d`, read from a view taken since nothing moved.
-bool free_in(const LocalView& v, Dir d) { return !v.block(d) && !v.robot(d); }
+bool free_in(const LocalView& v, Dir d) { return v.free(d); }
 
 void notify_attach(std::span<Observer* const> obs, const Scenario& sc, const World& w, RobotId id, Cell c) {
   for (Observer* o : obs) o->on_attach(sc, w, id, c);

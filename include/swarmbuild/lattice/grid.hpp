@@ -19,7 +19,9 @@ struct Box {
   Cell max{-1, -1};
   [[nodiscard]] bool empty() const { return min.x > max.x || min.y > max.y; }
   [[nodiscard]] bool contains(Cell c) const {
-    return c.x >= min.x && c.x <= max.x && c.y >= min.y && c.y <= max.y;
+    // & rather than &&: one well-predicted test instead of four data-dependent branches
+    return static_cast<bool>(static_cast<int>(c.x >= min.x) & static_cast<int>(c.x <= max.x) &
+                             static_cast<int>(c.y >= min.y) & static_cast<int>(c.y <= max.y));
   }
   [[nodiscard]] std::int64_t width() const { return empty() ? 0 : std::int64_t{max.x} - min.x + 1; }
   [[nodiscard]] std::int64_t height() const { return empty() ? 0 : std::int64_t{max.y} - min.y + 1; }
@@ -47,58 +49,36 @@ class Grid {
 
   /// The value at `c`, or the fill value outside the allocated box.
   [[nodiscard]] T get(Cell c) const {
-    const std::int64_t lx = std::int64_t{c.x} - origin_.x;
-    const std::int64_t ly = std::int64_t{c.y} - origin_.y;
-    if (lx < 0 || ly < 0 || lx >= width_ || ly >= height_) return fill_;
-    return data_[static_cast<std::size_t>(ly * width_ + lx)];
+    const std::int64_t i = index(c);
+    return i < 0 ? fill_ : data_[static_cast<std::size_t>(i)];
   }
-  /// A bit per cell of the 3x3 block around `c` whose value is not `value`: bit
-  /// (ox + 1) + 3 * (oy + 1) for offset (ox, oy). The robot's local view in one call.
-  [[nodiscard]] unsigned mask3x3_not(Cell c, T value) const {
-    const std::int64_t lx = std::int64_t{c.x} - origin_.x - 1;
-    const std::int64_t ly = std::int64_t{c.y} - origin_.y - 1;
-    if (lx < 0 || ly < 0 || lx + 3 > width_ || ly + 3 > height_) return mask3x3_not_slow(c, value);
-    const T* r0 = data_.data() + ly * width_ + lx;
-    const T* r1 = r0 + width_;
-    const T* r2 = r1 + width_;
-    const auto b = [value](T v, unsigned bit) { return static_cast<unsigned>(v != value) << bit; };
-    return b(r0[0], 0) | b(r0[1], 1) | b(r0[2], 2) | b(r1[0], 3) | b(r1[1], 4) | b(r1[2], 5) | b(r2[0], 6) |
-           b(r2[1], 7) | b(r2[2], 8);
-  }
-  /// Two 9-bit masks of the 3x3 block around `c` (bits as in mask3x3_not): the cells whose value
-  /// shares a bit with `a`, and those that share one with `b`. For byte grids of flags in bits
-  /// 0-2: each row is one 4-byte load folded into 3 + 3 bits without branches.
-  struct Masks {
-    unsigned a = 0;
-    unsigned b = 0;
-  };
-  [[nodiscard]] Masks flags3x3(Cell c, T a, T b) const
+  /// The low three bits of each cell of the 3x3 block around `c`, packed three bits a cell:
+  /// the cell at offset (ox, oy) at bits 3k to 3k + 2, k = (ox + 1) + 3 * (oy + 1). For byte
+  /// grids of flags: each row is one 4-byte load, folded without branches (a robot's local view).
+  [[nodiscard]] std::uint32_t packed3x3(Cell c) const
     requires std::is_same_v<T, std::uint8_t>
   {
     const std::int64_t lx = std::int64_t{c.x} - origin_.x - 1;
     const std::int64_t ly = std::int64_t{c.y} - origin_.y - 1;
-    if (lx < 0 || ly < 0 || lx + 3 > width_ || ly + 3 > height_) return flags3x3_slow(c, a, b);
+    if (lx < 0 || ly < 0 || lx + 3 > width_ || ly + 3 > height_) return packed3x3_slow(c);
     const std::uint8_t* r0 = data_.data() + ly * width_ + lx;
-    const std::uint32_t spread_a = (a & 7U) * 0x010101U;
-    const std::uint32_t spread_b = (b & 7U) * 0x010101U;
-    unsigned ma = 0;
-    unsigned mb = 0;
+    std::uint32_t packed = 0;
     for (int row = 0; row < 3; ++row) {
       std::uint32_t x = 0;
       std::memcpy(&x, r0 + row * width_, sizeof x);  // the storage is padded: never past its end
-      // a's cells to bits 0-2, b's to bits 4-6
-      const unsigned both = fold(any_bit(x & spread_a) | (any_bit(x & spread_b) << 4));
-      ma |= (both & 7U) << (3 * row);
-      mb |= ((both >> 4) & 7U) << (3 * row);
+      const std::uint32_t cells = (x & 7U) | ((x >> 5) & 070U) | ((x >> 10) & 0700U);
+      packed |= cells << (9 * row);
     }
-    return Masks{ma, mb};
+    return packed;
   }
   /// The storage index of `c`, or -1 outside the allocated box (for layers that share one box).
   [[nodiscard]] std::int64_t index(Cell c) const {
     const std::int64_t lx = std::int64_t{c.x} - origin_.x;
     const std::int64_t ly = std::int64_t{c.y} - origin_.y;
-    if (lx < 0 || ly < 0 || lx >= width_ || ly >= height_) return -1;
-    return ly * width_ + lx;
+    // unsigned compares fold the four bounds tests into two, combined without branching
+    const bool inside = static_cast<bool>(static_cast<int>(static_cast<std::uint64_t>(lx) < static_cast<std::uint64_t>(width_)) &
+                                          static_cast<int>(static_cast<std::uint64_t>(ly) < static_cast<std::uint64_t>(height_)));
+    return inside ? ly * width_ + lx : -1;
   }
   /// The value at a storage index from index() (not -1).
   [[nodiscard]] T& at_index(std::int64_t i) { return data_[static_cast<std::size_t>(i)]; }
@@ -166,20 +146,12 @@ class Grid {
 
   static constexpr std::size_t kPad = sizeof(std::uint32_t);
 
-  /// Bit 0 of each byte of `x`: whether any of that byte's bits 0-2 is set.
-  static std::uint32_t any_bit(std::uint32_t x) { return (x | (x >> 1) | (x >> 2)) & 0x010101U; }
-  /// Bits 0, 8, 16 (and 4, 12, 20) of `x` gathered into bits 0-2 (and 4-6).
-  static unsigned fold(std::uint32_t x) { return (x | (x >> 7) | (x >> 14)) & 0x77U; }
-  [[gnu::noinline]] Masks flags3x3_slow(Cell c, T a, T b) const {
-    Masks m;
+  [[gnu::noinline]] std::uint32_t packed3x3_slow(Cell c) const {
+    std::uint32_t packed = 0;
     for (int oy = -1; oy <= 1; ++oy)
-      for (int ox = -1; ox <= 1; ++ox) {
-        const T v = get(Cell{c.x + ox, c.y + oy});
-        const unsigned bit = 1U << ((ox + 1) + 3 * (oy + 1));
-        if ((v & a) != 0) m.a |= bit;
-        if ((v & b) != 0) m.b |= bit;
-      }
-    return m;
+      for (int ox = -1; ox <= 1; ++ox)
+        packed |= (static_cast<std::uint32_t>(get(Cell{c.x + ox, c.y + oy})) & 7U) << (3 * ((ox + 1) + 3 * (oy + 1)));
+    return packed;
   }
 
   T fill_;
