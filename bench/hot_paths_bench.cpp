@@ -81,9 +81,11 @@ void BM_MessageDelivery(benchmark::State& state) {
   p.message_delay = 1;
   const world::Scenario sc = sim::unbounded_scenario(1'000'000, p);
   std::int64_t delivered = 0;
+  // built and torn down while the clock is stopped: freeing a world's grids is not delivery
+  world::World w;
   for (auto _ : state) {
     state.PauseTiming();
-    world::World w = sim::make_world(sc);
+    w = sim::make_world(sc);
     for (int x = 1; x < length; ++x) {
       const world::BlockId b = w.add_block(lattice::Cell{x, 0});
       algorithms::communicative::on_attached(sc, w, b);

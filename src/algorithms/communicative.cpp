@@ -201,19 +201,6 @@ Answer answer_from(const Scenario& sc, const World& w, BlockId b, Dir side) {
 
 }  // namespace
 
-Answer peek_in_target(const World& w, BlockId b, Dir side) {
-  const BlockSide& s = w.sides[b.value][lattice::index(side)];
-  switch (s.state) {
-    case SideState::done:
-    case SideState::closed: return Answer::no;
-    case SideState::corner: return Answer::yes;
-    case SideState::open: break;
-  }
-  if (!s.has_claim) return Answer::consult;
-  if (s.claim != site_of(w, b, side)) return Answer::no;
-  if (s.granted) return Answer::yes;
-  return s.failed ? Answer::no : Answer::wait;
-}
 
 Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side) { return answer_from(sc, w, b, side); }
 

@@ -90,6 +90,16 @@ class StepRunner {
   void act(RobotId id) {
     Robot& r = w_.robots[id.value];
     ++w_.counters.robot_steps;
+    // the two phases that take nearly every turn first, as plain tests (an indirect jump on
+    // the phase of robots taken in random order mispredicts more often)
+    if (r.phase == RobotPhase::approach) {
+      approach(id);
+      return;
+    }
+    if (r.phase == RobotPhase::follow) {
+      follow(id);
+      return;
+    }
     switch (r.phase) {
       case RobotPhase::idle: return;
       case RobotPhase::outside: enter(id); return;
@@ -467,8 +477,9 @@ void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
   StepRunner runner(sc, w, observers);
+  const std::int64_t goal = sc.goal_blocks();
   for (const std::uint32_t i : order) {
-    if (complete(sc, w)) break;
+    if (static_cast<std::int64_t>(w.block_count()) >= goal) break;  // complete(sc, w)
     runner.act(RobotId{i});
   }
   // deliver the block-to-block messages due this step

@@ -35,8 +35,20 @@ enum class Answer : std::uint8_t {
 /// What block `b` would answer about the site beyond its side `side`, without acting on it.
 [[nodiscard]] Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side);
 /// peek() for a site already known to lie in the target (a robot asking all the blocks round
-/// its cell checks that once).
-[[nodiscard]] Answer peek_in_target(const World& w, BlockId b, Dir side);
+/// its cell checks that once). Inline: robots ask at every perimeter cell.
+[[nodiscard]] inline Answer peek_in_target(const World& w, BlockId b, Dir side) {
+  const world::BlockSide& s = w.sides[b.value][lattice::index(side)];
+  switch (s.state) {
+    case world::SideState::done:
+    case world::SideState::closed: return Answer::no;
+    case world::SideState::corner: return Answer::yes;
+    case world::SideState::open: break;
+  }
+  if (!s.has_claim) return Answer::consult;
+  if (s.claim != lattice::neighbour(w.block_cell(b), side)) return Answer::no;
+  if (s.granted) return Answer::yes;
+  return s.failed ? Answer::no : Answer::wait;
+}
 
 /// Block `b`'s answer to a robot at the site beyond `side` (Algorithm 2, part A): may start a
 /// row consultation, and with message delay 0 completes it before returning.
