@@ -167,9 +167,7 @@ class StepRunner {
       Dir moves[2];
       const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
       for (int i = 0; i < n; ++i) {
-        const Cell to = neighbour(r.pos, moves[i]);
-        if (!w_.is_free_of_robots_and_caches(to)) continue;
-        w_.move_robot(id, to);
+        if (!w_.try_move_robot(id, neighbour(r.pos, moves[i]))) continue;
         moved(r);
         return;
       }

@@ -145,10 +145,6 @@ class World {
   std::vector<Robot> robots;
   [[nodiscard]] RobotId robot_at(Cell c) const { return RobotId{static_cast<std::uint32_t>(robot_grid_.get(c))}; }
   [[nodiscard]] bool has_robot(Cell c) const { return (occupancy_.get(c) & kRobotFlag) != 0; }
-  /// Neither a robot nor a cache at `c` (a block may be there).
-  [[nodiscard]] bool is_free_of_robots_and_caches(Cell c) const {
-    return (occupancy_.get(c) & (kRobotFlag | kCacheFlag)) == 0;
-  }
   /// Places robot `r` on the grid at `c` (must be free).
   void put_robot(RobotId r, Cell c) {
     assert(!has_robot(c) && !has_block(c));
@@ -165,8 +161,15 @@ class World {
   }
   /// Moves robot `r` one cell (destination must be free).
   void move_robot(RobotId r, Cell to) {
-    lift_robot(r);
-    put_robot(r, to);
+    assert(!has_robot(to) && !has_block(to));
+    move_robot_to_slot(r, to, slot(to));
+  }
+  /// Moves robot `r` one cell if nothing (block, robot, cache) is there; false otherwise.
+  bool try_move_robot(RobotId r, Cell to) {
+    const std::int64_t i = slot(to);
+    if (occupancy_.at_index(i) != 0) return false;
+    move_robot_to_slot(r, to, i);
+    return true;
   }
 
   // --- caches (§3)
@@ -199,6 +202,15 @@ class World {
     return i >= 0 ? i : grow_to_hold(c);
   }
   std::int64_t grow_to_hold(Cell c);
+  /// move_robot with the destination's slot already known (taken after any growth).
+  void move_robot_to_slot(RobotId r, Cell to, std::int64_t i) {
+    const std::int64_t from = occupancy_.index(robots[r.value].pos);
+    robot_grid_.at_index(from) = -1;
+    occupancy_.at_index(from) &= static_cast<std::uint8_t>(~kRobotFlag);
+    robots[r.value].pos = to;
+    robot_grid_.at_index(i) = static_cast<std::int32_t>(r.value);
+    occupancy_.at_index(i) |= kRobotFlag;
+  }
 
   lattice::Grid<std::int32_t> block_grid_{-1};
   lattice::Grid<std::int32_t> robot_grid_{-1};
