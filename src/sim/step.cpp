@@ -120,7 +120,7 @@ class StepRunner {
 
  private:
   /// Enter from a uniformly random point of the entry circle, if that cell is free.
-  void enter(RobotId id) {
+  [[gnu::noinline]] void enter(RobotId id) {
     Robot& r = w_.robots[id.value];
     // a finite target's circle never changes: work its radius out once a step
     if (!sc_.target.bounded() || bounded_radius_ < 0.0) bounded_radius_ = entry_radius(sc_, w_);
@@ -276,7 +276,7 @@ class StepRunner {
     if (r.timer <= 0) finish_attach(id);
   }
 
-  void finish_attach(RobotId id) {
+  [[gnu::noinline]] void finish_attach(RobotId id) {
     Robot& r = w_.robots[id.value];
     const Cell c = r.pos;
     // the world enforces Fig. 2 and the target, whatever the algorithm decided
@@ -303,7 +303,7 @@ class StepRunner {
 
   /// L = 0: fetch the next block at once and re-enter from the circle; with caches, step back
   /// off the new block and head for the nearest cache.
-  void leave_after_attach(RobotId id, Cell c) {
+  [[gnu::noinline]] void leave_after_attach(RobotId id, Cell c) {
     Robot& r = w_.robots[id.value];
     r.passed_left_corner = false;
     r.stuck = 0;
@@ -328,7 +328,7 @@ class StepRunner {
 
   /// Head for the cache's signal; go round the structure when it is in the way (a Bug-style
   /// wall follow that leaves the wall once closer to the goal than where it met it).
-  void navigate_to_cache(RobotId id) {
+  [[gnu::noinline]] void navigate_to_cache(RobotId id) {
     Robot& r = w_.robots[id.value];
     if (r.cache < 0) r.cache = nearest_cache(w_, r.pos);
     const Cell goal = w_.caches[static_cast<std::size_t>(r.cache)];

@@ -77,7 +77,6 @@ void World::add_cache(Cell c) {
 
 void World::reserve(Box box) {
   block_grid_.reserve(box);
-  robot_grid_.reserve(box);
   occupancy_.reserve(box);
 }
 

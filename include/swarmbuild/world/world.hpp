@@ -86,6 +86,8 @@ struct Robot {
   Dir heading = Dir::east;
   RobotPhase phase = RobotPhase::outside;
   bool carrying = false;
+  /// Standing on the grid (put_robot) rather than off it (outside, or lifted to attach).
+  bool on_grid = false;
   /// Algorithm 1's passed-left-corner flag.
   bool passed_left_corner = false;
   /// The corner rule has been applied at the current cell (so waiting does not re-apply it).
@@ -143,21 +145,27 @@ class World {
 
   // --- robots
   std::vector<Robot> robots;
-  [[nodiscard]] RobotId robot_at(Cell c) const { return RobotId{static_cast<std::uint32_t>(robot_grid_.get(c))}; }
+  /// The robot standing at `c`, or an invalid id. A scan of the robots (for drawing and tests;
+  /// the simulation itself only asks has_robot, from the occupancy layer).
+  [[nodiscard]] RobotId robot_at(Cell c) const {
+    if (!has_robot(c)) return RobotId{};
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      if (robots[i].on_grid && robots[i].pos == c) return RobotId{static_cast<std::uint32_t>(i)};
+    return RobotId{};
+  }
   [[nodiscard]] bool has_robot(Cell c) const { return (occupancy_.get(c) & kRobotFlag) != 0; }
   /// Places robot `r` on the grid at `c` (must be free).
   void put_robot(RobotId r, Cell c) {
-    assert(!has_robot(c) && !has_block(c));
+    assert(!has_robot(c) && !has_block(c) && !robots[r.value].on_grid);
     robots[r.value].pos = c;
-    const std::int64_t i = slot(c);
-    robot_grid_.at_index(i) = static_cast<std::int32_t>(r.value);
-    occupancy_.at_index(i) |= kRobotFlag;
+    robots[r.value].on_grid = true;
+    occupancy_.at_index(slot(c)) |= kRobotFlag;
   }
   /// Takes robot `r` off the grid.
   void lift_robot(RobotId r) {
-    const std::int64_t i = occupancy_.index(robots[r.value].pos);
-    robot_grid_.at_index(i) = -1;
-    occupancy_.at_index(i) &= static_cast<std::uint8_t>(~kRobotFlag);
+    assert(robots[r.value].on_grid);
+    robots[r.value].on_grid = false;
+    occupancy_.at_index(occupancy_.index(robots[r.value].pos)) &= static_cast<std::uint8_t>(~kRobotFlag);
   }
   /// Moves robot `r` one cell (destination must be free).
   void move_robot(RobotId r, Cell to) {
@@ -195,8 +203,8 @@ class World {
   void reserve(Box box);
 
  private:
-  /// The storage index of `c` in every layer, growing them all when `c` lies outside: the
-  /// layers always share one allocated box, so one index serves all three.
+  /// The storage index of `c` in both layers, growing them when `c` lies outside: the layers
+  /// always share one allocated box, so one index serves both.
   std::int64_t slot(Cell c) {
     const std::int64_t i = occupancy_.index(c);
     return i >= 0 ? i : grow_to_hold(c);
@@ -204,16 +212,12 @@ class World {
   std::int64_t grow_to_hold(Cell c);
   /// move_robot with the destination's slot already known (taken after any growth).
   void move_robot_to_slot(RobotId r, Cell to, std::int64_t i) {
-    const std::int64_t from = occupancy_.index(robots[r.value].pos);
-    robot_grid_.at_index(from) = -1;
-    occupancy_.at_index(from) &= static_cast<std::uint8_t>(~kRobotFlag);
+    occupancy_.at_index(occupancy_.index(robots[r.value].pos)) &= static_cast<std::uint8_t>(~kRobotFlag);
     robots[r.value].pos = to;
-    robot_grid_.at_index(i) = static_cast<std::int32_t>(r.value);
     occupancy_.at_index(i) |= kRobotFlag;
   }
 
   lattice::Grid<std::int32_t> block_grid_{-1};
-  lattice::Grid<std::int32_t> robot_grid_{-1};
   lattice::Grid<std::uint8_t> occupancy_{0};
   std::vector<Cell> block_cells_;
   std::vector<std::int64_t> placed_steps_;
