@@ -167,14 +167,14 @@ class StepRunner {
       Dir moves[2];
       const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
       for (int i = 0; i < n; ++i) {
-        if (!w_.try_move_robot(id, neighbour(r.pos, moves[i]))) continue;
+        if (!w_.try_move_robot(id, moves[i])) continue;
         moved(r);
         return;
       }
       blocked(id);
       return;
     }
-    const LocalView view = algorithms::look(sc_, w_, r.pos);
+    const LocalView view = algorithms::look(sc_, w_, r);
     if (view.touches_structure()) {
       // reached the perimeter: start following it, and look at this very cell
       r.phase = RobotPhase::follow;
@@ -189,7 +189,7 @@ class StepRunner {
     const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
     for (int i = 0; i < n; ++i) {
       if (!free_in(view, moves[i])) continue;
-      w_.move_robot(id, neighbour(r.pos, moves[i]));
+      w_.try_move_robot(id, moves[i]);
       moved(r);
       return;
     }
@@ -199,7 +199,7 @@ class StepRunner {
   /// Algorithm 1 or 2 at the current perimeter cell, then one counter-clockwise move.
   void follow(RobotId id) {
     Robot& r = w_.robots[id.value];
-    const LocalView view = algorithms::look(sc_, w_, r.pos);
+    const LocalView view = algorithms::look(sc_, w_, r);
     if (sc_.params.algorithm == Algorithm::inert) {
       if (!r.evaluated_here) {
         r.evaluated_here = true;
@@ -212,7 +212,7 @@ class StepRunner {
         }
       }
     } else if (view.touches_structure()) {
-      switch (ask_blocks(r.pos, view)) {
+      switch (ask_blocks(r, view)) {
         case comm::Decision::attach: begin_attach(id); return;
         case comm::Decision::wait: return;
         case comm::Decision::move: break;
@@ -224,7 +224,7 @@ class StepRunner {
       blocked(id);
       return;
     }
-    w_.move_robot(id, neighbour(r.pos, d));
+    w_.try_move_robot(id, d);
     r.heading = d;
     r.evaluated_here = false;
     ++r.perimeter_moves;
@@ -232,14 +232,15 @@ class StepRunner {
   }
 
   /// Algorithm 2, part B: ask every adjacent block; attach only if all say yes.
-  comm::Decision ask_blocks(Cell p, const LocalView& view) {
+  comm::Decision ask_blocks(const Robot& r, const LocalView& view) {
+    const Cell p = r.pos;
     // the view says which sides hold blocks; only those are looked up
     world::BlockId blocks[4];
     Dir sides[4];
     int n = 0;
     for (unsigned m = view.side_blocks(); m != 0; m &= m - 1) {
       const Dir d = lattice::dir_from_index(std::countr_zero(m));
-      blocks[n] = w_.block_at(neighbour(p, d));
+      blocks[n] = w_.block_beside(r, d);
       sides[n++] = lattice::opposite(d);
     }
     // a refusal from any block settles it before anyone starts consulting its row (every
@@ -344,7 +345,7 @@ class StepRunner {
       }
       return;
     }
-    const LocalView view = algorithms::look(sc_, w_, r.pos);
+    const LocalView view = algorithms::look(sc_, w_, r);
     Dir moves[2];
     const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
     const bool may_leave_wall =

@@ -75,9 +75,33 @@ void World::add_cache(Cell c) {
   occupancy_.at_index(slot(c)) |= kCacheFlag;
 }
 
+std::int64_t World::grow_around(Cell c) {
+  // by the grids' own policy (by half a side), so a robot walking out along the edge does not
+  // copy the layers at every step
+  Box b = occupancy_.allocated();
+  for (const Cell corner : {Cell{c.x - 1, c.y - 1}, Cell{c.x + 1, c.y + 1}})
+    if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+  reserve(b);
+  return occupancy_.index(c);
+}
+
 void World::reserve(Box box) {
+  const Box before = occupancy_.allocated();
   block_grid_.reserve(box);
   occupancy_.reserve(box);
+  const Box after = occupancy_.allocated();
+  if (!before.empty() && before.min == after.min && before.max == after.max) return;
+  // a new layout: mark its edge ring afresh, and tell every robot on the grid its new slot
+  for (std::int32_t y = after.min.y; y <= after.max.y; ++y)
+    for (std::int32_t x = after.min.x; x <= after.max.x; ++x) {
+      const bool edge = x == after.min.x || x == after.max.x || y == after.min.y || y == after.max.y;
+      std::uint8_t& f = occupancy_.at_index(occupancy_.index(Cell{x, y}));
+      f = static_cast<std::uint8_t>(edge ? (f | kEdgeFlag) : (f & ~kEdgeFlag));
+    }
+  const std::int64_t width = after.width();
+  slot_step_ = {1, width, -1, -width};
+  for (Robot& r : robots)
+    if (r.on_grid) r.slot = occupancy_.index(r.pos);
 }
 
 }  // namespace swarmbuild::world

@@ -86,4 +86,13 @@ void add_fence(const world::Scenario& sc, Cell p, LocalView& v);
   return v;
 }
 
+/// look() for a robot on the grid, from its slot: the world keeps every robot's 3x3 in storage,
+/// so no index is worked out and no bound is checked.
+[[nodiscard]] [[gnu::always_inline]] inline LocalView look(const world::Scenario& sc, const world::World& w,
+                                                           const world::Robot& r) {
+  LocalView v = LocalView::from_packed(w.occupancy().packed3x3_at(r.slot));
+  if (sc.params.algorithm == world::Algorithm::inert && sc.fenced()) detail::add_fence(sc, r.pos, v);
+  return v;
+}
+
 }  // namespace swarmbuild::algorithms

@@ -66,8 +66,21 @@ class Grid {
     for (int row = 0; row < 3; ++row) {
       std::uint32_t x = 0;
       std::memcpy(&x, r0 + row * width_, sizeof x);  // the storage is padded: never past its end
-      const std::uint32_t cells = (x & 7U) | ((x >> 5) & 070U) | ((x >> 10) & 0700U);
-      packed |= cells << (9 * row);
+      packed |= pack_row(x) << (9 * row);
+    }
+    return packed;
+  }
+  /// packed3x3 around the cell at storage index `i`, which must not lie on the allocated box's
+  /// outermost ring (so its whole 3x3 is in storage): no bounds check.
+  [[nodiscard]] std::uint32_t packed3x3_at(std::int64_t i) const
+    requires std::is_same_v<T, std::uint8_t>
+  {
+    const std::uint8_t* r0 = data_.data() + i - width_ - 1;
+    std::uint32_t packed = 0;
+    for (int row = 0; row < 3; ++row) {
+      std::uint32_t x = 0;
+      std::memcpy(&x, r0 + row * width_, sizeof x);  // the storage is padded: never past its end
+      packed |= pack_row(x) << (9 * row);
     }
     return packed;
   }
@@ -146,6 +159,8 @@ class Grid {
 
   static constexpr std::size_t kPad = sizeof(std::uint32_t);
 
+  /// The low three bits of the first three bytes of `x`, side by side.
+  static std::uint32_t pack_row(std::uint32_t x) { return (x & 7U) | ((x >> 5) & 070U) | ((x >> 10) & 0700U); }
   [[gnu::noinline]] std::uint32_t packed3x3_slow(Cell c) const {
     std::uint32_t packed = 0;
     for (int oy = -1; oy <= 1; ++oy)

@@ -81,6 +81,8 @@ enum class RobotPhase : std::uint8_t {
 /// One robot's body and memory. Controllers read only the memory and a local view.
 struct Robot {
   Cell pos{0, 0};
+  /// The storage index of `pos` in the world's layers while on the grid (World keeps it).
+  std::int64_t slot = -1;
   /// Where the current straight-line leg began (entry point, cache, or wall leave point).
   Cell origin{0, 0};
   Dir heading = Dir::east;
@@ -157,27 +159,45 @@ class World {
   /// Places robot `r` on the grid at `c` (must be free).
   void put_robot(RobotId r, Cell c) {
     assert(!has_robot(c) && !has_block(c) && !robots[r.value].on_grid);
-    robots[r.value].pos = c;
-    robots[r.value].on_grid = true;
-    occupancy_.at_index(slot(c)) |= kRobotFlag;
+    Robot& robot = robots[r.value];
+    robot.pos = c;
+    robot.on_grid = true;
+    robot.slot = interior_slot(c);
+    occupancy_.at_index(robot.slot) |= kRobotFlag;
   }
   /// Takes robot `r` off the grid.
   void lift_robot(RobotId r) {
     assert(robots[r.value].on_grid);
-    robots[r.value].on_grid = false;
-    occupancy_.at_index(occupancy_.index(robots[r.value].pos)) &= static_cast<std::uint8_t>(~kRobotFlag);
+    Robot& robot = robots[r.value];
+    robot.on_grid = false;
+    occupancy_.at_index(robot.slot) &= static_cast<std::uint8_t>(~kRobotFlag);
+    robot.slot = -1;
   }
   /// Moves robot `r` one cell (destination must be free).
   void move_robot(RobotId r, Cell to) {
     assert(!has_robot(to) && !has_block(to));
-    move_robot_to_slot(r, to, slot(to));
+    lift_robot(r);
+    put_robot(r, to);
   }
-  /// Moves robot `r` one cell if nothing (block, robot, cache) is there; false otherwise.
-  bool try_move_robot(RobotId r, Cell to) {
-    const std::int64_t i = slot(to);
-    if (occupancy_.at_index(i) != 0) return false;
-    move_robot_to_slot(r, to, i);
+  /// Moves robot `r` one cell in direction `d` if nothing (block, robot, cache) is there;
+  /// false otherwise. From the robot's slot, without working out any index.
+  bool try_move_robot(RobotId r, Dir d) {
+    Robot& robot = robots[r.value];
+    std::int64_t j = robot.slot + slot_step_[lattice::index(d)];
+    const std::uint8_t flags = occupancy_.at_index(j);
+    if ((flags & kOccupiedFlags) != 0) return false;
+    const Cell to = lattice::neighbour(robot.pos, d);
+    occupancy_.at_index(robot.slot) &= static_cast<std::uint8_t>(~kRobotFlag);
+    // onto the layers' edge ring: grow them first, so every robot keeps its 3x3 in storage
+    if ((flags & kEdgeFlag) != 0) j = interior_slot(to);
+    robot.pos = to;
+    robot.slot = j;
+    occupancy_.at_index(j) |= kRobotFlag;
     return true;
+  }
+  /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
+  [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
+    return BlockId{static_cast<std::uint32_t>(block_grid_.at_index(r.slot + slot_step_[lattice::index(d)]))};
   }
 
   // --- caches (§3)
@@ -196,6 +216,10 @@ class World {
   static constexpr std::uint8_t kBlockFlag = 1;
   static constexpr std::uint8_t kRobotFlag = 2;
   static constexpr std::uint8_t kCacheFlag = 4;
+  static constexpr std::uint8_t kOccupiedFlags = kBlockFlag | kRobotFlag | kCacheFlag;
+  /// Marks the outermost ring of the allocated layers. No robot stands there (the layers grow
+  /// first), so a robot's 3x3 neighbourhood is always in storage and read without bounds checks.
+  static constexpr std::uint8_t kEdgeFlag = 8;
   [[nodiscard]] const lattice::Grid<std::uint8_t>& occupancy() const { return occupancy_; }
   /// Set when the run can no longer progress.
   bool stuck = false;
@@ -210,12 +234,14 @@ class World {
     return i >= 0 ? i : grow_to_hold(c);
   }
   std::int64_t grow_to_hold(Cell c);
-  /// move_robot with the destination's slot already known (taken after any growth).
-  void move_robot_to_slot(RobotId r, Cell to, std::int64_t i) {
-    occupancy_.at_index(occupancy_.index(robots[r.value].pos)) &= static_cast<std::uint8_t>(~kRobotFlag);
-    robots[r.value].pos = to;
-    occupancy_.at_index(i) |= kRobotFlag;
+  /// slot() for a robot's cell: the layers grow until `c` lies off their edge ring.
+  std::int64_t interior_slot(Cell c) {
+    const std::int64_t i = slot(c);
+    return (occupancy_.at_index(i) & kEdgeFlag) == 0 ? i : grow_around(c);
   }
+  std::int64_t grow_around(Cell c);
+  /// Index steps east, north, west and south in the current layout.
+  std::array<std::int64_t, 4> slot_step_{};
 
   lattice::Grid<std::int32_t> block_grid_{-1};
   lattice::Grid<std::uint8_t> occupancy_{0};
