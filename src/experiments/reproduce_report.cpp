@@ -88,8 +88,12 @@ std::string notes(const ReproduceOptions& o, const json& s) {
       "(§4.1's remedy; --give-up-steps). With robots that wait for ever (--give-up-steps 0) inert builds gridlock "
       "from about 10 robots on and nearly always from 30 on (measured separately, 20 runs a point: gridlocked runs "
       "1, 8, 15 and 20 of 20 at N = 10, 15, 20 and 30; `swarmbuild reproduce --give-up-steps 0 --runs 20`). The "
-      "paper's 5 gridlocked runs in 200 at N = 84 and 100 lie in between: its robots must have given up too, less "
-      "readily than ours.\n\n",
+      "paper's 5 gridlocked runs in 200 at N = 84 and 100 lie in between: its robots must have given up too, but "
+      "not by this rule with any scale: a sweep of the scale (measured separately, 100 runs a point; "
+      "`swarmbuild sweep examples/sweeps/gridlock_give_up_scale.toml`) finds no gridlocked run at N = 50, 70 or 84 "
+      "for any scale from 50 to 5000 steps, and at N = 100 only with 5000 (11 of 100), where an inert build takes "
+      "27,500 steps on average against 1,300 with 50. Rare gridlock at both 84 and 100 robots with the paper's "
+      "moderate slow-down needs another give-up or entry rule, which the paper does not give.\n\n",
       ratio(1), ratio(10), ratio(last_robot_count(o)), std::hypot((o.side - 1) / 2.0, (o.side - 1) / 2.0) + 5.5, md_of("inert"), md_of("communicative"),
       get(s, {"completion_time", "inert", "1"}) / (o.side * o.side - 1),
       get(s, {"completion_time", "communicative", "1"}) / (o.side * o.side - 1),

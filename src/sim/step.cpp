@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -189,7 +190,8 @@ class StepRunner {
     const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
     for (int i = 0; i < n; ++i) {
       if (!free_in(view, moves[i])) continue;
-      w_.try_move_robot(id, moves[i]);
+      [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, moves[i]);
+      assert(moved_there);  // the view said the cell is free, and nothing has moved since
       moved(r);
       return;
     }
@@ -224,7 +226,8 @@ class StepRunner {
       blocked(id);
       return;
     }
-    w_.try_move_robot(id, d);
+    [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, d);
+    assert(moved_there);  // the view said the cell is free, and nothing has moved since
     r.heading = d;
     r.evaluated_here = false;
     ++r.perimeter_moves;

@@ -105,7 +105,11 @@ TEST(SweepConfig, TheCliRefusesABadConfigWithStatusTwoAndWritesNothing) {
 }
 
 TEST(SweepConfig, TheExamplesAreValid) {
-  for (const char* name : {"robots_and_delay.toml", "inert_give_up.toml", "mit_logo.toml"}) {
+  int seen = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/sweeps")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++seen;
+    const std::string name = entry.path().filename().string();
     const auto loader = [](const std::string& path, shape::Shape& out, std::string& error) {
       if (!fs::exists(path)) {
         error = path + ": missing";
@@ -117,6 +121,7 @@ TEST(SweepConfig, TheExamplesAreValid) {
     EXPECT_NO_THROW((void)experiments::load_sweep_config(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/sweeps/" + name, loader))
         << name;
   }
+  EXPECT_GE(seen, 4);
 }
 
 }  // namespace

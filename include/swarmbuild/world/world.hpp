@@ -181,7 +181,7 @@ class World {
   }
   /// Moves robot `r` one cell in direction `d` if nothing (block, robot, cache) is there;
   /// false otherwise. From the robot's slot, without working out any index.
-  bool try_move_robot(RobotId r, Dir d) {
+  [[nodiscard]] bool try_move_robot(RobotId r, Dir d) {
     Robot& robot = robots[r.value];
     std::int64_t j = robot.slot + slot_step_[lattice::index(d)];
     const std::uint8_t flags = occupancy_.at_index(j);
