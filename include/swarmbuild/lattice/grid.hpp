@@ -58,17 +58,10 @@ class Grid {
   [[nodiscard]] std::uint32_t packed3x3(Cell c) const
     requires std::is_same_v<T, std::uint8_t>
   {
-    const std::int64_t lx = std::int64_t{c.x} - origin_.x - 1;
-    const std::int64_t ly = std::int64_t{c.y} - origin_.y - 1;
-    if (lx < 0 || ly < 0 || lx + 3 > width_ || ly + 3 > height_) return packed3x3_slow(c);
-    const std::uint8_t* r0 = data_.data() + ly * width_ + lx;
-    std::uint32_t packed = 0;
-    for (int row = 0; row < 3; ++row) {
-      std::uint32_t x = 0;
-      std::memcpy(&x, r0 + row * width_, sizeof x);  // the storage is padded: never past its end
-      packed |= pack_row(x) << (9 * row);
-    }
-    return packed;
+    const std::int64_t lx = std::int64_t{c.x} - origin_.x;
+    const std::int64_t ly = std::int64_t{c.y} - origin_.y;
+    if (lx < 1 || ly < 1 || lx + 2 > width_ || ly + 2 > height_) return packed3x3_slow(c);
+    return packed3x3_at(ly * width_ + lx);
   }
   /// packed3x3 around the cell at storage index `i`, which must not lie on the allocated box's
   /// outermost ring (so its whole 3x3 is in storage): no bounds check.
