@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Builds into build-asan/ with AddressSanitizer and UBSan and runs every test there.
+# Builds into build-asan/ with AddressSanitizer, UBSan and asserts on, and runs every test there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF
+# RelWithDebInfo without its -DNDEBUG: this is the build whose asserts are checked
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+  -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
