@@ -110,40 +110,40 @@ bool load_shape(const std::string& path, shape::Shape& out, std::string& error) 
 }  // namespace
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
-  cmd.add_option("--out", o.out, "Folder for the CSVs, figures, summary.json and REPORT.md")->required();
-  cmd.add_option("--runs", o.runs, "Runs per experiment and condition (the paper: 100)")
+  cmd.add_option("--out", o.run.out, "Folder for the CSVs, figures, summary.json and REPORT.md")->required();
+  cmd.add_option("--runs", o.run.runs, "Runs per experiment and condition (the paper: 100)")
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
-  cmd.add_option("--threads", o.threads, "Worker threads (0: every core); results do not depend on it")
+  cmd.add_option("--threads", o.run.threads, "Worker threads (0: every core); results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  cmd.add_flag("--resume", o.resume, "Keep the runs already recorded in --out and run only the missing ones");
+  cmd.add_flag("--resume", o.run.resume, "Keep the runs already recorded in --out and run only the missing ones");
   cmd.add_flag("--quiet", o.quiet, "No progress bar");
   cmd.add_flag("--no-plots", o.no_plots, "Write the data and the report but do not draw the figures");
-  cmd.add_option("--seed", o.seed, "Base seed; each run's seed is a hash of it and the run")->capture_default_str();
-  cmd.add_option("--dn-max-blocks", o.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
+  cmd.add_option("--seed", o.run.seed, "Base seed; each run's seed is a hash of it and the run")->capture_default_str();
+  cmd.add_option("--dn-max-blocks", o.run.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
       ->check(CLI::Range(std::int64_t{2}, std::int64_t{1'000'000}))
       ->capture_default_str();
-  cmd.add_option("--dn-radius", o.dn_radius, "Radius of the D(n) entry circle (the approach is fast-forwarded)")
+  cmd.add_option("--dn-radius", o.run.dn_radius, "Radius of the D(n) entry circle (the approach is fast-forwarded)")
       ->check(CLI::Range(1.0, 1e8))
       ->capture_default_str();
   cmd.add_option("--dn-approach", o.dn_approach, "The D(n) robot's path to the structure: line (the simulator's) or axis_first")
       ->capture_default_str();
-  cmd.add_option("--dn-approach-runs", o.dn_approach_runs, "Runs of D(n) with the other approach (dn_approach.csv)")
+  cmd.add_option("--dn-approach-runs", o.run.dn_approach_runs, "Runs of D(n) with the other approach (dn_approach.csv)")
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
-  cmd.add_option("--large-n-max-blocks", o.large_n_max_blocks,
+  cmd.add_option("--large-n-max-blocks", o.run.large_n_max_blocks,
                  "The large-N growth of communicative blocks stops past this many blocks (Fig. 9)")
       ->check(CLI::Range(std::int64_t{10}, std::int64_t{10'000'000}))
       ->capture_default_str();
-  cmd.add_option("--large-n-inert-max-blocks", o.large_n_inert_max_blocks,
+  cmd.add_option("--large-n-inert-max-blocks", o.run.large_n_inert_max_blocks,
                  "The large-N growth of inert blocks stops past this many blocks (Fig. 9)")
       ->check(CLI::Range(std::int64_t{10}, std::int64_t{10'000'000}))
       ->capture_default_str();
-  cmd.add_option("--large-n-runs", o.large_n_runs, "Runs of the large-N growth (at most --runs)")
+  cmd.add_option("--large-n-runs", o.run.large_n_runs, "Runs of the large-N growth (at most --runs)")
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
-  cmd.add_option("--give-up-steps", o.give_up_steps,
+  cmd.add_option("--give-up-steps", o.run.give_up_steps,
                  "Fig. 10/11: a robot blocked k steps gives up with probability min(1, k/this) a step (§4.1); 0: it waits for ever")
       ->check(CLI::Range(0.0, 1e12))
       ->capture_default_str();
@@ -160,25 +160,13 @@ void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
 }
 
 int command_reproduce(const ReproduceCliOptions& c) {
-  experiments::ReproduceOptions o;
+  experiments::ReproduceOptions o = c.run;
   if (!experiments::parse_approach(c.dn_approach, o.dn_approach))
     return fail("--dn-approach: must be 'line' or 'axis_first', not '" + c.dn_approach + "'");
-  o.out = c.out;
-  o.runs = c.runs;
-  o.threads = c.threads;
-  o.resume = c.resume;
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
-  o.seed = c.seed;
   o.version = kVersion;
-  o.dn_max_blocks = c.dn_max_blocks;
-  o.dn_radius = c.dn_radius;
-  o.dn_approach_runs = c.dn_approach_runs;
-  o.large_n_max_blocks = c.large_n_max_blocks;
-  o.large_n_inert_max_blocks = c.large_n_inert_max_blocks;
-  o.large_n_runs = c.large_n_runs;
-  o.give_up_steps = c.give_up_steps;
   std::string error;
-  if (!make_out_dir(c.out, error)) return fail(error);
+  if (!make_out_dir(o.out, error)) return fail(error);
   experiments::ReproduceResult r;
   try {
     r = experiments::reproduce(o);
@@ -193,7 +181,7 @@ int command_reproduce(const ReproduceCliOptions& c) {
     if (script.empty()) {
       std::fprintf(stderr, "warning: scripts/plot_reproduce.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
       status = 1;
-    } else if (!run_python(script, {c.out}, error)) {
+    } else if (!run_python(script, {o.out}, error)) {
       std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
       status = 1;
     }
@@ -205,7 +193,7 @@ int command_reproduce(const ReproduceCliOptions& c) {
                 s["dn_exponent"]["communicative"].get<double>(), s["dn_exponent_stderr"]["communicative"].get<double>());
     std::printf("large-N exponent: inert %.3f, communicative %.3f (paper 1, 1/2)\n",
                 s["large_n_exponent"]["inert"].get<double>(), s["large_n_exponent"]["communicative"].get<double>());
-    std::printf("wrote %s (REPORT.md, summary.json, CSVs%s) in %.1f s\n", c.out.c_str(), status == 0 && !c.no_plots ? ", figures" : "",
+    std::printf("wrote %s (REPORT.md, summary.json, CSVs%s) in %.1f s\n", o.out.c_str(), status == 0 && !c.no_plots ? ", figures" : "",
                 s["wall_seconds"].get<double>());
   }
   return status;

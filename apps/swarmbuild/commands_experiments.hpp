@@ -7,24 +7,18 @@
 #include <cstdint>
 #include <string>
 
+#include "swarmbuild/experiments/perimeter_distance.hpp"
+#include "swarmbuild/experiments/reproduce.hpp"
+
 namespace swarmbuild::app {
 
+/// `reproduce`'s options: bound straight into the experiment's own options (whose defaults are
+/// the only ones), plus what only the command line has.
 struct ReproduceCliOptions {
-  std::string out;
-  int runs = 100;
-  int threads = 0;
-  bool resume = false;
+  experiments::ReproduceOptions run;
+  std::string dn_approach = experiments::to_string(experiments::Approach::line);
   bool quiet = false;
   bool no_plots = false;
-  std::uint64_t seed = 1;
-  std::int64_t dn_max_blocks = 2000;
-  double dn_radius = 1e6;
-  std::string dn_approach = "line";
-  int dn_approach_runs = 20;
-  std::int64_t large_n_max_blocks = 20000;
-  std::int64_t large_n_inert_max_blocks = 4000;
-  int large_n_runs = 10;
-  double give_up_steps = 50.0;
 };
 
 struct SweepCliOptions {
