@@ -1,11 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
-project(swarmbuild VERSION 0.1.0 LANGUAGES CXX)
+project(swarmbuild VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+include(GNUInstallDirs)
 
 option(SWARMBUILD_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(SWARMBUILD_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
@@ -16,13 +19,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-set(SWARMBUILD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-if(SWARMBUILD_WERROR)
-  list(APPEND SWARMBUILD_WARNINGS -Werror)
-endif()
-if(SWARMBUILD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+# warnings and sanitizers only for swarmbuild's own build, never forced on a parent project
+set(SWARMBUILD_WARNINGS "")
+if(PROJECT_IS_TOP_LEVEL)
+  set(SWARMBUILD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  if(SWARMBUILD_WERROR)
+    list(APPEND SWARMBUILD_WARNINGS -Werror)
+  endif()
+  if(SWARMBUILD_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
 endif()
 
 find_package(fmt REQUIRED)
@@ -30,9 +37,24 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/swarmbuild)
+
+# --- install: the libraries, the headers, the CLI, the plotting script, the CMake package --------
+install(TARGETS swarmbuild_core swarmbuild_experiments swarmbuild_io swarmbuild_render EXPORT swarmbuildTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS swarmbuild RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/swarmbuild DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(PROGRAMS scripts/plot_reproduce.py DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmbuild/scripts)
+install(EXPORT swarmbuildTargets NAMESPACE swarmbuild:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/swarmbuildConfig.cmake.in ${PROJECT_BINARY_DIR}/swarmbuildConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/swarmbuildConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/swarmbuildConfig.cmake ${PROJECT_BINARY_DIR}/swarmbuildConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
 
 if(SWARMBUILD_BUILD_TESTS)
   enable_testing()

@@ -7,13 +7,17 @@
 #include "swarmbuild/algorithms/inert.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 
 namespace swarmbuild {
 namespace {
 
-world::Scenario square(world::Algorithm a, int robots) {
+/// The algorithm argument of a benchmark: 0 inert, 1 communicative.
+const char* const kAlgorithms[] = {"inert", "communicative"};
+
+world::Scenario square(const std::string& a, int robots) {
   world::Params p;
   p.algorithm = a;
   p.robots = robots;
@@ -24,9 +28,10 @@ world::Scenario square(world::Algorithm a, int robots) {
 /// sim::step on the 21x21 square, measured per robot turn; the world is rebuilt (untimed)
 /// whenever it completes.
 void BM_RobotStep(benchmark::State& state) {
-  const auto a = static_cast<world::Algorithm>(state.range(0));
+  const std::string a = kAlgorithms[state.range(0)];
   const auto robots = static_cast<int>(state.range(1));
   const world::Scenario sc = square(a, robots);
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(a);
   world::World w = sim::make_world(sc);
   std::int64_t turns = 0;
   for (auto _ : state) {
@@ -36,7 +41,7 @@ void BM_RobotStep(benchmark::State& state) {
       state.ResumeTiming();
     }
     const std::int64_t before = w.counters.robot_steps;
-    sim::step(sc, w);
+    sim::step(sc, alg, w);
     turns += w.counters.robot_steps - before;
   }
   state.SetItemsProcessed(turns);
@@ -44,15 +49,15 @@ void BM_RobotStep(benchmark::State& state) {
 }
 BENCHMARK(BM_RobotStep)
     ->ArgNames({"algorithm", "robots"})
-    ->Args({static_cast<int>(world::Algorithm::communicative), 100})
-    ->Args({static_cast<int>(world::Algorithm::inert), 100})
-    ->Args({static_cast<int>(world::Algorithm::communicative), 10});
+    ->Args({1, 100})
+    ->Args({0, 100})
+    ->Args({1, 10});
 
 /// One perimeter move of a lone robot going round a fixed 21x21 structure: look, the corner
 /// rule of Algorithm 1, the left-hand move.
 void BM_PerimeterMove(benchmark::State& state) {
   world::Params p;
-  p.algorithm = world::Algorithm::inert;
+  p.algorithm = "inert";
   p.robots = 0;
   const world::Scenario sc = sim::unbounded_scenario(1'000'000, p);
   world::World w = sim::make_world(sc);
@@ -62,7 +67,7 @@ void BM_PerimeterMove(benchmark::State& state) {
   lattice::Cell pos{-11, -11};
   lattice::Dir heading = lattice::Dir::east;
   for (auto _ : state) {
-    const algorithms::LocalView v = algorithms::look(sc, w, pos);
+    const algorithms::LocalView v = algorithms::look(sc, w, pos, false);
     benchmark::DoNotOptimize(algorithms::corner_at(v, heading));
     heading = algorithms::perimeter_move(v, heading);
     pos = lattice::neighbour(pos, heading);
@@ -76,7 +81,7 @@ BENCHMARK(BM_PerimeterMove);
 void BM_MessageDelivery(benchmark::State& state) {
   const auto length = static_cast<int>(state.range(0));
   world::Params p;
-  p.algorithm = world::Algorithm::communicative;
+  p.algorithm = "communicative";
   p.robots = 0;
   p.message_delay = 1;
   const world::Scenario sc = sim::unbounded_scenario(1'000'000, p);

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/run.hpp"
@@ -15,9 +16,12 @@
 namespace swarmbuild {
 namespace {
 
+/// The algorithm argument of a benchmark: 0 inert, 1 communicative.
+const char* const kAlgorithms[] = {"inert", "communicative"};
+
 /// Complete builds of the 21x21 square, a new seed each; robot-steps per second.
 void BM_Build21x21(benchmark::State& state) {
-  const auto a = static_cast<world::Algorithm>(state.range(0));
+  const std::string a = kAlgorithms[state.range(0)];
   world::Params p;
   p.algorithm = a;
   p.robots = static_cast<int>(state.range(1));
@@ -36,10 +40,10 @@ void BM_Build21x21(benchmark::State& state) {
 }
 BENCHMARK(BM_Build21x21)
     ->ArgNames({"algorithm", "robots"})
-    ->Args({static_cast<int>(world::Algorithm::communicative), 100})
-    ->Args({static_cast<int>(world::Algorithm::inert), 100})
-    ->Args({static_cast<int>(world::Algorithm::communicative), 1})
-    ->Args({static_cast<int>(world::Algorithm::inert), 1})
+    ->Args({1, 100})
+    ->Args({0, 100})
+    ->Args({1, 1})
+    ->Args({0, 1})
     ->Unit(benchmark::kMillisecond);
 
 /// `swarmbuild reproduce --runs R` (R = $SWARMBUILD_BENCH_RUNS, default 100) into a temporary

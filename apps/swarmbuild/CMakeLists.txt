@@ -5,4 +5,4 @@ file(GLOB SWARMBUILD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_executable(swarmbuild ${SWARMBUILD_APP_SOURCES})
 target_include_directories(swarmbuild PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(swarmbuild PRIVATE ${SWARMBUILD_WARNINGS})
-target_link_libraries(swarmbuild PRIVATE swarmbuild::core CLI11::CLI11)
+target_link_libraries(swarmbuild PRIVATE swarmbuild::render fmt::fmt CLI11::CLI11)

@@ -2,15 +2,21 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <type_traits>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "demo_shape.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/experiments/run_config.hpp"
+#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
 #include "swarmbuild/render/terminal.hpp"
@@ -47,101 +53,123 @@ TargetOrError load_target(const std::string& file) {
   return t;
 }
 
+/// The run parameters and target: the config file's, then what the command line gave.
+bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params& p, std::string& error) {
+  target = o.target;
+  p = o.params;
+  if (o.config.empty()) return true;
+  experiments::RunConfig c;
+  try {
+    c = experiments::load_run_config(o.config);
+  } catch (const experiments::ConfigError& e) {
+    error = e.what();
+    return false;
+  }
+  // an option given on the command line wins over the file
+  world::for_each_param(p, [&](const world::ParamInfo& info, auto& member) {
+    const auto it = o.param_options.find(std::string(info.name));
+    if (it != o.param_options.end() && it->second->count() > 0) return;
+    (void)world::set_param(p, info.name, world::get_param(c.params, info.name));
+    (void)member;
+  });
+  if (target.given() == 0) target = c.target;
+  return true;
+}
+
 /// The scenario the options describe, or a message saying what is wrong with them.
-bool build_scenario(const RunOptions& o, world::Scenario& sc, std::string& name, std::string& error) {
-  world::Params p = o.params;
-  if (!world::parse_algorithm(o.algorithm, p.algorithm)) {
-    error = "--algorithm: must be 'communicative' or 'inert', not '" + o.algorithm + "'";
+bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& target, std::string& error) {
+  world::Params p;
+  if (!resolve_options(o, target, p, error)) return false;
+  if (target.given() != 1) {
+    error = target.given() == 0 && !o.config.empty()
+                ? "run: " + o.config + " names no target; give one of --shape FILE, --square N or --blocks N"
+                : "run: give exactly one of --shape FILE, --square N or --blocks N";
     return false;
   }
-  const int given = (o.shape_file.empty() ? 0 : 1) + (o.square > 0 ? 1 : 0) + (o.blocks > 0 ? 1 : 0);
-  if (given != 1) {
-    error = "run: give exactly one of --shape FILE, --square N or --blocks N";
+  if (std::string problem = sim::combination_problem(target, p); !problem.empty()) {
+    error = "--" + problem;
     return false;
   }
-  if (o.blocks > 0) {
-    if (p.caches > 0) {
-      error = "--caches: caches need a finite target (--shape or --square); unbounded growth (--blocks) would engulf them";
-      return false;
-    }
-    sc = sim::unbounded_scenario(o.blocks, p);
-    name = "unbounded, " + std::to_string(o.blocks) + " blocks";
+  if (target.blocks > 0) {
+    sc = sim::unbounded_scenario(target.blocks, p);
     return true;
   }
-  if (o.square > 0) {
-    sc = sim::square_scenario(o.square, p);
-    name = "square " + std::to_string(o.square);
+  if (target.square > 0) {
+    sc = sim::square_scenario(target.square, p);
     return true;
   }
-  if (p.algorithm == world::Algorithm::inert) {
-    error = "--algorithm inert: inert blocks cannot build a user-specified shape (paper §4.1); use --blocks N for an "
-            "unbounded sheet or --square N for the fenced square, or --algorithm communicative";
-    return false;
-  }
-  TargetOrError t = load_target(o.shape_file);
+  TargetOrError t = load_target(target.shape);
   if (!t.problems.empty()) {
     error = t.problems.front();
     // one line: the first problem, and how many more `shape check` would list
     if (t.problems.size() > 1)
-      error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " + o.shape_file + ")";
+      error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " + target.shape + ")";
     return false;
   }
   sc = sim::shape_scenario(std::move(t.shape), p);
-  name = t.name;
   return true;
 }
 
 }  // namespace
 
+void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::string, CLI::Option*>& options) {
+  world::for_each_param(params, [&](const world::ParamInfo& info, auto& member) {
+    using T = std::decay_t<decltype(member)>;
+    std::string help(info.help);
+    if (!info.unit.empty()) help += " [" + std::string(info.unit) + "]";
+    CLI::Option* opt = nullptr;
+    if constexpr (std::is_same_v<T, bool>) {
+      opt = cmd.add_flag(info.option(), member, help);
+    } else {
+      opt = cmd.add_option(info.option(), member, help)->capture_default_str();
+      if constexpr (std::is_same_v<T, std::string>) {
+        if (info.name == "algorithm")
+          opt->check(CLI::Validator(
+              [](std::string& name) {
+                return algorithms::find_algorithm(name) ? std::string()
+                                                        : "unknown algorithm '" + name + "' (known: " + algorithms::algorithm_names() + ")";
+              },
+              "NAME", "registered algorithm"));
+      } else if constexpr (!std::is_same_v<T, std::uint64_t>) {
+        opt->check(CLI::Range(static_cast<T>(info.lowest), static_cast<T>(info.highest)));
+      }
+    }
+    options[std::string(info.name)] = opt;
+  });
+}
+
 void add_run_options(CLI::App& run, RunOptions& o) {
-  run.add_option("--shape", o.shape_file, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)");
-  run.add_option("--square", o.square, "An N x N square target, marker at its centre (fenced square for inert blocks)")
-      ->check(CLI::Range(1, 4096));
-  run.add_option("--blocks", o.blocks, "Unbounded growth until N blocks (marker included) are placed")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{10'000'000}));
-  run.add_option("--algorithm", o.algorithm, "communicative (Algorithm 2) or inert (Algorithm 1)")->capture_default_str();
-  run.add_option("--robots", o.params.robots, "Number of robots")->check(CLI::Range(1, 100'000))->capture_default_str();
-  run.add_option("--seed", o.params.seed, "Random seed")->capture_default_str();
-  run.add_option("--max-steps", o.params.max_steps, "Stop unfinished after this many steps (default: a bound from the target size)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
-  run.add_option("--message-delay", o.params.message_delay, "Steps per block-to-block hop; 0 is instantaneous")
-      ->check(CLI::Range(0, 100'000))
-      ->capture_default_str();
-  run.add_option("--caches", o.params.caches, "Caches placed at random in the workspace (0: robots enter from a circle, L = 0)")
-      ->check(CLI::Range(0, 10'000))
-      ->capture_default_str();
-  run.add_option("--attach-time", o.params.attach_time, "A: steps to attach a block")->check(CLI::Range(1, 100'000))->capture_default_str();
-  run.add_option("--pickup-time", o.params.pickup_time, "Steps to pick a block up at a cache")->check(CLI::Range(0, 100'000))->capture_default_str();
-  run.add_option("--entry-radius", o.params.entry_radius, "Radius of the entry circle (0: a margin beyond the target)")
-      ->check(CLI::Range(0.0, 100'000.0));
-  run.add_option("--give-up-steps", o.params.give_up_steps,
-                 "A robot stuck k steps leaves with probability min(1, k/this) each step; 0 never gives up")
-      ->check(CLI::Range(0.0, 1e12))
-      ->capture_default_str();
-  run.add_option("--stall-steps", o.params.stall_steps, "Report the run stuck after this many steps without an attachment")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}))
-      ->capture_default_str();
+  run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)");
+  run.add_option("--square", o.target.square, "An N x N square target, marker at its centre (fenced square for inert blocks)")
+      ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
+  run.add_option("--blocks", o.target.blocks, "Unbounded growth until N blocks (marker included) are placed")
+      ->check(CLI::Range(std::int64_t{1}, sim::TargetSpec::kMaxBlocks));
+  run.add_option("--config", o.config,
+                 "Read the target and parameters from FILE: a TOML run config or a JSON summary written by --json "
+                 "(options given here override it)");
+  add_param_options(run, o.params, o.param_options);
   run.add_option("--json", o.json_file, "Write the summary as JSON to FILE, or '-' for standard output");
+  run.add_flag("--timing", o.timing, "Add the run's wall time (wall_seconds) to the JSON summary");
   run.add_option("--final", o.final_file, "Write the final structure as a text grid ('M' at the marker)");
   run.add_flag("--watch", o.watch, "Animate the run in the terminal");
   run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   run.add_flag("--quiet", o.quiet, "Print nothing but what --json asks for");
   add_render_options(run, o.render);
-  run.add_flag("--literal-rules", o.params.literal_rules,
-               "Communicative blocks exactly as the paper states them (whole rows; fails on many compound shapes)");
 }
 
 int command_run(const RunOptions& o) {
   world::Scenario sc;
-  std::string name;
+  sim::TargetSpec target;
   std::string error;
-  if (!build_scenario(o, sc, name, error)) return fail(error);
+  if (!build_scenario(o, sc, target, error)) return fail(error);
+  const std::string name = target.name();
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {
-    render::check_outputs(o.render, sc.params.algorithm == world::Algorithm::communicative);
-    if (!o.json_file.empty()) io::check_writable(o.json_file);
-    if (!o.final_file.empty()) io::check_writable(o.final_file);
-  } catch (const io::OutputError& e) {
+    render::check_outputs(o.render, alg.has_side_states());
+    if (!o.json_file.empty()) output::check_writable(o.json_file);
+    if (!o.final_file.empty()) output::check_writable(o.final_file);
+  } catch (const output::OutputError& e) {
     return fail(e.what());
   }
   world::World w = sim::make_world(sc);
@@ -154,20 +182,20 @@ int command_run(const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const experiments::Summary s = experiments::run(sc, w, observers);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json j = io::summary_to_json(s, name);
-  j["wall_seconds"] = seconds;
+  nlohmann::json j = io::summary_to_json(s, name, &target);
+  if (o.timing) j["wall_seconds"] = seconds;
   try {
-    if (!o.final_file.empty()) io::write_file_atomic(o.final_file, io::to_text_grid(w.block_cells()));
-    if (!o.json_file.empty()) io::write_file_atomic(o.json_file, j.dump(2) + "\n");
+    if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.block_cells()));
+    if (!o.json_file.empty()) output::write_file_atomic(o.json_file, j.dump(2) + "\n");
     if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
-  } catch (const io::OutputError& e) {
+  } catch (const output::OutputError& e) {
     return fail(e.what());
   }
   if (!o.quiet && o.json_file != "-") {
-    std::printf("%s: %s after %lld steps, %lld of %lld blocks, %d robots, %s blocks%s\n", name.c_str(),
+    std::printf("%s: %s after %lld steps, %lld of %lld blocks, %d robots, %s blocks, %.2f s%s\n", name.c_str(),
                 s.completed ? "completed" : (s.stuck ? "stuck" : "stopped at the step bound"),
                 static_cast<long long>(s.steps), static_cast<long long>(s.structure_blocks),
-                static_cast<long long>(s.target_blocks), s.params.robots, world::to_string(s.params.algorithm),
+                static_cast<long long>(s.target_blocks), s.params.robots, s.params.algorithm.c_str(), seconds,
                 s.stuck ? (" (" + s.stuck_reason + ")").c_str() : "");
   }
   return 0;
@@ -194,9 +222,9 @@ int command_demo(const DemoOptions& o) {
   const std::string final_path = (std::filesystem::path(o.out) / "final.txt").string();
   const std::string json_path = (std::filesystem::path(o.out) / "summary.json").string();
   try {
-    io::write_file_atomic(final_path, io::to_text_grid(w.block_cells()));
-    io::write_file_atomic(json_path, j.dump(2) + "\n");
-  } catch (const io::OutputError& e) {
+    output::write_file_atomic(final_path, io::to_text_grid(w.block_cells()));
+    output::write_file_atomic(json_path, j.dump(2) + "\n");
+  } catch (const output::OutputError& e) {
     return fail(e.what());
   }
   std::cout << "swarmbuild demo: 30 robots with communicative blocks build the MIT logo (paper Fig. 7)\n\n"
@@ -212,6 +240,36 @@ int command_shape_check(const std::string& file) {
     return 2;
   }
   std::printf("valid: %lld cells\n", static_cast<long long>(t.shape.size()));
+  return 0;
+}
+
+int command_algorithms() {
+  std::size_t width = 0;
+  for (const algorithms::Algorithm* a : algorithms::all_algorithms()) width = std::max(width, a->name().size());
+  for (const algorithms::Algorithm* a : algorithms::all_algorithms())
+    std::printf("%-*s  %s\n", static_cast<int>(width), std::string(a->name()).c_str(), std::string(a->description()).c_str());
+  return 0;
+}
+
+std::string params_markdown() {
+  std::string out = "| option | TOML / JSON key | default | range | unit | what it is |\n|---|---|---|---|---|---|\n";
+  for (const world::ParamInfo& p : world::param_table()) {
+    const std::string range = p.range_text();
+    out += fmt::format("| `{}` | `{}` | {} | {} | {} | {} |\n", p.option(), p.name, p.default_text, range, p.unit, p.help);
+  }
+  return out;
+}
+
+int command_params(bool markdown) {
+  if (markdown) {
+    std::fputs(params_markdown().c_str(), stdout);
+    return 0;
+  }
+  for (const world::ParamInfo& p : world::param_table()) {
+    const std::string range = p.ranged() ? " [" + p.range_text() + "]" : "";
+    std::printf("%-18s default %s%s%s\n    %s\n", p.option().c_str(), std::string(p.default_text).c_str(), range.c_str(),
+                p.unit.empty() ? "" : (" " + std::string(p.unit)).c_str(), std::string(p.help).c_str());
+  }
   return 0;
 }
 

@@ -3,22 +3,24 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "commands_render.hpp"
+#include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/world/scenario.hpp"
 
 namespace swarmbuild::app {
 
-inline constexpr const char* kVersion = "0.1.0";
 
 struct RunOptions {
-  std::string shape_file;
-  int square = 0;
-  std::int64_t blocks = 0;
-  std::string algorithm = "communicative";
-  /// The run parameters, bound to their options directly (the algorithm from `algorithm`).
+  sim::TargetSpec target;
+  /// The run parameters, bound to their options directly (made from world/params.hpp's table).
   world::Params params;
+  /// Each parameter's option, by parameter name (to tell what the command line gave).
+  std::map<std::string, CLI::Option*> param_options;
+  std::string config;
+  bool timing = false;
   std::string json_file;
   std::string final_file;
   bool watch = false;
@@ -32,9 +34,18 @@ struct DemoOptions {
   std::uint64_t seed = 1;
 };
 
+/// One option per parameter of the table, bound to `params`: `--message-delay` for
+/// message_delay, with its range, default and help; booleans are flags.
+void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::string, CLI::Option*>& options);
 void add_run_options(CLI::App& run, RunOptions& o);
 int command_run(const RunOptions& o);
 int command_demo(const DemoOptions& o);
 int command_shape_check(const std::string& file);
+/// `swarmbuild algorithms`: name and description of every registered algorithm.
+int command_algorithms();
+/// `swarmbuild params [--markdown]`: the parameter table.
+int command_params(bool markdown);
+/// The parameter table as docs/cli.md holds it (a test compares the two).
+[[nodiscard]] std::string params_markdown();
 
 }  // namespace swarmbuild::app

@@ -13,6 +13,7 @@
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
+#include "swarmbuild/version.hpp"
 
 namespace swarmbuild::app {
 
@@ -151,7 +152,13 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
 
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
   cmd.add_option("CONFIG", o.config, "Sweep config (TOML; docs/reproduce.md, examples/sweeps/)")->required();
-  cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json")->required();
+  cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json");
+  cmd.add_option("--set", o.set,
+                 "Override the config: KEY=VALUE (runs, seed, a target or a parameter; a list like robots=[1,5] "
+                 "sweeps it); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd.add_flag("--dry-run", o.dry_run, "List the grid's points and the run count, and run nothing");
   cmd.add_option("--threads", o.threads, "Worker threads (0: every core); results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
@@ -164,7 +171,7 @@ int command_reproduce(const ReproduceCliOptions& c) {
   if (!experiments::parse_approach(c.dn_approach, o.dn_approach))
     return fail("--dn-approach: must be 'line' or 'axis_first', not '" + c.dn_approach + "'");
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
-  o.version = kVersion;
+  o.version = std::string(swarmbuild::version());
   std::string error;
   if (!make_out_dir(o.out, error)) return fail(error);
   experiments::ReproduceResult r;
@@ -202,10 +209,24 @@ int command_reproduce(const ReproduceCliOptions& c) {
 int command_sweep(const SweepCliOptions& c) {
   experiments::SweepConfig cfg;
   try {
-    cfg = experiments::load_sweep_config(c.config, load_shape);
+    cfg = experiments::load_sweep_config(c.config, load_shape, c.set);
   } catch (const experiments::ConfigError& e) {
     return fail(e.what());
   }
+  if (c.dry_run) {
+    // one line a point: its index, its grid values and its target; then the totals
+    for (std::size_t p = 0; p < cfg.points.size(); ++p) {
+      std::string line = "point " + std::to_string(p) + ":";
+      for (std::size_t k = 0; k < cfg.grid_keys.size(); ++k)
+        line += " " + cfg.grid_keys[k] + "=" + cfg.points[p].values[k];
+      line += " (" + cfg.points[p].target_name + ")";
+      std::printf("%s\n", line.c_str());
+    }
+    std::printf("%zu points x %d runs = %zu runs\n", cfg.points.size(), cfg.runs,
+                cfg.points.size() * static_cast<std::size_t>(cfg.runs));
+    return 0;
+  }
+  if (c.out.empty()) return fail("sweep: --out DIR is required (or --dry-run)");
   std::string error;
   if (!make_out_dir(c.out, error)) return fail(error);
   experiments::SweepOptions so;
@@ -214,7 +235,7 @@ int command_sweep(const SweepCliOptions& c) {
   so.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   so.label = "sweep";
   try {
-    experiments::run_config_sweep(cfg, c.out, so, kVersion);
+    experiments::run_config_sweep(cfg, c.out, so, std::string(swarmbuild::version()));
   } catch (const experiments::SweepError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

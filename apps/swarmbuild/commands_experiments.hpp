@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "swarmbuild/experiments/perimeter_distance.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
@@ -27,6 +28,8 @@ struct SweepCliOptions {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
+  std::vector<std::string> set;
+  bool dry_run = false;
 };
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o);

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/render/trace.hpp"
 
 namespace swarmbuild::app {
@@ -57,7 +57,7 @@ int RenderCommands::run() const {
   try {
     render::check_outputs(options_, trace.has_sides);
     render::write_outputs(trace, options_, quiet_);
-  } catch (const io::OutputError& e) {
+  } catch (const output::OutputError& e) {
     return fail(e.what());
   }
   if (!quiet_)

@@ -10,12 +10,13 @@
 
 #include "commands.hpp"
 #include "commands_experiments.hpp"
+#include "swarmbuild/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace swarmbuild::app;
   CLI::App app{"swarmbuild: robot swarms building structures out of blocks (Werfel, Bar-Yam & Nagpal 2005)"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", std::string(kVersion));
+  app.set_version_flag("--version", std::string(swarmbuild::version()) + " (" + std::string(swarmbuild::git_commit()) + ")");
 
   RunOptions run_opts;
   CLI::App* run = app.add_subcommand("run", "Simulate a swarm building one target");
@@ -31,6 +32,11 @@ int main(int argc, char** argv) {
   std::string check_file;
   CLI::App* check = shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
   check->add_option("FILE", check_file, "Shape file (text grid, rectangles, or PNG)")->required();
+
+  CLI::App* algorithms = app.add_subcommand("algorithms", "List the registered construction algorithms, one line each");
+  bool params_markdown = false;
+  CLI::App* params = app.add_subcommand("params", "List every run parameter: option, default, range, unit and help");
+  params->add_flag("--markdown", params_markdown, "As the Markdown table of docs/cli.md");
 
   ReproduceCliOptions reproduce_opts;
   CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
@@ -55,6 +61,8 @@ int main(int argc, char** argv) {
   if (run->parsed()) return command_run(run_opts);
   if (demo->parsed()) return command_demo(demo_opts);
   if (check->parsed()) return command_shape_check(check_file);
+  if (algorithms->parsed()) return command_algorithms();
+  if (params->parsed()) return command_params(params_markdown);
   if (reproduce->parsed()) return command_reproduce(reproduce_opts);
   if (sweep->parsed()) return command_sweep(sweep_opts);
   if (render_commands->parsed()) return render_commands->run();

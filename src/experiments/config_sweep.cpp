@@ -6,11 +6,12 @@
 
 #include <fmt/format.h>
 
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/sim/step.hpp"
 
 namespace swarmbuild::experiments {
@@ -18,8 +19,7 @@ namespace swarmbuild::experiments {
 std::string sweep_header(const std::vector<std::string>& grid_keys) {
   std::string h = "point";
   for (const std::string& k : grid_keys) h += "," + k;
-  return h + ",run,seed,target,completed,stuck,steps,structure_blocks,target_blocks,refused_attachments,"
-             "messages_sent,give_ups,robot_moves,robot_steps,mean_perimeter_distance";
+  return h + ",run,seed,target," + result_csv_header();
 }
 
 void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
@@ -41,16 +41,13 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
       j.key = key;
       j.expected_rows = 1;
       j.cost = static_cast<double>(std::max<std::int64_t>(1, point.scenario.goal_blocks())) *
-               (point.scenario.params.algorithm == world::Algorithm::inert ? 2.0 : 1.0);
+               (algorithms::algorithm_named(point.scenario.params.algorithm).builds_shapes() ? 1.0 : 2.0);
       j.run = [&point, seed, key] {
         world::Scenario sc = point.scenario;
         sc.params.seed = seed;
         world::World w = sim::make_world(sc);
         const Summary s = experiments::run(sc, w);
-        return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.6f}\n", key, seed, csv_field(point.target_name),
-                           s.completed ? 1 : 0, s.stuck ? 1 : 0, s.steps, s.structure_blocks, s.target_blocks,
-                           s.refused_attachments, s.messages_sent, s.give_ups, s.robot_moves, w.counters.robot_steps,
-                           s.mean_perimeter_distance);
+        return fmt::format("{},{},{},{}\n", key, seed, csv_field(point.target_name), result_csv(s));
       };
       table.jobs.push_back(std::move(j));
     }
@@ -82,8 +79,8 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
                        "another --out or run without --resume");
   }
   try {
-    io::write_file_atomic(manifest_path, manifest.dump(2) + "\n");
-  } catch (const io::OutputError& e) {
+    output::write_file_atomic(manifest_path, manifest.dump(2) + "\n");
+  } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }
   std::vector<Table> tables{std::move(table)};

@@ -2,37 +2,15 @@
 
 #include <algorithm>
 
-#include "swarmbuild/algorithms/communicative.hpp"
-#include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 
 namespace swarmbuild::experiments {
 
-namespace comm = algorithms::communicative;
 using lattice::Cell;
-using lattice::Dir;
 
-namespace {
-
-/// Asks every block around `site`, as Algorithm 2's robot does: all must say yes.
-bool blocks_grant(const world::Scenario& sc, world::World& w, Cell site) {
-  // a refusal from any block settles it before anyone starts consulting its row
-  for (const Dir d : lattice::kAllDirs) {
-    const world::BlockId b = w.block_at(lattice::neighbour(site, d));
-    if (b.valid() && comm::peek(sc, w, b, lattice::opposite(d)) == comm::Answer::no) return false;
-  }
-  bool all_yes = true;
-  for (const Dir d : lattice::kAllDirs) {
-    const world::BlockId b = w.block_at(lattice::neighbour(site, d));
-    if (b.valid() && comm::answer(sc, w, b, lattice::opposite(d)) != comm::Answer::yes) all_yes = false;
-  }
-  return all_yes;
-}
-
-}  // namespace
-
-std::vector<LargeNStep> large_n_growth(world::Algorithm algorithm, std::int64_t max_blocks, std::uint64_t seed,
+std::vector<LargeNStep> large_n_growth(const std::string& algorithm, std::int64_t max_blocks, std::uint64_t seed,
                                        sim::Observer* observer) {
   world::Params p;
   p.algorithm = algorithm;
@@ -40,13 +18,13 @@ std::vector<LargeNStep> large_n_growth(world::Algorithm algorithm, std::int64_t 
   p.seed = seed;
   p.message_delay = 0;
   const world::Scenario sc = sim::unbounded_scenario(max_blocks, p);
-  world::World w = sim::make_world(sc);
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(algorithm);
+  world::World w = sim::make_world(sc, alg);
   if (observer) observer->on_start(sc, w);
   std::vector<LargeNStep> out;
   for (std::int64_t step = 1; static_cast<std::int64_t>(w.block_count()) < max_blocks; ++step) {
     // the sites legal at the start of the step
-    std::vector<Cell> sites = algorithm == world::Algorithm::inert ? algorithms::inert::permissible_sites(sc, w)
-                                                                   : comm::grantable_sites(sc, w);
+    std::vector<Cell> sites = alg.sites(sc, w);
     std::sort(sites.begin(), sites.end());
     for (std::size_t i = sites.size(); i > 1; --i)
       std::swap(sites[i - 1], sites[w.rng.below(static_cast<std::uint32_t>(i))]);
@@ -57,9 +35,9 @@ std::vector<LargeNStep> large_n_growth(world::Algorithm algorithm, std::int64_t 
     s.sites = static_cast<std::int64_t>(sites.size());
     for (const Cell c : sites) {
       if (!sim::attachment_legal(w, c)) continue;
-      if (algorithm == world::Algorithm::communicative && !blocks_grant(sc, w, c)) continue;
+      if (!alg.confirm_site(sc, w, c)) continue;
       const world::BlockId b = w.add_block(c);
-      if (algorithm == world::Algorithm::communicative) comm::on_attached(sc, w, b);
+      alg.on_attached(sc, w, b);
       ++s.attached;
       if (observer) observer->on_attach(sc, w, world::RobotId{}, c);
     }

@@ -1,5 +1,7 @@
 #include "swarmbuild/experiments/perimeter_distance.hpp"
 
+#include "swarmbuild/algorithms/registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -145,7 +147,8 @@ std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::sp
   const world::Scenario sc = sim::unbounded_scenario(o.max_blocks + 1, p);
   world::Scenario circle = sc;
   circle.params.entry_radius = o.radius;
-  world::World w = sim::make_world(sc);
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
+  world::World w = sim::make_world(sc, alg);
   world::Robot& robot = w.robots[0];
   DistanceRecorder recorder;
   std::vector<sim::Observer*> observers = {&recorder};
@@ -158,7 +161,7 @@ std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::sp
     if (!o.walk) {
       // the robot is far away: the messages in flight arrive before it does
       robot.phase = world::RobotPhase::idle;
-      while (!w.messages.empty()) sim::step(sc, w, extra);
+      while (!w.messages.empty()) sim::step(sc, alg, w, extra);
       // a random point of the large circle, and the robot's own path from it to the perimeter
       const double radius = sim::entry_radius(circle, w);
       const double theta = 2.0 * std::numbers::pi * w.rng.uniform();
@@ -182,7 +185,7 @@ std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::sp
       if (k > bound)
         throw std::runtime_error("D(n): no site found within " + std::to_string(bound) + " steps at n = " +
                                  std::to_string(w.block_count()));
-      sim::step(sc, w, observers);
+      sim::step(sc, alg, w, observers);
     }
     sample.d = recorder.last;
     d.push_back(sample);

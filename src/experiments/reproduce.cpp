@@ -11,14 +11,16 @@
 #include "swarmbuild/experiments/large_n.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/square_build.hpp"
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 
 namespace swarmbuild::experiments {
 
 namespace {
 
-using world::Algorithm;
-constexpr Algorithm kAlgorithms[] = {Algorithm::inert, Algorithm::communicative};
+/// The study compares the paper's two algorithms, by their registered names.
+using Algorithm = std::string;
+const std::string kInert = "inert";
+const std::string kAlgorithms[] = {kInert, "communicative"};
 
 int large_n_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs, o.large_n_runs)); }
 
@@ -27,16 +29,16 @@ std::string path_in(const std::string& dir, const char* name) { return (std::fil
 /// D(n) with the robots' approach `approach`: dn.csv (the main one) or dn_approach.csv.
 Table dn_table(const ReproduceOptions& o, const char* file, const char* experiment, Approach approach, int runs) {
   Table t{path_in(o.out, file), detail::kDnHeader, 2, {}};
-  for (const Algorithm a : kAlgorithms)
+  for (const Algorithm& a : kAlgorithms)
     for (int run = 0; run < runs; ++run) {
       Job j;
-      j.key = fmt::format("{},{}", world::to_string(a), run);
+      j.key = fmt::format("{},{}", a, run);
       // the axis-first approach grows inert blocks into a line: D ~ n/2, a quadratic run
       const double n = static_cast<double>(o.dn_max_blocks);
-      j.cost = approach == Approach::axis_first && a == Algorithm::inert ? n * n / 200.0
-                                                                         : n * (a == Algorithm::inert ? 4.0 : 8.0);
+      j.cost = approach == Approach::axis_first && a == kInert ? n * n / 200.0
+                                                                         : n * (a == kInert ? 4.0 : 8.0);
       j.expected_rows = static_cast<std::size_t>(o.dn_max_blocks);
-      const std::uint64_t seed = run_seed(o.seed, experiment, fmt::format("algorithm={}", world::to_string(a)),
+      const std::uint64_t seed = run_seed(o.seed, experiment, fmt::format("algorithm={}", a),
                                           static_cast<std::uint64_t>(run));
       DnOptions d;
       d.algorithm = a;
@@ -61,14 +63,14 @@ int approach_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.run
 
 Table large_n_table(const ReproduceOptions& o) {
   Table t{path_in(o.out, "large_n.csv"), detail::kLargeNHeader, 2, {}};
-  for (const Algorithm a : kAlgorithms)
+  for (const Algorithm& a : kAlgorithms)
     for (int run = 0; run < large_n_runs(o); ++run) {
       Job j;
-      j.key = fmt::format("{},{}", world::to_string(a), run);
-      const std::int64_t max = a == Algorithm::inert ? o.large_n_inert_max_blocks : o.large_n_max_blocks;
-      j.cost = a == Algorithm::inert ? static_cast<double>(max) * static_cast<double>(max) / 2000.0
+      j.key = fmt::format("{},{}", a, run);
+      const std::int64_t max = a == kInert ? o.large_n_inert_max_blocks : o.large_n_max_blocks;
+      j.cost = a == kInert ? static_cast<double>(max) * static_cast<double>(max) / 2000.0
                                      : static_cast<double>(max) * 2.0;
-      const std::uint64_t seed = run_seed(o.seed, "large_n", fmt::format("algorithm={}", world::to_string(a)),
+      const std::uint64_t seed = run_seed(o.seed, "large_n", fmt::format("algorithm={}", a),
                                           static_cast<std::uint64_t>(run));
       j.run = [a, seed, max, key = j.key] {
         std::string rows;
@@ -81,7 +83,7 @@ Table large_n_table(const ReproduceOptions& o) {
   return t;
 }
 
-SquareBuild square_build(const ReproduceOptions& o, Algorithm a, int robots) {
+SquareBuild square_build(const ReproduceOptions& o, const Algorithm& a, int robots) {
   SquareBuild b;
   b.algorithm = a;
   b.robots = robots;
@@ -92,22 +94,22 @@ SquareBuild square_build(const ReproduceOptions& o, Algorithm a, int robots) {
 }
 
 /// A rough cost: robot turns, more for crowded inert builds, which may gridlock.
-double square_cost(Algorithm a, int robots) {
-  const double base = a == Algorithm::inert ? 14000.0 : 10000.0;
-  const double crowd = a == Algorithm::inert && robots >= 50 ? 4.0 : 1.0;
+double square_cost(const Algorithm& a, int robots) {
+  const double base = a == kInert ? 14000.0 : 10000.0;
+  const double crowd = a == kInert && robots >= 50 ? 4.0 : 1.0;
   return base * crowd * (1.0 + 0.02 * robots);
 }
 
 Table robots_table(const ReproduceOptions& o) {
   Table t{path_in(o.out, "robots.csv"), detail::kRobotsHeader, 3, {}};
-  for (const Algorithm a : kAlgorithms)
+  for (const Algorithm& a : kAlgorithms)
     for (const int n : o.robot_counts)
       for (int run = 0; run < o.runs; ++run) {
         Job j;
-        j.key = fmt::format("{},{},{}", world::to_string(a), n, run);
+        j.key = fmt::format("{},{},{}", a, n, run);
         j.cost = square_cost(a, n) / 1000.0;
         j.expected_rows = 1;
-        const std::uint64_t seed = run_seed(o.seed, "robots", fmt::format("algorithm={};robots={}", world::to_string(a), n),
+        const std::uint64_t seed = run_seed(o.seed, "robots", fmt::format("algorithm={};robots={}", a, n),
                                             static_cast<std::uint64_t>(run));
         j.run = [b = square_build(o, a, n), seed, key = j.key] {
           const SquareBuildResult r = run_square_build(b, seed);
@@ -122,13 +124,13 @@ Table robots_table(const ReproduceOptions& o) {
 
 Table sites_table(const ReproduceOptions& o) {
   Table t{path_in(o.out, "sites.csv"), detail::kSitesHeader, 3, {}};
-  for (const Algorithm a : kAlgorithms)
+  for (const Algorithm& a : kAlgorithms)
     for (const int n : o.sites_robots)
       for (int run = 0; run < o.runs; ++run) {
         Job j;
-        j.key = fmt::format("{},{},{}", world::to_string(a), n, run);
+        j.key = fmt::format("{},{},{}", a, n, run);
         j.cost = square_cost(a, n) / 500.0;
-        const std::uint64_t seed = run_seed(o.seed, "sites", fmt::format("algorithm={};robots={}", world::to_string(a), n),
+        const std::uint64_t seed = run_seed(o.seed, "sites", fmt::format("algorithm={};robots={}", a, n),
                                             static_cast<std::uint64_t>(run));
         const std::int64_t every = std::max<std::int64_t>(1, o.sites_scaled_every / std::max(1, n));
         j.run = [b = square_build(o, a, n), seed, every, n, key = j.key] {
@@ -157,19 +159,19 @@ std::string read_text(const std::string& path) {
 std::string large_n_cells(const ReproduceOptions& o, int steps) {
   struct Recorder final : sim::Observer {
     std::string rows;
-    const char* alg = "";
+    std::string alg;
     void on_attach(const world::Scenario& /*sc*/, const world::World& w, world::RobotId /*r*/, lattice::Cell c) override {
       rows += fmt::format("{},{},{},{}\n", alg, c.x, c.y, w.step);
     }
   };
   std::string out = "algorithm,x,y,step\n";
-  for (const Algorithm a : kAlgorithms) {
+  for (const Algorithm& a : kAlgorithms) {
     Recorder rec;
-    rec.alg = world::to_string(a);
+    rec.alg = a;
     rec.rows = fmt::format("{},0,0,0\n", rec.alg);
     // the growth's first steps: stop once `steps` steps are done
-    const std::int64_t cap = a == Algorithm::inert ? 1 + 4 * steps : 1 + 2 * steps * (steps + 1);
-    (void)large_n_growth(a, cap, run_seed(o.seed, "large_n", fmt::format("algorithm={}", world::to_string(a)), 0), &rec);
+    const std::int64_t cap = a == kInert ? 1 + 4 * steps : 1 + 2 * steps * (steps + 1);
+    (void)large_n_growth(a, cap, run_seed(o.seed, "large_n", fmt::format("algorithm={}", a), 0), &rec);
     out += rec.rows;
   }
   return out;
@@ -236,8 +238,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       "run_seed(base, experiment, params, run): splitmix64 mixes of the base seed with FNV-1a of the experiment "
       "name ('dn', 'large_n', 'robots', 'sites'), FNV-1a of the parameters ('algorithm=inert', "
       "'algorithm=inert;robots=5') and the run index (include/swarmbuild/experiments/seeds.hpp)";
-  for (const Algorithm a : kAlgorithms) {
-    const std::string alg = world::to_string(a);
+  for (const Algorithm& a : kAlgorithms) {
+    const std::string alg = a;
     for (int run = 0; run < o.runs; ++run) {
       const auto r = static_cast<std::uint64_t>(run);
       manifest["seeds"]["dn.csv"][alg + "," + std::to_string(run)] = run_seed(o.seed, "dn", "algorithm=" + alg, r);
@@ -256,8 +258,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     }
   }
   try {
-    io::write_file_atomic(manifest_path, manifest.dump(1) + "\n");
-  } catch (const io::OutputError& e) {
+    output::write_file_atomic(manifest_path, manifest.dump(1) + "\n");
+  } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }
 
@@ -287,10 +289,10 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   const std::string summary_path = path_in(o.out, "summary.json");
   const std::string report_path = path_in(o.out, "REPORT.md");
   try {
-    io::write_file_atomic(cells_path, large_n_cells(o, 8));
-    io::write_file_atomic(summary_path, result.summary.dump(2) + "\n");
-    io::write_file_atomic(report_path, detail::report_markdown(o, result.summary));
-  } catch (const io::OutputError& e) {
+    output::write_file_atomic(cells_path, large_n_cells(o, 8));
+    output::write_file_atomic(summary_path, result.summary.dump(2) + "\n");
+    output::write_file_atomic(report_path, detail::report_markdown(o, result.summary));
+  } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }
   for (const Table& t : tables) result.files.push_back(t.path);

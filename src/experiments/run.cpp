@@ -1,10 +1,52 @@
 #include "swarmbuild/experiments/run.hpp"
 
-#include "swarmbuild/algorithms/communicative.hpp"
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 
 namespace swarmbuild::experiments {
+
+namespace {
+
+template <class T>
+constexpr std::string_view type_name() {
+  if constexpr (std::is_same_v<T, bool>) return "bool";
+  else if constexpr (std::is_floating_point_v<T>) return "number";
+  else return "integer";
+}
+
+#define SWARMBUILD_RESULT_ROW(type, member, help) ResultInfo{#member, type_name<type>(), help},
+const ResultInfo kResults[] = {SWARMBUILD_RUN_RESULTS(SWARMBUILD_RESULT_ROW)};
+#undef SWARMBUILD_RESULT_ROW
+
+}  // namespace
+
+std::span<const ResultInfo> result_table() { return kResults; }
+
+std::string result_csv_header() {
+  std::string out;
+  for (const ResultInfo& r : kResults) {
+    if (!out.empty()) out += ',';
+    out.append(r.name);
+  }
+  return out;
+}
+
+std::string result_csv(const Summary& s) {
+  std::string out;
+  for_each_result(s, [&](const ResultInfo&, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if (!out.empty()) out += ',';
+    if constexpr (std::is_same_v<T, bool>) out += v ? '1' : '0';
+    else if constexpr (std::is_floating_point_v<T>) out += fmt::format("{:.6f}", v);
+    else out += std::to_string(v);
+  });
+  return out;
+}
 
 bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
   const std::int64_t idle = w.step - w.counters.last_attach_step;
@@ -12,11 +54,11 @@ bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
     if (reason) *reason = "no block attached for " + std::to_string(sc.params.stall_steps) + " steps";
     return true;
   }
-  if (sc.params.algorithm != world::Algorithm::communicative || idle < 64 || sim::complete(sc, w)) return false;
+  if (idle < 64 || sim::complete(sc, w)) return false;
   if (!w.messages.empty() || !w.immediate.empty()) return false;
   for (const world::Robot& r : w.robots)
     if (r.phase == world::RobotPhase::attaching) return false;
-  if (algorithms::communicative::any_grantable_site(sc, w)) return false;
+  if (algorithms::algorithm_named(sc.params.algorithm).may_progress(sc, w)) return false;
   if (reason) *reason = "no site can be granted and no message is in flight";
   return true;
 }
@@ -24,9 +66,10 @@ bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
 Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers) {
   for (sim::Observer* o : observers) o->on_start(sc, w);
   const std::int64_t max_steps = sc.params.max_steps > 0 ? sc.params.max_steps : sim::default_max_steps(sc);
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   Summary s;
   while (!sim::complete(sc, w) && w.step < max_steps) {
-    sim::step(sc, w, observers);
+    sim::step(sc, alg, w, observers);
     // the exact check is cheap next to a step only when done now and then
     if ((w.step & 63) == 0 && detect_stuck(sc, w, &s.stuck_reason)) {
       s.stuck = true;
@@ -43,11 +86,13 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
   s.messages_sent = w.counters.messages_sent;
   s.give_ups = w.counters.give_ups;
   s.robot_moves = w.counters.robot_moves;
+  s.robot_steps = w.counters.robot_steps;
   s.mean_perimeter_distance = w.counters.attachments > 0
                                   ? static_cast<double>(w.counters.perimeter_moves_at_attach) /
                                         static_cast<double>(w.counters.attachments)
                                   : 0.0;
   s.params = sc.params;
+  s.block_limit = sc.block_limit;
   for (sim::Observer* o : observers) o->on_finish(sc, w);
   return s;
 }

@@ -1,7 +1,6 @@
 #include "swarmbuild/experiments/square_build.hpp"
 
-#include "swarmbuild/algorithms/communicative.hpp"
-#include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 
@@ -21,9 +20,7 @@ world::Scenario square_build_scenario(const SquareBuild& b, std::uint64_t seed) 
 
 std::int64_t available_sites(const world::Scenario& sc, const world::World& w) {
   if (sim::complete(sc, w)) return 0;
-  const auto n = sc.params.algorithm == world::Algorithm::inert
-                     ? algorithms::inert::permissible_sites(sc, w).size()
-                     : algorithms::communicative::grantable_sites(sc, w).size();
+  const auto n = algorithms::algorithm_named(sc.params.algorithm).sites(sc, w).size();
   return static_cast<std::int64_t>(n);
 }
 

@@ -17,7 +17,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -155,8 +155,8 @@ std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, 
     ++recorded;
   }
   try {
-    io::write_file_atomic(t.path, kept);
-  } catch (const io::OutputError& e) {
+    output::write_file_atomic(t.path, kept);
+  } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }
   return recorded;
@@ -245,13 +245,13 @@ std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions&
         out[t].resumed = load_recorded(table, index, out[t].rows_by_job, have);
       } else {
         try {
-          io::write_file_atomic(table.path, table.header + "\n");
-        } catch (const io::OutputError& e) {
+          output::write_file_atomic(table.path, table.header + "\n");
+        } catch (const output::OutputError& e) {
           throw SweepError(e.what());
         }
       }
       // an empty file (killed before its header) is started afresh
-      if (std::filesystem::file_size(table.path, ec) == 0) io::write_file_atomic(table.path, table.header + "\n");
+      if (std::filesystem::file_size(table.path, ec) == 0) output::write_file_atomic(table.path, table.header + "\n");
       fds[t] = ::open(table.path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
       if (fds[t] < 0) throw SweepError(table.path + ": cannot write: " + std::strerror(errno));
       for (std::size_t j = 0; j < table.jobs.size(); ++j)
@@ -311,8 +311,8 @@ std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions&
     std::string content = tables[t].header + "\n";
     for (const std::string& rows : out[t].rows_by_job) content += rows;
     try {
-      io::write_file_atomic(tables[t].path, content);
-    } catch (const io::OutputError& e) {
+      output::write_file_atomic(tables[t].path, content);
+    } catch (const output::OutputError& e) {
       throw SweepError(e.what());
     }
   }

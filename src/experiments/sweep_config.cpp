@@ -5,207 +5,108 @@
 #include <map>
 #include <optional>
 
-#include <fmt/format.h>
-
-#include <toml++/toml.h>
-
+#include "config_values.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 
 namespace swarmbuild::experiments {
 
 namespace {
 
-enum class Kind : std::uint8_t { integer, real, boolean, text };
+using world::ParamValue;
 
-struct Spec {
-  const char* name;
-  Kind kind;
-  double lo;
-  double hi;
-  bool target;
+/// The target keys, then every parameter of the table but the seed (a sweep's base seed is its
+/// own top-level key, and each run's seed is derived from it).
+struct Key {
+  std::string name;
+  bool target = false;
+  const world::ParamInfo* param = nullptr;
 };
 
-// the parameters a config may set: targets first, then world::Params, in canonical order
-const Spec kSpecs[] = {
-    {"square", Kind::integer, 1, 4096, true},
-    {"blocks", Kind::integer, 1, 10'000'000, true},
-    {"shape", Kind::text, 0, 0, true},
-    {"algorithm", Kind::text, 0, 0, false},
-    {"robots", Kind::integer, 1, 100'000, false},
-    {"max_steps", Kind::integer, 1, 1e12, false},
-    {"message_delay", Kind::integer, 0, 100'000, false},
-    {"attach_time", Kind::integer, 1, 100'000, false},
-    {"pickup_time", Kind::integer, 0, 100'000, false},
-    {"entry_radius", Kind::real, 0, 100'000, false},
-    {"entry_margin", Kind::integer, 0, 100'000, false},
-    {"caches", Kind::integer, 0, 10'000, false},
-    {"give_up_steps", Kind::real, 0, 1e12, false},
-    {"stall_steps", Kind::integer, 1, 1e12, false},
-    {"literal_rules", Kind::boolean, 0, 0, false},
-};
+const std::vector<Key>& keys() {
+  static const std::vector<Key> k = [] {
+    std::vector<Key> out{{"square", true, nullptr}, {"blocks", true, nullptr}, {"shape", true, nullptr}};
+    for (const world::ParamInfo& p : world::param_table())
+      if (p.name != "seed") out.push_back({std::string(p.name), false, &p});
+    return out;
+  }();
+  return k;
+}
 
-const Spec* find_spec(std::string_view name) {
-  for (const Spec& s : kSpecs)
-    if (name == s.name) return &s;
+const Key* find_key(std::string_view name) {
+  for (const Key& k : keys())
+    if (k.name == name) return &k;
   return nullptr;
 }
 
 std::string known_names() {
   std::string out;
-  for (const Spec& s : kSpecs) out += (out.empty() ? "" : ", ") + std::string(s.name);
+  for (const Key& k : keys()) out += (out.empty() ? "" : ", ") + k.name;
   return out;
 }
 
 /// One value from the file, with where it was written.
 struct Value {
-  Kind kind = Kind::integer;
-  std::int64_t i = 0;
-  double r = 0.0;
-  bool b = false;
-  std::string s;
+  ParamValue v;
   std::string where;  // "FILE:LINE:COLUMN"
 };
 
-std::string where(const std::string& file, const toml::source_region& src) {
-  if (src.begin.line == 0) return file;
-  return fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column);
-}
+using detail::where;
 
 [[noreturn]] void fail(const std::string& at, const std::string& message) { throw ConfigError(at + ": " + message); }
 
-const char* kind_name(Kind k) {
-  switch (k) {
-    case Kind::integer: return "an integer";
-    case Kind::real: return "a number";
-    case Kind::boolean: return "true or false";
-    case Kind::text: return "a string";
-  }
-  return "?";
-}
-
-/// Reads `node` as a value of `spec`, checking type and range.
-Value read_value(const std::string& file, const Spec& spec, const toml::node& node) {
+/// Reads `node` as a value of `key`, checking type and range (the table's, for parameters).
+Value read_value(const std::string& file, const Key& key, const toml::node& node) {
   Value v;
-  v.kind = spec.kind;
   v.where = where(file, node.source());
-  switch (spec.kind) {
-    case Kind::integer:
-      if (!node.is_integer()) fail(v.where, fmt::format("{}: expected {}", spec.name, kind_name(spec.kind)));
-      v.i = node.as_integer()->get();
-      if (static_cast<double>(v.i) < spec.lo || static_cast<double>(v.i) > spec.hi)
-        fail(v.where, fmt::format("{}: {} is out of range {:g}..{:g}", spec.name, v.i, spec.lo, spec.hi));
-      break;
-    case Kind::real:
-      if (node.is_integer()) {
-        v.r = static_cast<double>(node.as_integer()->get());
-      } else if (node.is_floating_point()) {
-        v.r = node.as_floating_point()->get();
-      } else {
-        fail(v.where, fmt::format("{}: expected {}", spec.name, kind_name(spec.kind)));
-      }
-      if (!(v.r >= spec.lo && v.r <= spec.hi))
-        fail(v.where, fmt::format("{}: {:g} is out of range {:g}..{:g}", spec.name, v.r, spec.lo, spec.hi));
-      break;
-    case Kind::boolean:
-      if (!node.is_boolean()) fail(v.where, fmt::format("{}: expected {}", spec.name, kind_name(spec.kind)));
-      v.b = node.as_boolean()->get();
-      break;
-    case Kind::text:
-      if (!node.is_string()) fail(v.where, fmt::format("{}: expected {}", spec.name, kind_name(spec.kind)));
-      v.s = node.as_string()->get();
-      if (std::string_view(spec.name) == "algorithm") {
-        world::Algorithm a{};
-        if (!world::parse_algorithm(v.s, a))
-          fail(v.where, "algorithm: must be 'communicative' or 'inert', not '" + v.s + "'");
-      }
-      if (std::string_view(spec.name) == "shape" && v.s.empty()) fail(v.where, "shape: empty file name");
-      break;
+  const std::optional<ParamValue> raw = detail::toml_value(node);
+  if (key.target) {
+    if (key.name == "shape") {
+      if (!node.is_string()) fail(v.where, "shape: expected a string");
+      v.v = node.as_string()->get();
+      if (std::get<std::string>(v.v).empty()) fail(v.where, "shape: empty file name");
+      return v;
+    }
+    if (!node.is_integer()) fail(v.where, key.name + ": expected an integer");
+    const std::int64_t n = node.as_integer()->get();
+    const std::int64_t hi = key.name == "square" ? sim::TargetSpec::kMaxSquare : sim::TargetSpec::kMaxBlocks;
+    if (n < 1 || n > hi) fail(v.where, fmt::format("{}: {} is out of range 1..{}", key.name, n, hi));
+    v.v = n;
+    return v;
   }
+  world::Params scratch;
+  if (!raw) fail(v.where, key.name + ": expected a single value");
+  const std::string problem = world::set_param(scratch, key.name, *raw);
+  if (!problem.empty()) fail(v.where, problem);
+  if (key.name == "algorithm" && algorithms::find_algorithm(scratch.algorithm) == nullptr)
+    fail(v.where, "algorithm: unknown algorithm '" + scratch.algorithm + "' (known: " + algorithms::algorithm_names() +
+                      ")");
+  v.v = world::get_param(scratch, key.name);
   return v;
 }
 
-std::string text_of(const Value& v) {
-  switch (v.kind) {
-    case Kind::integer: return std::to_string(v.i);
-    case Kind::real: return fmt::format("{}", v.r);
-    case Kind::boolean: return v.b ? "true" : "false";
-    case Kind::text: return v.s;
-  }
-  return "";
-}
+std::string text_of(const Value& v) { return world::value_text(v.v); }
 
-nlohmann::json json_of(const Value& v) {
-  switch (v.kind) {
-    case Kind::integer: return v.i;
-    case Kind::real: return v.r;
-    case Kind::boolean: return v.b;
-    case Kind::text: return v.s;
-  }
-  return nullptr;
+nlohmann::json json_of(const ParamValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
 }
+nlohmann::json json_of(const Value& v) { return json_of(v.v); }
 
-/// Applies a parameter value to `p`.
-void apply(world::Params& p, std::string_view name, const Value& v) {
-  if (name == "algorithm") (void)world::parse_algorithm(v.s, p.algorithm);
-  else if (name == "robots") p.robots = static_cast<int>(v.i);
-  else if (name == "max_steps") p.max_steps = v.i;
-  else if (name == "message_delay") p.message_delay = static_cast<int>(v.i);
-  else if (name == "attach_time") p.attach_time = static_cast<int>(v.i);
-  else if (name == "pickup_time") p.pickup_time = static_cast<int>(v.i);
-  else if (name == "entry_radius") p.entry_radius = v.r;
-  else if (name == "entry_margin") p.entry_margin = static_cast<int>(v.i);
-  else if (name == "caches") p.caches = static_cast<int>(v.i);
-  else if (name == "give_up_steps") p.give_up_steps = v.r;
-  else if (name == "stall_steps") p.stall_steps = v.i;
-  else if (name == "literal_rules") p.literal_rules = v.b;
-}
-
-/// The value of every parameter of `p`, as config values (for the resolved config).
-std::vector<std::pair<std::string, Value>> params_values(const world::Params& p) {
-  const auto integer = [](std::int64_t i) {
-    Value v;
-    v.kind = Kind::integer;
-    v.i = i;
-    return v;
-  };
-  const auto real = [](double r) {
-    Value v;
-    v.kind = Kind::real;
-    v.r = r;
-    return v;
-  };
-  Value alg;
-  alg.kind = Kind::text;
-  alg.s = world::to_string(p.algorithm);
-  Value lit;
-  lit.kind = Kind::boolean;
-  lit.b = p.literal_rules;
-  return {{"algorithm", alg},
-          {"robots", integer(p.robots)},
-          {"max_steps", integer(p.max_steps)},
-          {"message_delay", integer(p.message_delay)},
-          {"attach_time", integer(p.attach_time)},
-          {"pickup_time", integer(p.pickup_time)},
-          {"entry_radius", real(p.entry_radius)},
-          {"entry_margin", integer(p.entry_margin)},
-          {"caches", integer(p.caches)},
-          {"give_up_steps", real(p.give_up_steps)},
-          {"stall_steps", integer(p.stall_steps)},
-          {"literal_rules", lit}};
-}
+std::int64_t integer_of(const Value& v) { return std::get<std::int64_t>(v.v); }
 
 }  // namespace
 
 const std::vector<std::string>& sweep_parameter_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const Spec& s : kSpecs) n.emplace_back(s.name);
+    for (const Key& k : keys()) n.push_back(k.name);
     return n;
   }();
   return names;
 }
 
-SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape) {
+SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape,
+                              const std::vector<std::string>& overrides) {
   toml::table root;
   try {
     root = toml::parse_file(path);
@@ -219,7 +120,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
   std::map<std::string, Value> fixed;
   std::vector<std::pair<std::string, std::vector<Value>>> grid;
   const auto add_fixed = [&](const std::string& key, const toml::node& node, const std::string& at, bool target_table) {
-    const Spec* spec = find_spec(key);
+    if (key == "seed") fail(at, "seed: a sweep's base seed is a top-level key (seed = 1), not a run parameter");
+    const Key* spec = find_key(key);
     if (!spec) fail(at, "unknown parameter '" + key + "' (known: " + known_names() + ")");
     if (target_table && !spec->target) fail(at, "'" + key + "' is a run parameter: put it in [params], not [target]");
     if (!target_table && spec->target) fail(at, "'" + key + "' is a target: put it in [target], not [params]");
@@ -256,7 +158,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
         const toml::node& gnode = *gnodep;
         const std::string name(gk.str());
         const std::string gat = where(path, gk.source());
-        const Spec* spec = find_spec(name);
+        if (name == "seed") fail(gat, "seed: a sweep's base seed is a top-level key (seed = 1), not a grid key");
+        const Key* spec = find_key(name);
         if (!spec) fail(gat, "unknown parameter '" + name + "' (known: " + known_names() + ")");
         if (!gnode.is_array() || gnode.as_array()->empty())
           fail(where(path, gnode.source()), "grid." + name + ": expected a non-empty list of values, like [1, 2, 3]");
@@ -266,6 +169,58 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       }
     } else {
       fail(at, "unknown key '" + key + "' (a sweep config has runs, seed, [target], [params] and [grid])");
+    }
+  }
+  // overrides from the command line (--set KEY=VALUE) replace what the file says
+  for (const std::string& o : overrides) {
+    const std::string at = "--set " + o;
+    const std::size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) fail(at, "expected KEY=VALUE, like runs=2 or robots=[1,5]");
+    const std::string key = o.substr(0, eq);
+    toml::table t;
+    try {
+      t = detail::parse_set_value(o.substr(eq + 1));
+    } catch (const toml::parse_error& e) {
+      fail(at, std::string(e.description()));
+    }
+    const toml::node& node = *t.get("v");
+    if (key == "runs" || key == "seed") {
+      if (!node.is_integer()) fail(at, key + ": expected an integer");
+      const std::int64_t n = node.as_integer()->get();
+      if (key == "runs" && (n < 1 || n > 1'000'000)) fail(at, fmt::format("runs: {} is out of range 1..1000000", n));
+      if (key == "seed" && n < 0) fail(at, "seed: expected a non-negative integer");
+      if (key == "runs") cfg.runs = static_cast<int>(n);
+      else cfg.seed = static_cast<std::uint64_t>(n);
+      continue;
+    }
+    const Key* spec = find_key(key);
+    if (!spec) fail(at, "unknown parameter '" + key + "' (known: runs, seed, " + known_names() + ")");
+    std::erase_if(grid, [&](const auto& g) { return g.first == key; });
+    fixed.erase(key);
+    if (const toml::array* list = node.as_array()) {
+      if (list->empty()) fail(at, key + ": expected a non-empty list of values");
+      std::vector<Value> values;
+      for (const toml::node& e : *list) {
+        Value v = read_value(at, *spec, e);
+        v.where = at;
+        values.push_back(std::move(v));
+      }
+      grid.emplace_back(key, std::move(values));
+    } else {
+      Value v = read_value(at, *spec, node);
+      v.where = at;
+      fixed[key] = std::move(v);
+    }
+  }
+  // a target given on the command line replaces the file's target of another kind
+  for (const std::string& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    const Key* spec = find_key(key);
+    if (spec == nullptr || !spec->target) continue;
+    for (const char* other : {"square", "blocks", "shape"}) {
+      if (key == other) continue;
+      fixed.erase(other);
+      std::erase_if(grid, [&](const auto& g) { return g.first == other; });
     }
   }
   // a parameter is either fixed or swept, and there is exactly one kind of target
@@ -310,32 +265,34 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     }
     for (const auto& [name, values] : grid) point.values.push_back(text_of(at[name]));
     world::Params p;
-    for (const auto& [name, v] : at) apply(p, name, v);
+    for (const auto& [name, v] : at)
+      if (!find_key(name)->target) (void)world::set_param(p, name, v.v);
     // the target, and the combinations the CLI refuses too
-    if (at.count("square")) {
-      point.scenario = sim::square_scenario(static_cast<int>(at["square"].i), p);
-      point.target_name = "square " + std::to_string(at["square"].i);
-    } else if (at.count("blocks")) {
-      if (p.caches > 0)
-        fail(at.count("caches") ? at["caches"].where : at["blocks"].where,
-             "caches: caches need a finite target (square or shape); unbounded growth (blocks) would engulf them");
-      point.scenario = sim::unbounded_scenario(at["blocks"].i, p);
-      point.target_name = "unbounded, " + std::to_string(at["blocks"].i) + " blocks";
+    sim::TargetSpec spec;
+    if (at.count("square")) spec.square = static_cast<int>(integer_of(at["square"]));
+    if (at.count("blocks")) spec.blocks = integer_of(at["blocks"]);
+    if (at.count("shape")) spec.shape = std::get<std::string>(at["shape"].v);
+    if (const std::string problem = sim::combination_problem(spec, p); !problem.empty()) {
+      // point at the value at fault: the parameter the message names, else the target
+      const std::string named = problem.substr(0, problem.find_first_of(": "));
+      const std::string target_key = spec.square > 0 ? "square" : (spec.blocks > 0 ? "blocks" : "shape");
+      fail(at.count(named) ? at[named].where : at[target_key].where, problem);
+    }
+    point.target_name = spec.name();
+    if (spec.square > 0) {
+      point.scenario = sim::square_scenario(spec.square, p);
+    } else if (spec.blocks > 0) {
+      point.scenario = sim::unbounded_scenario(spec.blocks, p);
     } else {
       const Value& sv = at["shape"];
-      if (p.algorithm == world::Algorithm::inert)
-        fail(at.count("algorithm") ? at["algorithm"].where : sv.where,
-             "algorithm inert: inert blocks cannot build a user-specified shape (paper §4.1); use square or blocks, or "
-             "algorithm = \"communicative\"");
-      const std::string file = std::filesystem::path(sv.s).is_absolute() ? sv.s : (base / sv.s).string();
+      const std::string file = std::filesystem::path(spec.shape).is_absolute() ? spec.shape : (base / spec.shape).string();
       if (!shapes.count(file)) {
-        shape::Shape s;
+        shape::Shape loaded;
         std::string error;
-        if (!load_shape(file, s, error)) throw ConfigError(sv.where + ": shape: " + error);
-        shapes[file] = std::move(s);
+        if (!load_shape(file, loaded, error)) throw ConfigError(sv.where + ": shape: " + error);
+        shapes[file] = std::move(loaded);
       }
       point.scenario = sim::shape_scenario(shapes[file], p);
-      point.target_name = sv.s;
     }
     // every parameter, for the seed and the resolved config
     nlohmann::json all = nlohmann::json::object();
@@ -344,10 +301,10 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
         point.canonical += std::string(t) + "=" + text_of(at[t]) + ";";
         all[t] = json_of(at[t]);
       }
-    for (const auto& [name, v] : params_values(p)) {
-      point.canonical += name + "=" + text_of(v) + ";";
-      all[name] = json_of(v);
-    }
+    point.canonical += world::canonical_text(p);
+    world::for_each_param(p, [&](const world::ParamInfo& info, const auto& member) {
+      if (info.name != "seed") all[std::string(info.name)] = member;
+    });
     points.push_back({{"index", index}, {"parameters", all}});
     cfg.points.push_back(std::move(point));
   }

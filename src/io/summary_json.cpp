@@ -1,27 +1,41 @@
 #include "swarmbuild/io/summary_json.hpp"
 
+#include <type_traits>
+
+#include "swarmbuild/version.hpp"
+
 namespace swarmbuild::io {
 
-nlohmann::json summary_to_json(const experiments::Summary& s, const std::string& target) {
+namespace {
+
+template <class T>
+nlohmann::json json_value(const T& v) {
+  return v;
+}
+
+}  // namespace
+
+void params_to_json(const world::Params& p, nlohmann::json& j) {
+  world::for_each_param(p, [&](const world::ParamInfo& info, const auto& member) { j[std::string(info.name)] = member; });
+}
+
+void target_to_json(const sim::TargetSpec& t, nlohmann::json& j) {
+  if (t.square > 0) j["square"] = t.square;
+  if (t.blocks > 0) j["blocks"] = t.blocks;
+  if (!t.shape.empty()) j["shape"] = t.shape;
+}
+
+nlohmann::json summary_to_json(const experiments::Summary& s, const std::string& target, const sim::TargetSpec* spec) {
   nlohmann::json j;
-  j["completed"] = s.completed;
-  j["stuck"] = s.stuck;
+  experiments::for_each_result(s, [&](const experiments::ResultInfo& info, const auto& v) {
+    j[std::string(info.name)] = json_value(v);
+  });
   if (s.stuck) j["stuck_reason"] = s.stuck_reason;
-  j["steps"] = s.steps;
-  j["structure_blocks"] = s.structure_blocks;
-  j["target_blocks"] = s.target_blocks;
-  j["refused_attachments"] = s.refused_attachments;
-  j["algorithm"] = world::to_string(s.params.algorithm);
-  j["robots"] = s.params.robots;
-  j["seed"] = s.params.seed;
+  params_to_json(s.params, j);
+  if (spec) target_to_json(*spec, j);
   j["target"] = target;
-  j["message_delay"] = s.params.message_delay;
-  j["attach_time"] = s.params.attach_time;
-  j["caches"] = s.params.caches;
-  j["messages_sent"] = s.messages_sent;
-  j["give_ups"] = s.give_ups;
-  j["robot_moves"] = s.robot_moves;
-  j["mean_perimeter_distance"] = s.mean_perimeter_distance;
+  j["version"] = std::string(version());
+  j["git_commit"] = std::string(git_commit());
   return j;
 }
 

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/render/html.hpp"
 #include "swarmbuild/render/image.hpp"
 #include "swarmbuild/render/trace_player.hpp"
@@ -34,14 +34,14 @@ std::string lower_extension(const std::string& path) {
   return e;
 }
 
-[[noreturn]] void bad(const std::string& message) { throw io::OutputError(message); }
+[[noreturn]] void bad(const std::string& message) { throw output::OutputError(message); }
 
 /// A file output must be writable; the message names its option.
 void check_file(const std::string& option, const std::string& path) {
   if (path == "-") bad(option + ": cannot write to standard output; give a file name");
   try {
-    io::check_writable(path);
-  } catch (const io::OutputError& e) {
+    output::check_writable(path);
+  } catch (const output::OutputError& e) {
     bad(option + ": " + e.what());
   }
 }
@@ -98,10 +98,10 @@ void write_snapshots(const Trace& t, const RenderOptions& o, const std::vector<s
   for (const std::int64_t s : steps) {
     player.seek(s);
     const fs::path dir(o.snapshots_dir);
-    io::write_file_atomic((dir / snapshot_name(s, t.last_step(), "png")).string(),
+    output::write_file_atomic((dir / snapshot_name(s, t.last_step(), "png")).string(),
                           snapshot_image(t, player.frame(), style, ImageFormat::png));
     if (o.svg)
-      io::write_file_atomic((dir / snapshot_name(s, t.last_step(), "svg")).string(),
+      output::write_file_atomic((dir / snapshot_name(s, t.last_step(), "svg")).string(),
                             snapshot_image(t, player.frame(), style, ImageFormat::svg));
   }
 }
@@ -127,7 +127,7 @@ void write_panel(const Trace& t, const RenderOptions& o, std::vector<std::int64_
     bad(fmt::format(
         "--panel: {} tiles would make a {}x{} image; use a larger --every, --panel-max or a smaller --cell-px",
         frames.size(), layout.width, layout.height));
-  io::write_file_atomic(o.panel_file, panel_image(t, frames, o.panel_columns, style, format));
+  output::write_file_atomic(o.panel_file, panel_image(t, frames, o.panel_columns, style, format));
 }
 
 void write_video(const Trace& t, const RenderOptions& o) {
@@ -209,18 +209,18 @@ void write_outputs(const Trace& t, const RenderOptions& o, bool quiet) {
   try {
     if (!o.trace_file.empty() || !o.html_file.empty()) {
       const std::string bytes = encode_trace(t);
-      if (!o.trace_file.empty()) io::write_file_atomic(o.trace_file, bytes);
-      if (!o.html_file.empty()) io::write_file_atomic(o.html_file, replay_html(bytes, HtmlOptions{o.side_states}));
+      if (!o.trace_file.empty()) output::write_file_atomic(o.trace_file, bytes);
+      if (!o.html_file.empty()) output::write_file_atomic(o.html_file, replay_html(bytes, HtmlOptions{o.side_states}));
     }
     const std::vector<std::int64_t> steps = snapshot_steps(t.last_step(), o.every);
     if (!o.snapshots_dir.empty()) write_snapshots(t, o, steps);
     if (!o.panel_file.empty()) write_panel(t, o, steps, quiet);
     if (!o.video_file.empty()) write_video(t, o);
-  } catch (const io::OutputError&) {
+  } catch (const output::OutputError&) {
     throw;
   } catch (const std::exception& e) {
     // a corrupt trace or a drawing failure is reported like any other output problem
-    throw io::OutputError(std::string("render: ") + e.what());
+    throw output::OutputError(std::string("render: ") + e.what());
   }
 }
 

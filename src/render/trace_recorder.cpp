@@ -1,7 +1,7 @@
 #include "swarmbuild/render/trace_recorder.hpp"
 
-#include "swarmbuild/algorithms/communicative.hpp"
-#include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
+#include "swarmbuild/io/summary_json.hpp"
 
 namespace swarmbuild::render {
 
@@ -35,21 +35,11 @@ std::uint8_t unit_move(Cell from, Cell to) {
   return 0;
 }
 
-nlohmann::json params_json(const world::Params& p) {
-  return {{"algorithm", world::to_string(p.algorithm)},
-          {"robots", p.robots},
-          {"seed", p.seed},
-          {"max_steps", p.max_steps},
-          {"message_delay", p.message_delay},
-          {"attach_time", p.attach_time},
-          {"entry_radius", p.entry_radius},
-          {"entry_margin", p.entry_margin},
-          {"caches", p.caches},
-          {"pickup_time", p.pickup_time},
-          {"block_limit", p.block_limit},
-          {"give_up_steps", p.give_up_steps},
-          {"literal_rules", p.literal_rules},
-          {"stall_steps", p.stall_steps}};
+nlohmann::json params_json(const world::Scenario& sc) {
+  nlohmann::json j;
+  io::params_to_json(sc.params, j);
+  j["block_limit"] = sc.block_limit;
+  return j;
 }
 
 bool counters_moved(const world::Counters& a, const world::Counters& b) {
@@ -65,8 +55,8 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   trace_.caches = w.caches;
   trace_.robot_count = static_cast<std::int32_t>(w.robots.size());
   trace_.goal_blocks = sc.goal_blocks();
-  trace_.has_sides = sc.params.algorithm == world::Algorithm::communicative;
-  trace_.info["params"] = params_json(sc.params);
+  trace_.has_sides = algorithms::algorithm_named(sc.params.algorithm).has_side_states();
+  trace_.info["params"] = params_json(sc);
   last_robots_.assign(w.robots.size(), RobotMark{});
   before_last_robots_ = last_robots_;
   attach_robots_.clear();
@@ -216,24 +206,12 @@ void TraceRecorder::record_sites(const world::Scenario& sc, const world::World& 
     return;
   }
   std::int32_t n = 0;
-  if (sc.params.algorithm == world::Algorithm::communicative) {
-    // Algorithm 2: a frontier cell every adjacent block would grant (grantable_sites, by the frontier)
-    namespace comm = algorithms::communicative;
-    for (const Cell site : frontier_) {
-      bool ok = true;
-      for (const Dir e : lattice::kAllDirs) {
-        const world::BlockId b = w.block_at(lattice::neighbour(site, e));
-        if (!b.valid()) continue;
-        const comm::Answer a = comm::peek(sc, w, b, lattice::opposite(e));
-        if (a != comm::Answer::yes && a != comm::Answer::consult) {
-          ok = false;
-          break;
-        }
-      }
-      n += ok ? 1 : 0;
-    }
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
+  if (alg.sites_are_local()) {
+    // a site is a property of its own cell (Algorithm 2: every adjacent block would grant it)
+    for (const Cell site : frontier_) n += alg.is_site(sc, w, site) ? 1 : 0;
   } else {
-    n = static_cast<std::int32_t>(algorithms::inert::permissible_sites(sc, w).size());
+    n = static_cast<std::int32_t>(alg.sites(sc, w).size());
   }
   trace_.sites.push_back(n);
 }

@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 
 extern char** environ;
 
@@ -74,7 +74,7 @@ bool video_extension_supported(const std::string& path) {
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
     : path_(path), width_(width), height_(height) {
   const std::string ffmpeg = find_program("ffmpeg");
-  if (ffmpeg.empty()) throw io::OutputError("--video needs ffmpeg, which is not installed");
+  if (ffmpeg.empty()) throw output::OutputError("--video needs ffmpeg, which is not installed");
   // ffmpeg writes a hidden file beside the target (same extension, so the same container)
   const fs::path p(path);
   const std::string ext = lower_extension(path);
@@ -106,7 +106,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   argv.push_back(nullptr);
   // a pipe into ffmpeg's standard input
   int fds[2];
-  if (::pipe(fds) != 0) throw io::OutputError(path + ": cannot write: " + std::strerror(errno));
+  if (::pipe(fds) != 0) throw output::OutputError(path + ": cannot write: " + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
@@ -118,7 +118,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   if (rc != 0) {
     ::close(fds[1]);
     pid_ = -1;
-    throw io::OutputError(path + ": cannot write: cannot start ffmpeg: " + std::strerror(rc));
+    throw output::OutputError(path + ": cannot write: cannot start ffmpeg: " + std::strerror(rc));
   }
   fd_ = fds[1];
 }
@@ -142,7 +142,7 @@ void VideoWriter::abandon() {
 
 void VideoWriter::write(const Raster& frame) {
   if (frame.width != width_ || frame.height != height_)
-    throw io::OutputError(path_ + ": cannot write: frames of different sizes");
+    throw output::OutputError(path_ + ": cannot write: frames of different sizes");
   const IgnoreSigpipe guard;
   const auto* data = reinterpret_cast<const char*>(frame.rgb.data());
   std::size_t left = frame.rgb.size();
@@ -152,7 +152,7 @@ void VideoWriter::write(const Raster& frame) {
     if (n <= 0) {
       const std::string why = n < 0 ? std::strerror(errno) : "short write";
       abandon();
-      throw io::OutputError(path_ + ": cannot write: ffmpeg stopped reading frames (" + why + ")");
+      throw output::OutputError(path_ + ": cannot write: ffmpeg stopped reading frames (" + why + ")");
     }
     data += n;
     left -= static_cast<std::size_t>(n);
@@ -169,14 +169,14 @@ void VideoWriter::close() {
   closed_ = true;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(tmp_.c_str());
-    throw io::OutputError(path_ + ": cannot write: ffmpeg failed (" +
+    throw output::OutputError(path_ + ": cannot write: ffmpeg failed (" +
                           (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : "killed") + ")");
   }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);
   if (ec) {
     std::remove(tmp_.c_str());
-    throw io::OutputError(path_ + ": cannot write: " + ec.message());
+    throw output::OutputError(path_ + ": cannot write: " + ec.message());
   }
 }
 

@@ -2,7 +2,29 @@
 
 #include <algorithm>
 
+#include "swarmbuild/algorithms/registry.hpp"
+
 namespace swarmbuild::sim {
+
+std::string TargetSpec::name() const {
+  if (square > 0) return "square " + std::to_string(square);
+  if (blocks > 0) return "unbounded, " + std::to_string(blocks) + " blocks";
+  return shape;
+}
+
+std::string combination_problem(const TargetSpec& t, const world::Params& p) {
+  if (t.given() != 1) return "give exactly one target: square N, blocks N or a shape file";
+  const algorithms::Algorithm* alg = algorithms::find_algorithm(p.algorithm);
+  if (alg == nullptr)
+    return "algorithm: unknown algorithm '" + p.algorithm + "' (known: " + algorithms::algorithm_names() + ")";
+  if (t.blocks > 0 && p.caches > 0)
+    return "caches: caches need a finite target (square or shape); unbounded growth (blocks) would engulf them";
+  if (!t.shape.empty() && !alg->builds_shapes())
+    return "algorithm " + p.algorithm + ": " + std::string(alg->name()) +
+           " blocks cannot build a user-specified shape (paper §4.1); use blocks N for an unbounded sheet or square N "
+           "for the fenced square, or algorithm communicative";
+  return {};
+}
 
 world::Scenario square_scenario(int n, world::Params params) {
   return shape_scenario(shape::Shape::square(n), params);
@@ -11,7 +33,7 @@ world::Scenario square_scenario(int n, world::Params params) {
 world::Scenario unbounded_scenario(std::int64_t blocks, world::Params params) {
   world::Scenario sc;
   sc.target = shape::Shape::unbounded();
-  params.block_limit = blocks;
+  sc.block_limit = blocks;
   sc.params = params;
   return sc;
 }

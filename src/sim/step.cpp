@@ -6,22 +6,20 @@
 #include <cmath>
 #include <numbers>
 
-#include "swarmbuild/algorithms/communicative.hpp"
-#include "swarmbuild/algorithms/inert.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 
 namespace swarmbuild::sim {
 
+using algorithms::Action;
+using algorithms::Algorithm;
 using algorithms::LocalView;
 using lattice::Cell;
 using lattice::Dir;
 using lattice::neighbour;
-using world::Algorithm;
 using world::Robot;
 using world::RobotId;
 using world::RobotPhase;
-
-namespace comm = algorithms::communicative;
 
 namespace {
 
@@ -85,8 +83,13 @@ int nearest_cache(const World& w, Cell p) {
 
 class StepRunner {
  public:
-  StepRunner(const Scenario& sc, World& w, std::span<Observer* const> obs)
-      : sc_(sc), w_(w), obs_(obs), near_structure_(w.structure_bounds().grown(1)) {}
+  StepRunner(const Scenario& sc, const Algorithm& alg, World& w, std::span<Observer* const> obs)
+      : sc_(sc),
+        alg_(alg),
+        w_(w),
+        obs_(obs),
+        near_structure_(w.structure_bounds().grown(1)),
+        sense_target_(alg.senses_target() && sc.target.bounded()) {}
 
   void act(RobotId id) {
     Robot& r = w_.robots[id.value];
@@ -146,13 +149,11 @@ class StepRunner {
     if (scale <= 0.0) return;
     const double p = std::min(1.0, static_cast<double>(r.stuck) / scale);
     if (w_.rng.uniform() >= p) return;
-    // leave the structure's vicinity and come back later from the circle, block in hand
-    w_.lift_robot(id);
-    ++w_.counters.give_ups;
-    r.phase = RobotPhase::outside;
-    r.passed_left_corner = false;
-    r.stuck = 0;
+    leave(id);
   }
+
+  /// The robot's local view (with the target's edge for an algorithm whose robots sense it).
+  [[nodiscard]] LocalView look(const Robot& r) const { return algorithms::look(sc_, w_, r, sense_target_); }
 
   void moved(Robot& r) {
     r.stuck = 0;
@@ -175,7 +176,7 @@ class StepRunner {
       blocked(id);
       return;
     }
-    const LocalView view = algorithms::look(sc_, w_, r);
+    const LocalView view = look(r);
     if (view.touches_structure()) {
       // reached the perimeter: start following it, and look at this very cell
       r.phase = RobotPhase::follow;
@@ -198,27 +199,16 @@ class StepRunner {
     blocked(id);
   }
 
-  /// Algorithm 1 or 2 at the current perimeter cell, then one counter-clockwise move.
+  /// The algorithm's robot rule at the current perimeter cell, then one counter-clockwise move.
   void follow(RobotId id) {
     Robot& r = w_.robots[id.value];
-    const LocalView view = algorithms::look(sc_, w_, r);
-    if (sc_.params.algorithm == Algorithm::inert) {
-      if (!r.evaluated_here) {
-        r.evaluated_here = true;
-        algorithms::inert::Memory mem{r.passed_left_corner};
-        const auto d = algorithms::inert::decide(view, r.heading, mem);
-        r.passed_left_corner = mem.passed_left_corner;
-        if (d == algorithms::inert::Decision::attach) {
-          begin_attach(id);
-          return;
-        }
-      }
-    } else if (view.touches_structure()) {
-      switch (ask_blocks(r, view)) {
-        case comm::Decision::attach: begin_attach(id); return;
-        case comm::Decision::wait: return;
-        case comm::Decision::move: break;
-      }
+    algorithms::RobotTurn turn{sc_, w_, r, look(r)};
+    const LocalView& view = turn.view;
+    switch (alg_.at_perimeter(turn)) {
+      case Action::attach: begin_attach(id); return;
+      case Action::wait: return;
+      case Action::leave: leave(id); return;
+      case Action::follow: break;
     }
     // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
@@ -234,47 +224,20 @@ class StepRunner {
     moved(r);
   }
 
-  /// Algorithm 2, part B: ask every adjacent block; attach only if all say yes.
-  comm::Decision ask_blocks(const Robot& r, const LocalView& view) {
-    const Cell p = r.pos;
-    // the view says which sides hold blocks; only those are looked up
-    world::BlockId blocks[4];
-    Dir sides[4];
-    int n = 0;
-    for (unsigned m = view.side_blocks(); m != 0; m &= m - 1) {
-      const Dir d = lattice::dir_from_index(std::countr_zero(m));
-      blocks[n] = w_.block_beside(r, d);
-      sides[n++] = lattice::opposite(d);
-    }
-    // a refusal from any block settles it before anyone starts consulting its row (every
-    // block refuses a site outside the target)
-    if (n > 0 && !sc_.target.contains(p)) return comm::Decision::move;
-    for (int i = 0; i < n; ++i)
-      if (comm::peek_in_target(w_, blocks[i], sides[i]) == comm::Answer::no) return comm::Decision::move;
-    const bool any_block = n > 0;
-    bool any_no = false;
-    bool any_wait = false;
-    for (int i = 0; i < n; ++i) {
-      const comm::Answer a = comm::answer(sc_, w_, blocks[i], sides[i]);
-      any_no = any_no || a == comm::Answer::no;
-      any_wait = any_wait || a == comm::Answer::wait;
-    }
-    return comm::decide(any_no, any_wait, any_block);
-  }
-
-  /// Algorithm 1's multi-robot extension (§4.1): robots following within two cells forget the
-  /// left corner they passed. Signalled when a robot decides to attach and again when its block
-  /// is in place, so robots that closed up during a long attachment (A > 1) are told too.
-  void reset_followers(const Robot& r) {
-    if (sc_.params.algorithm != Algorithm::inert) return;
-    for (Robot& o : w_.robots)
-      if (&o != &r && o.phase == RobotPhase::follow && lattice::manhattan(o.pos, r.pos) <= 2)
-        o.passed_left_corner = false;
+  /// Give up (§4.1): leave the structure's vicinity and come back later from the circle, with
+  /// the block in hand if it holds one.
+  void leave(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    w_.lift_robot(id);
+    ++w_.counters.give_ups;
+    r.phase = RobotPhase::outside;
+    r.passed_left_corner = false;
+    r.stuck = 0;
   }
 
   void begin_attach(RobotId id) {
     Robot& r = w_.robots[id.value];
-    reset_followers(r);
+    alg_.signal_attach(sc_, w_, r);
     r.phase = RobotPhase::attaching;
     r.timer = sc_.params.attach_time - 1;
     if (r.timer <= 0) finish_attach(id);
@@ -292,7 +255,7 @@ class StepRunner {
       r.evaluated_here = true;
       return;
     }
-    reset_followers(r);
+    alg_.signal_attach(sc_, w_, r);
     w_.lift_robot(id);
     const world::BlockId b = w_.add_block(c);
     near_structure_ = w_.structure_bounds().grown(1);
@@ -300,7 +263,7 @@ class StepRunner {
     w_.counters.last_attach_step = w_.step;
     w_.counters.perimeter_moves_at_attach += r.perimeter_moves;
     ++r.blocks_attached;
-    if (sc_.params.algorithm == Algorithm::communicative) comm::on_attached(sc_, w_, b);
+    alg_.on_attached(sc_, w_, b);
     notify_attach(obs_, sc_, w_, id, c);
     leave_after_attach(id, c);
   }
@@ -348,7 +311,7 @@ class StepRunner {
       }
       return;
     }
-    const LocalView view = algorithms::look(sc_, w_, r);
+    const LocalView view = look(r);
     Dir moves[2];
     const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
     const bool may_leave_wall =
@@ -392,10 +355,13 @@ class StepRunner {
   }
 
   const Scenario& sc_;
+  const Algorithm& alg_;
   World& w_;
   std::span<Observer* const> obs_;
   /// The cells within one step of the structure's box: only there can a robot touch it.
   lattice::Box near_structure_;
+  /// Robots sense the target's edge (the algorithm asks for it and the target is finite).
+  bool sense_target_;
   double bounded_radius_ = -1.0;
 };
 
@@ -435,7 +401,9 @@ bool attachment_legal(const World& w, Cell c) {
   return touches && two_free;
 }
 
-World make_world(const Scenario& sc) {
+World make_world(const Scenario& sc) { return make_world(sc, algorithms::algorithm_named(sc.params.algorithm)); }
+
+World make_world(const Scenario& sc, const Algorithm& alg) {
   World w;
   w.rng.reseed(sc.params.seed);
   const double radius = entry_radius(sc, w);
@@ -443,7 +411,7 @@ World make_world(const Scenario& sc) {
   w.reserve(lattice::Box{{-reach, -reach}, {reach, reach}});
   // the marker is the seed block of the structure
   const world::BlockId marker = w.add_block(Cell{0, 0});
-  if (sc.params.algorithm == Algorithm::communicative) comm::on_attached(sc, w, marker);
+  alg.on_attached(sc, w, marker);
   w.robots.resize(static_cast<std::size_t>(std::max(0, sc.params.robots)));
   if (sc.params.caches <= 0) {
     // L = 0: every robot holds a block and enters from the circle
@@ -472,20 +440,24 @@ bool complete(const Scenario& sc, const World& w) {
 }
 
 void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
+  step(sc, algorithms::algorithm_named(sc.params.algorithm), w, observers);
+}
+
+void step(const Scenario& sc, const Algorithm& alg, World& w, std::span<Observer* const> observers) {
   // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
   const auto n = static_cast<std::uint32_t>(w.robots.size());
   thread_local std::vector<std::uint32_t> order;
   order.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
-  StepRunner runner(sc, w, observers);
+  StepRunner runner(sc, alg, w, observers);
   const std::int64_t goal = sc.goal_blocks();
   for (const std::uint32_t i : order) {
     if (static_cast<std::int64_t>(w.block_count()) >= goal) break;  // complete(sc, w)
     runner.act(RobotId{i});
   }
   // deliver the block-to-block messages due this step
-  if (sc.params.algorithm == Algorithm::communicative) comm::deliver_due(sc, w);
+  alg.deliver(sc, w);
   // record
   ++w.step;
   for (Observer* o : observers) o->on_step(sc, w);

@@ -4,20 +4,6 @@
 
 namespace swarmbuild::world {
 
-const char* to_string(Algorithm a) { return a == Algorithm::inert ? "inert" : "communicative"; }
-
-bool parse_algorithm(std::string_view text, Algorithm& out) {
-  if (text == "inert") {
-    out = Algorithm::inert;
-    return true;
-  }
-  if (text == "communicative") {
-    out = Algorithm::communicative;
-    return true;
-  }
-  return false;
-}
-
 const char* to_string(SideState s) {
   switch (s) {
     case SideState::open: return "open";

@@ -61,7 +61,7 @@ TEST(AlgorithmOne, TheFenceForbidsALeftCornerOutsideItButItStillCountsAsPassed) 
 
 TEST(PermissibleSites, TheMarkerAloneHasFourAndADominoHasFour) {
   world::Params p;
-  p.algorithm = world::Algorithm::inert;
+  p.algorithm = "inert";
   const world::Scenario sc = sim::unbounded_scenario(100, p);
   world::World w = testing::bare_world(sc);
   EXPECT_EQ(algorithms::inert::permissible_sites(sc, w).size(), 4U);
@@ -76,7 +76,7 @@ TEST(PermissibleSites, ACaseThreeLeftCornerAfterARightCornerIsNotASite) {
   // along y = -1 the robot turns right at (2,-1) and then meets the left corner at (3,-1):
   // attaching there would put two separate blocks in row y = -1
   world::Params p;
-  p.algorithm = world::Algorithm::inert;
+  p.algorithm = "inert";
   const world::Scenario sc = sim::unbounded_scenario(100, p);
   world::World w = testing::bare_world(sc);
   for (const Cell c : {Cell{1, 0}, Cell{2, 0}, Cell{3, 0}, Cell{0, -1}, Cell{1, -1}}) testing::place(sc, w, c);
@@ -91,7 +91,7 @@ TEST(InertCompletion, BuildsTheFencedSquareExactlyWithOneToAHundredRobots) {
       for (const int attach : {1, 3})
         for (std::uint64_t seed = 1; seed <= 3; ++seed) {
           world::Params p;
-          p.algorithm = world::Algorithm::inert;
+          p.algorithm = "inert";
           p.robots = robots;
           p.attach_time = attach;
           p.seed = seed;
@@ -105,7 +105,7 @@ TEST(InertCompletion, BuildsTheFencedSquareExactlyWithOneToAHundredRobots) {
 TEST(InertCompletion, GrowsAnUnboundedSheetWithoutGapsToTheRequestedSize) {
   for (const int robots : {1, 7, 40}) {
     world::Params p;
-    p.algorithm = world::Algorithm::inert;
+    p.algorithm = "inert";
     p.robots = robots;
     const testing::CheckedRun r = testing::run_checked(sim::unbounded_scenario(300, p), 32);
     EXPECT_TRUE(r.violations.empty()) << (r.violations.empty() ? "" : r.violations.front());

@@ -59,7 +59,7 @@ TEST(Perimeter, TheLeftHandRuleCirclesASingleBlockCounterClockwiseThroughItsEigh
   Dir heading = Dir::east;
   std::vector<Cell> path;
   for (int i = 0; i < 8; ++i) {
-    const Dir d = algorithms::perimeter_move(algorithms::look(sc, w, pos), heading);
+    const Dir d = algorithms::perimeter_move(algorithms::look(sc, w, pos, false), heading);
     pos = lattice::neighbour(pos, d);
     heading = d;
     path.push_back(pos);
@@ -77,7 +77,7 @@ TEST(Perimeter, EveryCellOfTheTourTouchesTheStructureOrItsCorner) {
   Dir heading = Dir::south;
   std::set<Cell> seen;
   for (int i = 0; i < 40; ++i) {
-    const algorithms::LocalView v = algorithms::look(sc, w, pos);
+    const algorithms::LocalView v = algorithms::look(sc, w, pos, false);
     bool near = false;
     for (int ox = -1; ox <= 1; ++ox)
       for (int oy = -1; oy <= 1; ++oy) near = near || v.block(ox, oy);

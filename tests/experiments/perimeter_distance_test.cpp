@@ -24,7 +24,7 @@ std::vector<std::int64_t> distances(const std::vector<DnSample>& s) {
 }
 
 TEST(PerimeterDistance, FastForwardedApproachGivesExactlyTheDistancesOfWalkingInFromTheCircle) {
-  for (const auto a : {world::Algorithm::inert, world::Algorithm::communicative})
+  for (const auto a : {"inert", "communicative"})
     for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
       DnOptions o;
       o.algorithm = a;
@@ -35,14 +35,14 @@ TEST(PerimeterDistance, FastForwardedApproachGivesExactlyTheDistancesOfWalkingIn
       const auto fast = measure_dn(o, seed);
       const auto slow = measure_dn(walk, seed);
       ASSERT_EQ(fast.size(), 120U);
-      EXPECT_EQ(distances(fast), distances(slow)) << world::to_string(a) << " seed " << seed;
+      EXPECT_EQ(distances(fast), distances(slow)) << a << " seed " << seed;
     }
 }
 
 TEST(PerimeterDistance, TheStraightLineShortcutLandsOnTheSameCellAsFollowingTheLineStepByStep) {
   // the jump along the digital line must agree with the move-by-move path for any entry point
   world::Params p;
-  p.algorithm = world::Algorithm::inert;
+  p.algorithm = "inert";
   p.robots = 0;
   const world::Scenario sc = sim::unbounded_scenario(1000, p);
   world::World w = sim::make_world(sc);
@@ -83,7 +83,7 @@ TEST(PerimeterDistance, TheStraightLineShortcutLandsOnTheSameCellAsFollowingTheL
 TEST(PerimeterDistance, CommunicativeDistancesGrowMoreSlowlyThanInertOnesAtSmallSizes) {
   // a small-size version of Fig. 8: mean D over 8 runs for n up to 200
   double mean[2] = {0.0, 0.0};
-  for (const auto a : {world::Algorithm::inert, world::Algorithm::communicative}) {
+  for (const auto a : {"inert", "communicative"}) {
     double total = 0.0;
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
       DnOptions o;
@@ -91,14 +91,14 @@ TEST(PerimeterDistance, CommunicativeDistancesGrowMoreSlowlyThanInertOnesAtSmall
       o.max_blocks = 200;
       for (const DnSample& s : measure_dn(o, seed)) total += static_cast<double>(s.d);
     }
-    mean[a == world::Algorithm::inert ? 0 : 1] = total / (8.0 * 200.0);
+    mean[std::string_view(a) == "inert" ? 0 : 1] = total / (8.0 * 200.0);
   }
   EXPECT_GT(mean[0], mean[1]);
 }
 
 TEST(PerimeterDistance, TheAxisFirstApproachGrowsInertBlocksIntoALineWithLinearDistance) {
   DnOptions o;
-  o.algorithm = world::Algorithm::inert;
+  o.algorithm = "inert";
   o.approach = Approach::axis_first;
   o.max_blocks = 300;
   const auto s = measure_dn(o, 5);
@@ -114,7 +114,7 @@ TEST(PerimeterDistance, TheAxisFirstApproachGrowsInertBlocksIntoALineWithLinearD
 
 TEST(PerimeterDistance, EverySampleRecordsTheStructureItMet) {
   DnOptions o;
-  o.algorithm = world::Algorithm::communicative;
+  o.algorithm = "communicative";
   o.max_blocks = 50;
   const auto s = measure_dn(o, 11);
   ASSERT_EQ(s.size(), 50U);

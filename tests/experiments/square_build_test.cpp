@@ -12,7 +12,7 @@ using experiments::SquareBuild;
 TEST(SquareBuild, CommunicativeBlocksFinishTheSquareAndNeverGridlock) {
   for (const int robots : {1, 5, 40}) {
     SquareBuild b;
-    b.algorithm = world::Algorithm::communicative;
+    b.algorithm = "communicative";
     b.robots = robots;
     b.side = 11;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -26,7 +26,7 @@ TEST(SquareBuild, CommunicativeBlocksFinishTheSquareAndNeverGridlock) {
 
 TEST(SquareBuild, CrowdedInertRobotsThatOnlyWaitGridlockAndAreCounted) {
   SquareBuild b;
-  b.algorithm = world::Algorithm::inert;
+  b.algorithm = "inert";
   b.robots = 60;
   b.side = 11;
   b.give_up_steps = 0.0;  // nobody ever gives up
@@ -40,7 +40,7 @@ TEST(SquareBuild, CrowdedInertRobotsThatOnlyWaitGridlockAndAreCounted) {
 }
 
 TEST(SquareBuild, TheSitesRecorderSamplesEveryKStepsAndEndsAtZero) {
-  for (const auto a : {world::Algorithm::inert, world::Algorithm::communicative}) {
+  for (const auto a : {"inert", "communicative"}) {
     SquareBuild b;
     b.algorithm = a;
     b.robots = 5;
@@ -64,7 +64,7 @@ TEST(SquareBuild, TheSitesRecorderSamplesEveryKStepsAndEndsAtZero) {
 
 TEST(SquareBuild, CommunicativeBlocksOpenMoreSitesThanInertOnes) {
   double mean[2] = {0.0, 0.0};
-  for (const auto a : {world::Algorithm::inert, world::Algorithm::communicative}) {
+  for (const auto a : {"inert", "communicative"}) {
     double total = 0.0;
     double count = 0.0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -80,7 +80,7 @@ TEST(SquareBuild, CommunicativeBlocksOpenMoreSitesThanInertOnes) {
         count += 1.0;
       }
     }
-    mean[a == world::Algorithm::inert ? 0 : 1] = total / count;
+    mean[std::string_view(a) == "inert" ? 0 : 1] = total / count;
   }
   EXPECT_GT(mean[1], 1.5 * mean[0]);
 }

@@ -51,7 +51,7 @@ TEST(SweepConfig, TheGridIsTheCartesianProductFirstKeySlowest) {
   EXPECT_EQ(cfg.points[5].values, (std::vector<std::string>{"2", "2"}));
   EXPECT_EQ(cfg.points[5].scenario.params.robots, 2);
   EXPECT_EQ(cfg.points[5].scenario.params.message_delay, 2);
-  EXPECT_EQ(cfg.points[5].scenario.params.algorithm, world::Algorithm::inert);
+  EXPECT_EQ(cfg.points[5].scenario.params.algorithm, "inert");
   EXPECT_EQ(cfg.points[5].scenario.target.size(), 121);
   EXPECT_NE(cfg.points[0].canonical, cfg.points[1].canonical);
   // the resolved config lists every parameter with its default filled in
@@ -75,7 +75,7 @@ TEST(SweepConfig, BadConfigsAreRefusedWithTheFileLineAndColumn) {
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobots = \"ten\"\n"), file + ":4:10: robots: expected an integer");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = [1, 0]\n"), file + ":4:14: robots: 0 is out of range 1..100000");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nalgorithm = \"lazy\"\n"),
-            file + ":4:13: algorithm: must be 'communicative' or 'inert', not 'lazy'");
+            file + ":4:13: algorithm: unknown algorithm 'lazy' (known: communicative, inert, baseline)");
   EXPECT_EQ(error_of("[params]\nrobots = 3\n"),
             file + ": no target: give one of square = N, blocks = N or shape = \"FILE\" under [target]");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = 3\n"),

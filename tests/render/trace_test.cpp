@@ -32,7 +32,7 @@ class Truth final : public sim::Observer {
     f.step = w.step;
     f.blocks = w.block_count();
     f.robots = render::robot_marks(w);
-    if (sc.params.algorithm == world::Algorithm::communicative) {
+    if (sc.params.algorithm == "communicative") {
       for (const auto& s : w.sides) f.sides.push_back({s[0].state, s[1].state, s[2].state, s[3].state});
       f.available_sites = static_cast<std::int32_t>(algorithms::communicative::grantable_sites(sc, w).size());
     } else {
@@ -89,7 +89,7 @@ void expect_replays_exactly(const render::Trace& t, const std::vector<Frame>& tr
   }
 }
 
-world::Params params(world::Algorithm a, int robots, int delay, std::uint64_t seed) {
+world::Params params(const std::string& a, int robots, int delay, std::uint64_t seed) {
   world::Params p;
   p.algorithm = a;
   p.robots = robots;
@@ -101,7 +101,7 @@ world::Params params(world::Algorithm a, int robots, int delay, std::uint64_t se
 TEST(Trace, ReplaysEveryFrameOfCommunicativeRunsExactlyAtAnyMessageDelay) {
   for (const int delay : {0, 1, 3}) {
     for (const std::uint64_t seed : {1ULL, 7ULL}) {
-      const world::Scenario sc = sim::square_scenario(11, params(world::Algorithm::communicative, 25, delay, seed));
+      const world::Scenario sc = sim::square_scenario(11, params("communicative", 25, delay, seed));
       const Recorded r = record(sc);
       ASSERT_TRUE(r.summary.completed);
       const std::string what = "delay " + std::to_string(delay) + " seed " + std::to_string(seed);
@@ -113,7 +113,7 @@ TEST(Trace, ReplaysEveryFrameOfCommunicativeRunsExactlyAtAnyMessageDelay) {
 
 TEST(Trace, ReplaysACompoundShapeWithCachesAndSlowAttachment) {
   const io::LoadedShape mit = io::load_shape_file(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/mit.txt");
-  world::Params p = params(world::Algorithm::communicative, 30, 2, 5);
+  world::Params p = params("communicative", 30, 2, 5);
   p.caches = 3;
   p.attach_time = 3;
   const world::Scenario sc = sim::shape_scenario(mit.shape, p);
@@ -124,16 +124,16 @@ TEST(Trace, ReplaysACompoundShapeWithCachesAndSlowAttachment) {
 }
 
 TEST(Trace, ReplaysInertBlocksInAFencedSquareAndUnboundedGrowth) {
-  const Recorded fenced = record(sim::square_scenario(9, params(world::Algorithm::inert, 10, 1, 3)));
+  const Recorded fenced = record(sim::square_scenario(9, params("inert", 10, 1, 3)));
   EXPECT_FALSE(fenced.trace.has_sides);
   expect_replays_exactly(render::decode_trace(render::encode_trace(fenced.trace)), fenced.truth, "inert square");
-  const Recorded sheet = record(sim::unbounded_scenario(150, params(world::Algorithm::inert, 10, 1, 4)));
+  const Recorded sheet = record(sim::unbounded_scenario(150, params("inert", 10, 1, 4)));
   EXPECT_EQ(sheet.trace.goal_blocks, 150);
   expect_replays_exactly(render::decode_trace(render::encode_trace(sheet.trace)), sheet.truth, "unbounded");
 }
 
 TEST(Trace, KeepsTheRunsFactsAndTheBlocksRobots) {
-  const world::Scenario sc = sim::square_scenario(7, params(world::Algorithm::communicative, 5, 1, 2));
+  const world::Scenario sc = sim::square_scenario(7, params("communicative", 5, 1, 2));
   const Recorded r = record(sc);
   const render::Trace t = render::decode_trace(render::encode_trace(r.trace));
   EXPECT_EQ(t.last_step(), r.summary.steps);
@@ -158,7 +158,7 @@ TEST(Trace, KeepsTheRunsFactsAndTheBlocksRobots) {
 }
 
 TEST(Trace, HundredRobotsOnTheTwentyOneSquareStayUnderAFewMegabytes) {
-  const world::Scenario sc = sim::square_scenario(21, params(world::Algorithm::communicative, 100, 1, 1));
+  const world::Scenario sc = sim::square_scenario(21, params("communicative", 100, 1, 1));
   const Recorded r = record(sc);
   const std::string bytes = render::encode_trace(r.trace);
   std::printf("[ measure ] 100 robots, 21x21, %lld steps: trace %zu bytes (robot stream %zu bytes raw)\n",
@@ -167,7 +167,7 @@ TEST(Trace, HundredRobotsOnTheTwentyOneSquareStayUnderAFewMegabytes) {
 }
 
 TEST(Trace, RefusesBytesThatAreNotAValidTrace) {
-  const world::Scenario sc = sim::square_scenario(5, params(world::Algorithm::communicative, 3, 1, 1));
+  const world::Scenario sc = sim::square_scenario(5, params("communicative", 3, 1, 1));
   const std::string good = render::encode_trace(record(sc).trace);
   const auto refused = [](const std::string& bytes, const std::string& why) {
     try {

@@ -33,7 +33,7 @@ std::uint64_t world_hash(const world::World& w) {
   return h;
 }
 
-world::Scenario scenario(world::Algorithm a, int robots, int delay) {
+world::Scenario scenario(const std::string& a, int robots, int delay) {
   world::Params p;
   p.algorithm = a;
   p.robots = robots;
@@ -43,7 +43,7 @@ world::Scenario scenario(world::Algorithm a, int robots, int delay) {
 }
 
 TEST(Determinism, SameSeedGivesTheSameStructureStepsAndCounters) {
-  for (const auto a : {world::Algorithm::communicative, world::Algorithm::inert}) {
+  for (const auto a : {"communicative", "inert"}) {
     const world::Scenario sc = scenario(a, 20, 1);
     world::World w1 = sim::make_world(sc);
     world::World w2 = sim::make_world(sc);
@@ -56,7 +56,7 @@ TEST(Determinism, SameSeedGivesTheSameStructureStepsAndCounters) {
 }
 
 TEST(Determinism, DifferentSeedsGiveDifferentRuns) {
-  world::Scenario a = scenario(world::Algorithm::communicative, 10, 1);
+  world::Scenario a = scenario("communicative", 10, 1);
   world::Scenario b = a;
   b.params.seed = 43;
   world::World wa = sim::make_world(a);
@@ -70,24 +70,24 @@ TEST(Determinism, DifferentSeedsGiveDifferentRuns) {
 // simulated behaviour changes, which must then be a deliberate, documented decision.
 TEST(Determinism, GoldenHashesOfReferenceRunsAreUnchanged) {
   struct Golden {
-    world::Algorithm algorithm;
+    const char* algorithm;
     int robots;
     int delay;
     std::int64_t steps;
     std::uint64_t hash;
   };
   const Golden golden[] = {
-      {world::Algorithm::communicative, 1, 0, GOLDEN_C1_STEPS, GOLDEN_C1_HASH},
-      {world::Algorithm::communicative, 30, 2, GOLDEN_C30_STEPS, GOLDEN_C30_HASH},
-      {world::Algorithm::inert, 10, 1, GOLDEN_I10_STEPS, GOLDEN_I10_HASH},
+      {"communicative", 1, 0, GOLDEN_C1_STEPS, GOLDEN_C1_HASH},
+      {"communicative", 30, 2, GOLDEN_C30_STEPS, GOLDEN_C30_HASH},
+      {"inert", 10, 1, GOLDEN_I10_STEPS, GOLDEN_I10_HASH},
   };
   for (const Golden& g : golden) {
     const world::Scenario sc = scenario(g.algorithm, g.robots, g.delay);
     world::World w = sim::make_world(sc);
     const auto s = experiments::run(sc, w);
     EXPECT_TRUE(s.completed);
-    EXPECT_EQ(s.steps, g.steps) << world::to_string(g.algorithm) << " robots=" << g.robots;
-    EXPECT_EQ(world_hash(w), g.hash) << world::to_string(g.algorithm) << " robots=" << g.robots;
+    EXPECT_EQ(s.steps, g.steps) << g.algorithm << " robots=" << g.robots;
+    EXPECT_EQ(world_hash(w), g.hash) << g.algorithm << " robots=" << g.robots;
   }
 }
 

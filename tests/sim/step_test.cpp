@@ -64,7 +64,7 @@ class PhysicsChecker final : public sim::Observer {
 };
 
 TEST(Physics, RobotsNeverShareACellNorStandInABlock) {
-  for (const auto a : {world::Algorithm::communicative, world::Algorithm::inert})
+  for (const auto a : {"communicative", "inert"})
     for (const int caches : {0, 3}) {
       world::Params p;
       p.algorithm = a;
@@ -75,7 +75,7 @@ TEST(Physics, RobotsNeverShareACellNorStandInABlock) {
       PhysicsChecker checker;
       sim::Observer* obs[] = {&checker};
       const auto s = experiments::run(sc, w, obs);
-      EXPECT_TRUE(s.completed) << world::to_string(a) << " caches=" << caches;
+      EXPECT_TRUE(s.completed) << a << " caches=" << caches;
       EXPECT_EQ(checker.shared, 0);
       EXPECT_EQ(checker.inside_block, 0);
       EXPECT_EQ(checker.grid_mismatch, 0);
@@ -126,7 +126,7 @@ TEST(StuckDetection, NoAttachmentForTheStallWindowIsStuck) {
   int stuck = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     world::Params p;
-    p.algorithm = world::Algorithm::inert;
+    p.algorithm = "inert";
     p.robots = 100;
     p.give_up_steps = 0;
     p.stall_steps = 500;

@@ -34,6 +34,7 @@ int env_int(const char* name, int fallback) {
 }  // namespace swarmbuild::testing
 
 #include "swarmbuild/algorithms/communicative.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 
 namespace swarmbuild::testing {
 
@@ -45,7 +46,7 @@ world::World bare_world(const world::Scenario& sc) {
 
 world::BlockId place(const world::Scenario& sc, world::World& w, lattice::Cell c) {
   const world::BlockId b = w.add_block(c);
-  if (sc.params.algorithm == world::Algorithm::communicative) algorithms::communicative::on_attached(sc, w, b);
+  algorithms::algorithm_named(sc.params.algorithm).on_attached(sc, w, b);
   return b;
 }
 

@@ -24,8 +24,8 @@ void expect_consistent(const Scenario& sc, const World& w) {
     ASSERT_EQ(w.occupancy().get(r.pos) & World::kEdgeFlag, 0);
     const lattice::Box inner = w.occupancy().allocated().grown(-1);
     ASSERT_TRUE(inner.contains(r.pos)) << lattice::to_string(r.pos);
-    const algorithms::LocalView a = algorithms::look(sc, w, r);
-    const algorithms::LocalView b = algorithms::look(sc, w, r.pos);
+    const algorithms::LocalView a = algorithms::look(sc, w, r, false);
+    const algorithms::LocalView b = algorithms::look(sc, w, r.pos, false);
     for (int oy = -1; oy <= 1; ++oy)
       for (int ox = -1; ox <= 1; ++ox) {
         ASSERT_EQ(a.block(ox, oy), b.block(ox, oy));

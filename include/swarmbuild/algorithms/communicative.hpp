@@ -11,6 +11,7 @@
 
 #include <vector>
 
+#include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/world/world.hpp"
 
@@ -74,5 +75,8 @@ void deliver_due(const Scenario& sc, World& w);
 /// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
 enum class Decision : std::uint8_t { attach, wait, move };
 [[nodiscard]] Decision decide(bool any_no, bool any_wait, bool any_block);
+
+/// The controller, as registered (algorithms/registry.hpp).
+[[nodiscard]] const Algorithm& algorithm();
 
 }  // namespace swarmbuild::algorithms::communicative

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
 
@@ -27,5 +28,8 @@ struct Memory {
 /// (Fig. 9, Fig. 11): the right corners, and the left corners whose previous corner on the
 /// counter-clockwise tour of the outer perimeter is a left corner, inside the fence if any.
 [[nodiscard]] std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::World& w);
+
+/// The controller, as registered (algorithms/registry.hpp).
+[[nodiscard]] const Algorithm& algorithm();
 
 }  // namespace swarmbuild::algorithms::inert

@@ -75,23 +75,25 @@ namespace detail {
 void add_fence(const world::Scenario& sc, Cell p, LocalView& v);
 }  // namespace detail
 
-/// The view of a robot at `p`: blocks, robots and caches (both obstacles), and for inert
-/// blocks on a finite target the fence. The one place where the world becomes a robot's senses.
-/// Inline: it is the innermost call of every robot's step (docs/performance.md).
-[[nodiscard]] [[gnu::always_inline]] inline LocalView look(const world::Scenario& sc, const world::World& w, Cell p) {
+/// The view of a robot at `p`: blocks, robots and caches (both obstacles), and, when
+/// `sense_target` (an algorithm whose robots sense the target's edge, like Algorithm 1's fence
+/// on a finite target), the cells outside the target. The one place where the world becomes a
+/// robot's senses. Inline: it is the innermost call of every robot's step (docs/performance.md).
+[[nodiscard]] [[gnu::always_inline]] inline LocalView look(const world::Scenario& sc, const world::World& w, Cell p,
+                                                           bool sense_target) {
   // the 3x3 block of the occupancy layer, three flag bits a cell, in one read without branches
   static_assert(world::World::kBlockFlag == 1 && world::World::kRobotFlag == 2 && world::World::kCacheFlag == 4);
   LocalView v = LocalView::from_packed(w.occupancy().packed3x3(p));
-  if (sc.params.algorithm == world::Algorithm::inert && sc.fenced()) detail::add_fence(sc, p, v);
+  if (sense_target) detail::add_fence(sc, p, v);
   return v;
 }
 
 /// look() for a robot on the grid, from its slot: the world keeps every robot's 3x3 in storage,
 /// so no index is worked out and no bound is checked.
 [[nodiscard]] [[gnu::always_inline]] inline LocalView look(const world::Scenario& sc, const world::World& w,
-                                                           const world::Robot& r) {
+                                                           const world::Robot& r, bool sense_target) {
   LocalView v = LocalView::from_packed(w.occupancy().packed3x3_at(r.slot));
-  if (sc.params.algorithm == world::Algorithm::inert && sc.fenced()) detail::add_fence(sc, r.pos, v);
+  if (sense_target) detail::add_fence(sc, r.pos, v);
   return v;
 }
 

@@ -8,6 +8,7 @@
 /// segment takes only one first block per step, as the row consultation (§5.1) allows one.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "swarmbuild/sim/observer.hpp"
@@ -32,7 +33,7 @@ struct LargeNStep {
 /// is what lets the first site of an open row segment win it and closes the rest of the row).
 /// The random order picks which site of an open row segment gets the one first block.
 /// `observer`, if given, sees each attachment (robot id invalid) and the end of each step.
-[[nodiscard]] std::vector<LargeNStep> large_n_growth(world::Algorithm algorithm, std::int64_t max_blocks,
+[[nodiscard]] std::vector<LargeNStep> large_n_growth(const std::string& algorithm, std::int64_t max_blocks,
                                                      std::uint64_t seed, sim::Observer* observer = nullptr);
 
 }  // namespace swarmbuild::experiments

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <string>
 #include <vector>
 
 #include "swarmbuild/lattice/cell.hpp"
@@ -32,7 +33,7 @@ enum class Approach : std::uint8_t {
 
 /// The conditions of one D(n) run.
 struct DnOptions {
-  world::Algorithm algorithm = world::Algorithm::inert;
+  std::string algorithm = "inert";
   /// D is measured for n = 1 .. max_blocks blocks already in the structure.
   std::int64_t max_blocks = 1000;
   /// Radius of the entry circle (clamped up to just beyond the structure, as in the simulator).

@@ -5,6 +5,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "swarmbuild/sim/observer.hpp"
 #include "swarmbuild/world/world.hpp"
@@ -14,28 +15,61 @@ namespace swarmbuild::experiments {
 using world::Scenario;
 using world::World;
 
+// The results of a run, one row each: X(type, member, help). The Summary's members, the JSON
+// summary's keys (beside every parameter) and the result columns of a sweep's results.csv are
+// made from this list, in this order.
+#define SWARMBUILD_RUN_RESULTS(X)                                                                          \
+  X(bool, completed, "the structure holds every block of the target")                                     \
+  X(bool, stuck, "the run could no longer progress (stuck_reason says why)")                              \
+  X(std::int64_t, steps, "steps simulated")                                                               \
+  X(std::int64_t, structure_blocks, "blocks in the structure at the end, marker included")                \
+  X(std::int64_t, target_blocks, "blocks of the completed target, marker included")                       \
+  X(std::int64_t, refused_attachments, "attachments the world refused (Fig. 2 or outside the target)")   \
+  X(std::int64_t, messages_sent, "block-to-block messages sent")                                          \
+  X(std::int64_t, give_ups, "times a robot gave up and left (§4.1)")                                      \
+  X(std::int64_t, robot_moves, "cells moved by all robots")                                               \
+  X(std::int64_t, robot_steps, "robot turns taken (robots on duty times steps)")                          \
+  X(double, mean_perimeter_distance, "D: mean perimeter cells a robot travelled per block attached (§6.1)")
+
 /// The outcome of one run.
 struct Summary {
-  bool completed = false;
-  /// The run could no longer progress (no attachment possible, or none for stall_steps).
-  bool stuck = false;
+#define SWARMBUILD_RESULT_MEMBER(type, member, help) type member{};
+  SWARMBUILD_RUN_RESULTS(SWARMBUILD_RESULT_MEMBER)
+#undef SWARMBUILD_RESULT_MEMBER
   std::string stuck_reason;
-  std::int64_t steps = 0;
-  std::int64_t structure_blocks = 0;  ///< marker included
-  std::int64_t target_blocks = 0;     ///< marker included
-  std::int64_t refused_attachments = 0;
-  std::int64_t messages_sent = 0;
-  std::int64_t give_ups = 0;
-  std::int64_t robot_moves = 0;
-  double mean_perimeter_distance = 0.0;  ///< D: mean perimeter cells travelled per block
   world::Params params;
+  std::int64_t block_limit = 0;  ///< the scenario's, for an unbounded target
 };
+
+/// One result field, for tables and documentation.
+struct ResultInfo {
+  std::string_view name;
+  std::string_view type;  ///< "bool", "integer" or "number"
+  std::string_view help;
+};
+[[nodiscard]] std::span<const ResultInfo> result_table();
+
+/// Calls `f(info, member)` for every result of `s`, in table order.
+template <class S, class F>
+void for_each_result(S& s, F&& f) {
+  std::size_t i = 0;
+  const auto table = result_table();
+#define SWARMBUILD_RESULT_VISIT(type, member, help) f(table[i++], s.member);
+  SWARMBUILD_RUN_RESULTS(SWARMBUILD_RESULT_VISIT)
+#undef SWARMBUILD_RESULT_VISIT
+}
+
+/// The result columns of results.csv, comma-separated, and one run's values for them
+/// (booleans as 1/0, reals with six decimals).
+[[nodiscard]] std::string result_csv_header();
+[[nodiscard]] std::string result_csv(const Summary& s);
 
 /// Steps the world until it completes, reaches max_steps, or is stuck.
 [[nodiscard]] Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers = {});
 
-/// Is the run stuck? Communicative blocks: nothing in flight, no attachment under way and no
-/// site any robot could be granted. Either algorithm: no attachment for stall_steps steps.
+/// Is the run stuck? No attachment for stall_steps steps; or, when no attachment was made for
+/// 64 steps, nothing is in flight, no robot is attaching and the algorithm says it cannot
+/// progress (Algorithm::may_progress: for communicative blocks, no site can be granted).
 [[nodiscard]] bool detect_stuck(const Scenario& sc, const World& w, std::string* reason = nullptr);
 
 }  // namespace swarmbuild::experiments

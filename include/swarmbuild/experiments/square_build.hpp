@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <utility>
+#include <string>
 #include <vector>
 
 #include "swarmbuild/experiments/run.hpp"
@@ -15,7 +16,7 @@ namespace swarmbuild::experiments {
 
 /// The conditions of a square build.
 struct SquareBuild {
-  world::Algorithm algorithm = world::Algorithm::communicative;
+  std::string algorithm = "communicative";
   int robots = 1;
   int side = 21;
   int attach_time = 1;

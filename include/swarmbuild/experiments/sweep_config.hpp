@@ -60,8 +60,11 @@ struct SweepConfig {
 using ShapeLoader = std::function<bool(const std::string& path, shape::Shape& out, std::string& error)>;
 
 /// Parses and checks a sweep config. Shape paths are relative to the config's folder.
-/// Throws ConfigError.
-[[nodiscard]] SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape);
+/// `overrides` are `--set KEY=VALUE` texts applied over the file: runs, seed, a target key or a
+/// parameter; a list value (`robots=[1,5]`) sweeps it, a single value fixes it. Throws
+/// ConfigError.
+[[nodiscard]] SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape,
+                                            const std::vector<std::string>& overrides = {});
 
 /// The names of the parameters a config may set, in their canonical order.
 [[nodiscard]] const std::vector<std::string>& sweep_parameter_names();

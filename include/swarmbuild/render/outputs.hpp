@@ -43,11 +43,11 @@ inline constexpr std::int64_t kDefaultSnapshots = 12;
 
 /// Checks, before a run starts, that the options make sense together and that every output can
 /// be written. `has_sides`: the run's blocks keep side states (communicative). Throws
-/// io::OutputError whose what() names the option ("--panel: ...") for an "error:" line.
+/// output::OutputError whose what() names the option ("--panel: ...") for an "error:" line.
 void check_outputs(const RenderOptions& o, bool has_sides);
 
 /// Writes every output asked for in `o`, drawn from `t`. Notes (a thinned panel) go to stderr
-/// unless `quiet`. Throws io::OutputError; each file is written whole or not at all.
+/// unless `quiet`. Throws output::OutputError; each file is written whole or not at all.
 void write_outputs(const Trace& t, const RenderOptions& o, bool quiet);
 
 /// The steps snapshots are taken at: every `every` steps (0: about kDefaultSnapshots over the

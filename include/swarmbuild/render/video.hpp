@@ -19,7 +19,7 @@ namespace swarmbuild::render {
 /// Encodes frames of one size into `path` with ffmpeg (H.264, or VP9 for .webm).
 class VideoWriter {
  public:
-  /// Starts ffmpeg. Throws io::OutputError when it is missing or cannot be started.
+  /// Starts ffmpeg. Throws output::OutputError when it is missing or cannot be started.
   VideoWriter(const std::string& path, int width, int height, double fps);
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -27,7 +27,7 @@ class VideoWriter {
   ~VideoWriter();
   /// Sends one frame. Precondition: it has the size given at construction.
   void write(const Raster& frame);
-  /// Ends the stream and waits for ffmpeg; throws io::OutputError when it failed.
+  /// Ends the stream and waits for ffmpeg; throws output::OutputError when it failed.
   void close();
 
  private:

@@ -3,9 +3,30 @@
 /// The one place where scenarios are built (Box2D's shared/): the CLI, tests, benchmarks and
 /// experiments all construct their runs through these functions.
 
+#include <string>
+
 #include "swarmbuild/world/scenario.hpp"
 
 namespace swarmbuild::sim {
+
+/// What to build, as the CLI (--square, --blocks, --shape), configs ([target]) and summaries
+/// name it: exactly one of the three is set.
+struct TargetSpec {
+  static constexpr int kMaxSquare = 4096;
+  static constexpr std::int64_t kMaxBlocks = 10'000'000;
+  int square = 0;           ///< an N x N square, marker at its centre
+  std::int64_t blocks = 0;  ///< unbounded growth to N blocks, marker included
+  std::string shape;        ///< a shape file (text grid, rectangles or PNG)
+  /// How many of the three are set (a valid spec has exactly one).
+  [[nodiscard]] int given() const { return (square > 0) + (blocks > 0) + !shape.empty(); }
+  /// "square 21", "unbounded, 500 blocks", or the shape file's path.
+  [[nodiscard]] std::string name() const;
+};
+
+/// What is wrong with building `t` with `p`, in one line, or the empty string: exactly one
+/// target, a registered algorithm, caches only with a finite target, a shape file only for an
+/// algorithm that builds shapes. Messages name parameters by their table names.
+[[nodiscard]] std::string combination_problem(const TargetSpec& t, const world::Params& p);
 
 /// An n-by-n square target with the marker at its centre (§6.2 uses n = 21). For inert blocks
 /// the square is a fence: no attachment outside it.

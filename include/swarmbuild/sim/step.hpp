@@ -11,14 +11,18 @@
 #include <span>
 #include <vector>
 
+#include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/sim/observer.hpp"
 #include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::sim {
 
 /// Builds the initial world: the marker block, caches, robots off-grid (or, with caches,
-/// deployed at random in the workspace).
+/// deployed at random in the workspace). The algorithm is sc.params.algorithm, looked up in
+/// the registry (throws std::invalid_argument for an unknown name).
 [[nodiscard]] World make_world(const Scenario& sc);
+/// make_world() with the algorithm given.
+[[nodiscard]] World make_world(const Scenario& sc, const algorithms::Algorithm& alg);
 
 /// The radius of the entry circle for the world as it is now (§6.1).
 [[nodiscard]] double entry_radius(const Scenario& sc, const World& w);
@@ -27,8 +31,11 @@ namespace swarmbuild::sim {
 /// has two adjacent (perpendicular) sides free of blocks.
 [[nodiscard]] bool attachment_legal(const World& w, lattice::Cell c);
 
-/// Advances the world by one step.
+/// Advances the world by one step, with the algorithm named by sc.params.algorithm (looked up
+/// each call; loops that step often resolve it once and call the overload below).
 void step(const Scenario& sc, World& w, std::span<Observer* const> observers = {});
+/// Advances the world by one step with algorithm `alg`.
+void step(const Scenario& sc, const algorithms::Algorithm& alg, World& w, std::span<Observer* const> observers = {});
 
 /// True when the structure holds the goal number of blocks.
 [[nodiscard]] bool complete(const Scenario& sc, const World& w);

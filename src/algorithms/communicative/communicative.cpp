@@ -1,6 +1,9 @@
 #include "swarmbuild/algorithms/communicative.hpp"
 
 #include <algorithm>
+#include <bit>
+
+#include "swarmbuild/algorithms/algorithm.hpp"
 
 namespace swarmbuild::algorithms::communicative {
 
@@ -325,6 +328,98 @@ Decision decide(bool any_no, bool any_wait, bool any_block) {
   if (!any_block || any_no) return Decision::move;
   if (any_wait) return Decision::wait;
   return Decision::attach;
+}
+
+}  // namespace swarmbuild::algorithms::communicative
+
+namespace swarmbuild::algorithms::communicative {
+
+namespace {
+
+/// Algorithm 2 as a controller: part B for the robots, part A and the messages for the blocks.
+class Communicative final : public Algorithm {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "communicative"; }
+  [[nodiscard]] std::string_view description() const override {
+    return "Algorithm 2 (§5.1-5.2): communicative blocks keep side states and pass messages along rows; builds any "
+           "hole-free shape exactly (row segments, docs/decisions/0002)";
+  }
+  [[nodiscard]] bool has_side_states() const override { return true; }
+
+  /// Part B: ask every adjacent block; attach only if all say yes, wait while one consults.
+  [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
+    const LocalView& view = turn.view;
+    if (!view.touches_structure()) return Action::follow;
+    // the view says which sides hold blocks; only those are asked
+    BlockId blocks[4];
+    Dir sides[4];
+    int n = 0;
+    for (unsigned m = view.side_blocks(); m != 0; m &= m - 1) {
+      const Dir d = lattice::dir_from_index(std::countr_zero(m));
+      blocks[n] = turn.touching(d);
+      sides[n++] = opposite(d);
+    }
+    // a refusal from any block settles it before anyone starts consulting its row (every
+    // block refuses a site outside the target)
+    if (!turn.scenario.target.contains(turn.robot.pos)) return Action::follow;
+    for (int i = 0; i < n; ++i)
+      if (peek_in_target(turn.world, blocks[i], sides[i]) == Answer::no) return Action::follow;
+    bool any_no = false;
+    bool any_wait = false;
+    for (int i = 0; i < n; ++i) {
+      const Answer a = answer(turn.scenario, turn.world, blocks[i], sides[i]);
+      any_no = any_no || a == Answer::no;
+      any_wait = any_wait || a == Answer::wait;
+    }
+    switch (decide(any_no, any_wait, n > 0)) {
+      case Decision::attach: return Action::attach;
+      case Decision::wait: return Action::wait;
+      case Decision::move: break;
+    }
+    return Action::follow;
+  }
+
+  void on_attached(const Scenario& sc, World& w, BlockId b) const override { communicative::on_attached(sc, w, b); }
+  void deliver(const Scenario& sc, World& w) const override { deliver_due(sc, w); }
+
+  [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
+    return grantable_sites(sc, w);
+  }
+  [[nodiscard]] bool sites_are_local() const override { return true; }
+  [[nodiscard]] bool is_site(const Scenario& sc, const World& w, Cell site) const override {
+    if (w.has_block(site) || !sc.target.contains(site)) return false;
+    for (const Dir e : lattice::kAllDirs) {
+      const BlockId b = w.block_at(neighbour(site, e));
+      if (!b.valid()) continue;
+      const Answer a = peek(sc, w, b, opposite(e));
+      if (a != Answer::yes && a != Answer::consult) return false;
+    }
+    return true;
+  }
+  /// Asks every block around `site`, as a robot does: all must say yes (a refusal from any
+  /// settles it before anyone starts consulting its row).
+  [[nodiscard]] bool confirm_site(const Scenario& sc, World& w, Cell site) const override {
+    for (const Dir d : lattice::kAllDirs) {
+      const BlockId b = w.block_at(neighbour(site, d));
+      if (b.valid() && peek(sc, w, b, opposite(d)) == Answer::no) return false;
+    }
+    bool all_yes = true;
+    for (const Dir d : lattice::kAllDirs) {
+      const BlockId b = w.block_at(neighbour(site, d));
+      if (b.valid() && answer(sc, w, b, opposite(d)) != Answer::yes) all_yes = false;
+    }
+    return all_yes;
+  }
+  [[nodiscard]] bool may_progress(const Scenario& sc, const World& w) const override {
+    return any_grantable_site(sc, w);
+  }
+};
+
+}  // namespace
+
+const Algorithm& algorithm() {
+  static const Communicative kCommunicative;
+  return kCommunicative;
 }
 
 }  // namespace swarmbuild::algorithms::communicative

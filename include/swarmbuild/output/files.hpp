@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace swarmbuild::io {
+namespace swarmbuild::output {
 
 /// Thrown when an output file cannot be written; what() is "FILE: cannot write: <reason>".
 class OutputError : public std::runtime_error {
@@ -22,4 +22,4 @@ void write_file_atomic(const std::string& path, std::string_view content);
 /// run does not end in a write error. "-" always passes.
 void check_writable(const std::string& path);
 
-}  // namespace swarmbuild::io
+}  // namespace swarmbuild::output

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "swarmbuild/algorithms/algorithm.hpp"
+
 namespace swarmbuild::algorithms::inert {
 
 Decision decide(const LocalView& view, Dir heading, Memory& memory) {
@@ -33,7 +35,7 @@ std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::Worl
   Dir heading = Dir::east;
   const std::size_t limit = 8 * w.block_count() + 16;
   for (std::size_t i = 0; i < limit; ++i) {
-    const LocalView v = look(sc, w, p);
+    const LocalView v = look(sc, w, p, sc.target.bounded());
     const Corner c = corner_at(v, heading);
     if (c != Corner::none) corners.push_back({p, c, v.here_fenced_out()});
     const Dir d = perimeter_move(v, heading);
@@ -51,6 +53,55 @@ std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::Worl
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+}  // namespace swarmbuild::algorithms::inert
+
+namespace swarmbuild::algorithms::inert {
+
+namespace {
+
+/// Algorithm 1 as a controller: the corner rule once per perimeter cell, the flag reset.
+class Inert final : public Algorithm {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "inert"; }
+  [[nodiscard]] std::string_view description() const override {
+    return "Algorithm 1 (§4.1): inert blocks; robots attach at a right corner, or at a left corner after passing "
+           "one; unbounded sheets and the fenced square only";
+  }
+  [[nodiscard]] bool senses_target() const override { return true; }
+  [[nodiscard]] bool builds_shapes() const override { return false; }
+
+  [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
+    world::Robot& r = turn.robot;
+    // the corner rule, once per cell visited (waiting there does not apply it again)
+    if (r.evaluated_here) return Action::follow;
+    r.evaluated_here = true;
+    Memory mem{r.passed_left_corner};
+    const Decision d = decide(turn.view, r.heading, mem);
+    r.passed_left_corner = mem.passed_left_corner;
+    return d == Decision::attach ? Action::attach : Action::follow;
+  }
+
+  /// §4.1's multi-robot extension: robots following within two cells forget the left corner
+  /// they passed. Signalled when a robot decides to attach and again when its block is in place,
+  /// so robots that closed up during a long attachment (A > 1) are told too.
+  void signal_attach(const Scenario& /*sc*/, World& w, const world::Robot& robot) const override {
+    for (world::Robot& o : w.robots)
+      if (&o != &robot && o.phase == world::RobotPhase::follow && lattice::manhattan(o.pos, robot.pos) <= 2)
+        o.passed_left_corner = false;
+  }
+
+  [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
+    return permissible_sites(sc, w);
+  }
+};
+
+}  // namespace
+
+const Algorithm& algorithm() {
+  static const Inert kInert;
+  return kInert;
 }
 
 }  // namespace swarmbuild::algorithms::inert

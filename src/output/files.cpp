@@ -1,4 +1,4 @@
-#include "swarmbuild/io/files.hpp"
+#include "swarmbuild/output/files.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <iostream>
 
-namespace swarmbuild::io {
+namespace swarmbuild::output {
 
 namespace fs = std::filesystem;
 
@@ -55,4 +55,4 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   }
 }
 
-}  // namespace swarmbuild::io
+}  // namespace swarmbuild::output

@@ -1,0 +1,111 @@
+#pragma once
+/// \file
+/// The controller interface (ARGoS's sensors and actuators): what an algorithm's robots sense
+/// and may do, and what its blocks do. Algorithm 1 (inert), Algorithm 2 (communicative) and the
+/// baseline are implementations, each in its own folder under src/algorithms/, registered by
+/// name in algorithms/registry.hpp. The engine (sim::step) enforces physics and Fig. 2 for all:
+/// an algorithm decides, the world checks and applies.
+///
+/// Robots. A robot holding a block that has reached the structure follows its perimeter; at
+/// every turn its algorithm's at_perimeter() decides one of the actions below from the robot's
+/// local view (its 3x3 neighbourhood), its own memory (Robot's memory fields) and, for blocks
+/// that talk, the answers of the blocks it touches (RobotTurn::touching). The engine does the
+/// rest of a robot's life the same way for every algorithm: entering from the circle or a cache,
+/// moving toward the marker's signal (§3), waiting when blocked and giving up (§4.1), attaching
+/// for A steps, fetching the next block.
+///
+/// Blocks. on_attached() runs when a block joins the structure (the marker too, when the world
+/// is built), deliver() once a step in the message phase.
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/world/world.hpp"
+
+namespace swarmbuild::algorithms {
+
+using world::BlockId;
+using world::Robot;
+using world::Scenario;
+using world::World;
+
+/// What a robot at the perimeter, holding a block, does this turn.
+enum class Action : std::uint8_t {
+  follow,  ///< move one cell counter-clockwise along the perimeter (the left-hand rule)
+  attach,  ///< attach the block at this cell; the world refuses it unless Fig. 2 holds and the
+           ///< cell is in the target (a refusal is counted, never done)
+  wait,    ///< stay put this turn
+  leave,   ///< leave the structure and come back later from the entry circle, block in hand
+};
+[[nodiscard]] const char* to_string(Action a);
+
+/// One robot's turn at the perimeter: what it senses and whom it can talk to.
+struct RobotTurn {
+  const Scenario& scenario;  ///< static: the target, the parameters
+  World& world;              ///< for the blocks' side of a conversation only (see touching())
+  Robot& robot;              ///< the robot's memory (passed_left_corner, evaluated_here, memory)
+  LocalView view;            ///< its 3x3 neighbourhood now (with the target's edge if sensed)
+  /// The block the robot touches one step in direction `d`, to ask it (Algorithm 2, part B).
+  /// Precondition: view.block(d).
+  [[nodiscard]] BlockId touching(Dir d) const { return world.block_beside(robot, d); }
+};
+
+/// A construction algorithm: a robot rule and a block rule, plus what experiments ask of it.
+class Algorithm {
+ public:
+  virtual ~Algorithm() = default;
+  /// The name it is registered under (the `algorithm` parameter).
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// One line for `swarmbuild algorithms`.
+  [[nodiscard]] virtual std::string_view description() const = 0;
+
+  // --- what the robots sense and what the algorithm can build
+  /// Robots sense the edge of a finite target in their local view (Algorithm 1's fence,
+  /// §6.2 note 1); LocalView::fenced_out marks the cells outside it.
+  [[nodiscard]] virtual bool senses_target() const { return false; }
+  /// Can build an arbitrary user-specified shape (§5.2); false: only an unbounded sheet or the
+  /// fenced square (Algorithm 1 cannot guarantee a shape, §4.1).
+  [[nodiscard]] virtual bool builds_shapes() const { return true; }
+  /// Blocks keep per-side states (§5.1, Fig. 6), which pictures can draw.
+  [[nodiscard]] virtual bool has_side_states() const { return false; }
+
+  // --- robots
+  /// Decides a robot's action at a perimeter cell (it holds a block and follows the perimeter).
+  [[nodiscard]] virtual Action at_perimeter(RobotTurn& turn) const = 0;
+  /// A robot is about to attach (and again once its block is in place): Algorithm 1's signal
+  /// to the robots following it (§4.1). Default: nothing.
+  virtual void signal_attach(const Scenario& /*sc*/, World& /*w*/, const Robot& /*robot*/) const {}
+
+  // --- blocks
+  /// Block `b` has just joined the structure (the marker when the world is built).
+  virtual void on_attached(const Scenario& /*sc*/, World& /*w*/, BlockId /*b*/) const {}
+  /// The message phase of a step: deliver what is due.
+  virtual void deliver(const Scenario& /*sc*/, World& /*w*/) const {}
+
+  // --- for experiments (Fig. 9, Fig. 11, stuck detection)
+  /// Every empty cell where a robot of this algorithm could attach now (or after a row
+  /// consultation), each once: Fig. 11's available sites.
+  [[nodiscard]] virtual std::vector<lattice::Cell> sites(const Scenario& sc, const World& w) const = 0;
+  /// Whether a cell's being a site depends on that cell's surroundings alone, so that
+  /// is_site() can test cells one by one (Algorithm 2: the blocks around it would grant it);
+  /// false when only the whole structure tells (Algorithm 1: the corner before it on the tour).
+  [[nodiscard]] virtual bool sites_are_local() const { return false; }
+  /// For sites_are_local() algorithms: whether the empty cell `c` touching the structure is one
+  /// of sites() now.
+  [[nodiscard]] virtual bool is_site(const Scenario& /*sc*/, const World& /*w*/, lattice::Cell /*c*/) const {
+    return false;
+  }
+  /// In the large-N limit (§6.1): whether a robot at `site`, one of sites() at the start of the
+  /// step, may still attach after the attachments made earlier in the step (Fig. 2 is checked
+  /// by the caller). Communicative blocks are asked, as a robot asks them. Default: yes.
+  [[nodiscard]] virtual bool confirm_site(const Scenario& /*sc*/, World& /*w*/, lattice::Cell /*site*/) const {
+    return true;
+  }
+  /// Whether the run can still progress when no robot is attaching and no message is in flight;
+  /// false means it is stuck for good. Default: true (stuck only by stall_steps).
+  [[nodiscard]] virtual bool may_progress(const Scenario& /*sc*/, const World& /*w*/) const { return true; }
+};
+
+}  // namespace swarmbuild::algorithms

@@ -1,0 +1,110 @@
+#pragma once
+/// \file
+/// The one table of run parameters (MuJoCo's mjxmacro.h): every parameter is declared once,
+/// below, with its member name, type, default, range, unit and help. The `Params` struct, the
+/// CLI options (`--message-delay`), the TOML keys of run and sweep configs, the JSON summary, the
+/// sweep's canonical parameter text (hashed for seeds) and docs/cli.md's table are all made from
+/// it. Defaults follow §6: L = 0 (robots enter from a circle with a block), A = 1, one cell of
+/// travel per step.
+///
+/// To add a parameter: one X(...) line here, at the end (so older sweeps keep their seeds: a
+/// parameter after `literal_rules` enters the canonical text only when it differs from its default).
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+// X(type, member, default, lowest, highest, unit, help)
+// A range of 0..0 means no range (text and booleans).
+#define SWARMBUILD_RUN_PARAMETERS(X)                                                                                  \
+  X(std::string, algorithm, "communicative", 0, 0, "",                                                                \
+    "Construction algorithm, by name: communicative (Algorithm 2), inert (Algorithm 1) or another registered one "  \
+    "(swarmbuild algorithms)")                                                                                        \
+  X(int, robots, 10, 1, 100'000, "robots", "Number of robots")                                                       \
+  X(std::uint64_t, seed, 1, 0, 18446744073709551615.0, "", "Random seed: a run is a pure function of its parameters") \
+  X(std::int64_t, max_steps, 0, 0, 1e12, "steps",                                                                     \
+    "Stop unfinished after this many steps; 0 picks a generous bound from the target size")                          \
+  X(int, message_delay, 1, 0, 100'000, "steps per hop",                                                               \
+    "Steps a block-to-block message takes per hop; 0 delivers at once (§5.1, finite speed)")                         \
+  X(int, attach_time, 1, 1, 100'000, "steps", "A: steps a robot spends attaching a block (§6)")                       \
+  X(int, pickup_time, 1, 0, 100'000, "steps", "Steps a robot spends picking a block up at a cache")                  \
+  X(double, entry_radius, 0.0, 0, 100'000, "cells",                                                                   \
+    "Radius of the circle robots enter from (§6.1); 0 puts it entry_margin cells beyond the target")                 \
+  X(int, entry_margin, 4, 0, 100'000, "cells", "Cells between the target's extent and the entry circle when entry_radius is 0") \
+  X(int, caches, 0, 0, 10'000, "caches",                                                                              \
+    "K caches placed at random in the workspace (§3); 0: robots enter from the circle holding a block (L = 0)")      \
+  X(double, give_up_steps, 50.0, 0, 1e12, "steps",                                                                    \
+    "Gridlock give-up (§4.1): a robot unable to move for k steps leaves with probability min(1, k/this) each step; " \
+    "0 never gives up")                                                                                               \
+  X(std::int64_t, stall_steps, 12'000, 1, 1e12, "steps",                                                              \
+    "Report the run stuck after this many steps without an attachment (§6.2 used 12000)")                            \
+  X(bool, literal_rules, false, 0, 0, "",                                                                             \
+    "Communicative blocks exactly as the paper states them: whole rows, across cells outside the target (fails on "  \
+    "many compound shapes; docs/decisions/0002)")
+
+namespace swarmbuild::world {
+
+/// Every run parameter, one member per row of SWARMBUILD_RUN_PARAMETERS, with its default.
+struct Params {
+#define SWARMBUILD_PARAM_MEMBER(type, member, def, lo, hi, unit, help) type member = def;
+  SWARMBUILD_RUN_PARAMETERS(SWARMBUILD_PARAM_MEMBER)
+#undef SWARMBUILD_PARAM_MEMBER
+  friend bool operator==(const Params&, const Params&) = default;
+};
+
+/// A parameter's value type as config files and JSON see it.
+enum class ParamKind : std::uint8_t { integer, unsigned_integer, real, boolean, text };
+
+/// One row of the table.
+struct ParamInfo {
+  std::string_view name;  ///< member name, TOML and JSON key
+  ParamKind kind;
+  std::string_view default_text;
+  double lowest;  ///< the range (inclusive) for numbers; both 0 when there is none
+  double highest;
+  std::string_view unit;
+  std::string_view help;
+  /// The CLI option: "--" and the name with '-' for '_'.
+  [[nodiscard]] std::string option() const;
+  [[nodiscard]] bool ranged() const { return lowest != 0.0 || highest != 0.0; }
+  /// "1..100000" (integers exactly, reals in shortest form), or "" when there is no range.
+  [[nodiscard]] std::string range_text() const;
+};
+
+/// The table, in declaration order.
+[[nodiscard]] std::span<const ParamInfo> param_table();
+/// The row named `name`, or nullptr.
+[[nodiscard]] const ParamInfo* find_param(std::string_view name);
+
+/// A parameter's value, as read from a config file or the command line.
+using ParamValue = std::variant<std::int64_t, std::uint64_t, double, bool, std::string>;
+
+/// Sets parameter `name` of `p` to `v`, converting integers to reals where the kind is real.
+/// Returns the empty string, or the problem ("robots: 0 is out of range 1..100000"); `p` is
+/// unchanged on a problem.
+[[nodiscard]] std::string set_param(Params& p, std::string_view name, const ParamValue& v);
+/// The value of parameter `name` of `p`.
+[[nodiscard]] ParamValue get_param(const Params& p, std::string_view name);
+/// A value as text: integers in decimal, reals in the shortest form that reads back exactly,
+/// booleans as true/false, text as it is.
+[[nodiscard]] std::string value_text(const ParamValue& v);
+
+/// Every parameter of `p` as "name=value;" in table order, seed left out (the sweep hashes it
+/// into each run's seed). Parameters declared after `literal_rules` appear only when they
+/// differ from their default, so adding one keeps the seeds of older sweeps.
+[[nodiscard]] std::string canonical_text(const Params& p);
+
+/// Calls `f(info, member)` for every parameter of `p`, in table order (member is a reference
+/// of the parameter's own type).
+template <class P, class F>
+void for_each_param(P& p, F&& f) {
+  std::size_t i = 0;
+  const auto table = param_table();
+#define SWARMBUILD_PARAM_VISIT(type, member, def, lo, hi, unit, help) f(table[i++], p.member);
+  SWARMBUILD_RUN_PARAMETERS(SWARMBUILD_PARAM_VISIT)
+#undef SWARMBUILD_PARAM_VISIT
+}
+
+}  // namespace swarmbuild::world

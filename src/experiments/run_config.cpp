@@ -1,0 +1,167 @@
+#include "swarmbuild/experiments/run_config.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "config_values.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
+#include "swarmbuild/experiments/run.hpp"
+
+namespace swarmbuild::experiments {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& at, const std::string& message) { throw ConfigError(at + ": " + message); }
+
+/// A file's text, refusing anything but a regular file of sane size.
+std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot read: not a regular file");
+  if (std::filesystem::file_size(path, ec) > 64U * 1024U * 1024U) fail(path, "cannot read: larger than 64 MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The line and column of byte `offset` of `text` (1-based).
+std::string position(const std::string& path, const std::string& text, std::size_t offset) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return path + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+void set_target(const std::string& at, sim::TargetSpec& t, const std::string& key, const world::ParamValue& v) {
+  if (key == "shape") {
+    const auto* s = std::get_if<std::string>(&v);
+    if (s == nullptr || s->empty()) fail(at, "shape: expected a file name");
+    t.shape = *s;
+    return;
+  }
+  const auto* n = std::get_if<std::int64_t>(&v);
+  const auto* u = std::get_if<std::uint64_t>(&v);
+  const std::int64_t hi = key == "square" ? sim::TargetSpec::kMaxSquare : sim::TargetSpec::kMaxBlocks;
+  const std::int64_t value = n ? *n : (u && *u <= static_cast<std::uint64_t>(hi) ? static_cast<std::int64_t>(*u) : -1);
+  if (n == nullptr && u == nullptr) fail(at, key + ": expected an integer");
+  if (value < 1 || value > hi) fail(at, key + ": out of range 1.." + std::to_string(hi));
+  if (key == "square") t.square = static_cast<int>(value);
+  else t.blocks = value;
+}
+
+void set_parameter(const std::string& at, RunConfig& c, const std::string& key, const world::ParamValue& v) {
+  const std::string problem = world::set_param(c.params, key, v);
+  if (!problem.empty()) fail(at, problem);
+  if (key == "algorithm" && algorithms::find_algorithm(c.params.algorithm) == nullptr)
+    fail(at, "algorithm: unknown algorithm '" + c.params.algorithm + "' (known: " + algorithms::algorithm_names() + ")");
+  c.given.push_back(key);
+}
+
+bool is_target_key(const std::string& k) { return k == "square" || k == "blocks" || k == "shape"; }
+
+RunConfig load_toml(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    if (src.begin.line == 0) fail(path, "cannot read: " + std::string(e.description()));
+    fail(detail::where(path, src), std::string(e.description()));
+  }
+  RunConfig c;
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  for (auto&& [k, node] : root) {
+    const std::string key(k.str());
+    const std::string at = detail::where(path, k.source());
+    if (key != "target" && key != "params")
+      fail(at, "unknown key '" + key + "' (a run config has [target] and [params])");
+    if (!node.is_table()) fail(at, "[" + key + "] must be a table");
+    for (auto&& [pk, pnode] : *node.as_table()) {
+      const std::string name(pk.str());
+      const std::string vat = detail::where(path, pnode.source());
+      const std::optional<world::ParamValue> v = detail::toml_value(pnode);
+      if (key == "target") {
+        if (!is_target_key(name))
+          fail(detail::where(path, pk.source()), "'" + name + "' is not a target (square, blocks or shape)");
+        if (!v) fail(vat, name + ": expected a single value");
+        set_target(vat, c.target, name, *v);
+        if (name == "shape" && std::filesystem::path(c.target.shape).is_relative())
+          c.target.shape = (base / c.target.shape).string();
+        continue;
+      }
+      if (world::find_param(name) == nullptr)
+        fail(detail::where(path, pk.source()), "unknown parameter '" + name + "'");
+      if (!v) fail(vat, name + ": expected a single value");
+      set_parameter(vat, c, name, *v);
+    }
+  }
+  if (c.target.given() > 1) fail(path, "give exactly one kind of target (square, blocks or shape)");
+  return c;
+}
+
+/// Keys a summary holds beside parameters and the target: results and facts about the run.
+bool is_summary_key(const std::string& k) {
+  for (const ResultInfo& r : result_table())
+    if (r.name == k) return true;
+  for (const char* other : {"stuck_reason", "target", "version", "git_commit", "wall_seconds"})
+    if (k == other) return true;
+  return false;
+}
+
+RunConfig load_json(const std::string& path, const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const std::string what = e.what();
+    const std::size_t cut = what.find("parse error");
+    fail(position(path, text, e.byte > 0 ? e.byte - 1 : 0), cut == std::string::npos ? what : what.substr(cut));
+  }
+  if (!j.is_object()) fail(path, "expected a JSON object (a summary written by --json)");
+  RunConfig c;
+  for (const auto& [key, value] : j.items()) {
+    const std::string at = path + ": " + key;
+    world::ParamValue v;
+    if (value.is_boolean()) v = value.get<bool>();
+    else if (value.is_number_unsigned()) v = value.get<std::uint64_t>();
+    else if (value.is_number_integer()) v = value.get<std::int64_t>();
+    else if (value.is_number_float()) v = value.get<double>();
+    else if (value.is_string()) v = value.get<std::string>();
+    else if (is_summary_key(key)) continue;
+    else fail(path, key + ": expected a single value");
+    if (is_target_key(key)) {
+      set_target(path, c.target, key, v);
+      continue;
+    }
+    if (world::find_param(key) != nullptr) {
+      set_parameter(path, c, key, v);
+      continue;
+    }
+    if (!is_summary_key(key)) fail(path, "unknown key '" + key + "' (not a parameter, a target or a summary key)");
+    (void)at;
+  }
+  if (c.target.given() > 1) fail(path, "give exactly one kind of target (square, blocks or shape)");
+  return c;
+}
+
+}  // namespace
+
+RunConfig load_run_config(const std::string& path) {
+  const std::string text = read_text(path);
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') return load_json(path, text);
+  return load_toml(path);
+}
+
+}  // namespace swarmbuild::experiments

@@ -1,0 +1,191 @@
+#include "swarmbuild/world/params.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+namespace swarmbuild::world {
+
+namespace {
+
+template <class T>
+constexpr ParamKind kind_of() {
+  if constexpr (std::is_same_v<T, bool>) return ParamKind::boolean;
+  else if constexpr (std::is_same_v<T, std::string>) return ParamKind::text;
+  else if constexpr (std::is_floating_point_v<T>) return ParamKind::real;
+  else if constexpr (std::is_unsigned_v<T>) return ParamKind::unsigned_integer;
+  else return ParamKind::integer;
+}
+
+#define SWARMBUILD_STRINGIFY_VALUE(v) #v
+#define SWARMBUILD_PARAM_ROW(type, member, def, lo, hi, unit, help) \
+  ParamInfo{#member, kind_of<type>(), SWARMBUILD_STRINGIFY_VALUE(def), lo, hi, unit, help},
+const ParamInfo kTable[] = {SWARMBUILD_RUN_PARAMETERS(SWARMBUILD_PARAM_ROW)};
+#undef SWARMBUILD_PARAM_ROW
+
+/// The index of `literal_rules`: parameters after it are canonical only when not default.
+constexpr std::size_t kLastAlwaysCanonical = 12;
+
+/// A default as users read it: the C++ literal without quotes or digit separators.
+std::string clean_default(std::string_view text) {
+  std::string out;
+  for (const char c : text)
+    if (c != '"' && c != '\'') out += c;
+  return out;
+}
+
+const char* kind_name(ParamKind k) {
+  switch (k) {
+    case ParamKind::integer: return "an integer";
+    case ParamKind::unsigned_integer: return "a non-negative integer";
+    case ParamKind::real: return "a number";
+    case ParamKind::boolean: return "true or false";
+    case ParamKind::text: return "a string";
+  }
+  return "?";
+}
+
+std::string range_problem(const ParamInfo& info, const std::string& shown) {
+  return fmt::format("{}: {} is out of range {}", info.name, shown, info.range_text());
+}
+
+/// Reads `v` into `out` (a member of the parameter's type), checking kind and range.
+template <class T>
+std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!std::holds_alternative<bool>(v)) return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    out = std::get<bool>(v);
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!std::holds_alternative<std::string>(v)) return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    out = std::get<std::string>(v);
+  } else if constexpr (std::is_floating_point_v<T>) {
+    double x = 0.0;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) x = static_cast<double>(*i);
+    else if (const auto* u = std::get_if<std::uint64_t>(&v)) x = static_cast<double>(*u);
+    else if (const auto* r = std::get_if<double>(&v)) x = *r;
+    else return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    if (!(x >= info.lowest && x <= info.highest)) return range_problem(info, fmt::format("{}", x));
+    out = x;
+  } else {
+    // integers: exact, whatever the source's width
+    bool negative = false;
+    std::uint64_t magnitude = 0;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) {
+      negative = *i < 0;
+      magnitude = negative ? 0U - static_cast<std::uint64_t>(*i) : static_cast<std::uint64_t>(*i);
+    } else if (const auto* u = std::get_if<std::uint64_t>(&v)) {
+      magnitude = *u;
+    } else if (const auto* r = std::get_if<double>(&v); r && std::isfinite(*r) && std::floor(*r) == *r &&
+                                                         std::fabs(*r) < 9.007199254740992e15) {
+      // a JSON or TOML writer may have put an integer as 3.0
+      negative = *r < 0;
+      magnitude = static_cast<std::uint64_t>(std::fabs(*r));
+    } else {
+      return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    }
+    const std::string shown = fmt::format("{}{}", negative ? "-" : "", magnitude);
+    const double as_double = negative ? -static_cast<double>(magnitude) : static_cast<double>(magnitude);
+    if (as_double < info.lowest || as_double > info.highest) return range_problem(info, shown);
+    if (negative && !std::is_signed_v<T>) return range_problem(info, shown);
+    if (!negative && magnitude > static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
+      return range_problem(info, shown);
+    out = negative ? static_cast<T>(-static_cast<std::int64_t>(magnitude)) : static_cast<T>(magnitude);
+  }
+  return {};
+}
+
+template <class T>
+ParamValue value_of(const T& member) {
+  if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string> || std::is_same_v<T, double>)
+    return member;
+  else if constexpr (std::is_unsigned_v<T>) return static_cast<std::uint64_t>(member);
+  else return static_cast<std::int64_t>(member);
+}
+
+}  // namespace
+
+std::string ParamInfo::option() const {
+  std::string out(name);
+  for (char& c : out)
+    if (c == '_') c = '-';
+  return fmt::format("--{}", out);
+}
+
+std::string ParamInfo::range_text() const {
+  if (!ranged()) return {};
+  const auto bound = [&](double x) -> std::string {
+    if (kind == ParamKind::real) return fmt::format("{}", x);
+    if (x >= 18446744073709551615.0) return std::to_string(std::numeric_limits<std::uint64_t>::max());
+    return fmt::format("{}", static_cast<std::int64_t>(x));
+  };
+  return fmt::format("{}..{}", bound(lowest), bound(highest));
+}
+
+std::span<const ParamInfo> param_table() {
+  static const std::array<ParamInfo, std::size(kTable)> table = [] {
+    std::array<ParamInfo, std::size(kTable)> t{};
+    static std::array<std::string, std::size(kTable)> defaults;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      t[i] = kTable[i];
+      defaults[i] = clean_default(kTable[i].default_text);
+      t[i].default_text = defaults[i];
+    }
+    return t;
+  }();
+  return table;
+}
+
+const ParamInfo* find_param(std::string_view name) {
+  for (const ParamInfo& p : param_table())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::string set_param(Params& p, std::string_view name, const ParamValue& v) {
+  if (find_param(name) == nullptr) return fmt::format("unknown parameter '{}'", name);
+  std::string problem;
+  Params copy = p;
+  for_each_param(copy, [&](const ParamInfo& info, auto& member) {
+    if (info.name == name) problem = assign(info, v, member);
+  });
+  if (problem.empty()) p = std::move(copy);
+  return problem;
+}
+
+ParamValue get_param(const Params& p, std::string_view name) {
+  ParamValue out;
+  for_each_param(p, [&](const ParamInfo& info, const auto& member) {
+    if (info.name == name) out = value_of(member);
+  });
+  return out;
+}
+
+std::string value_text(const ParamValue& v) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>) return x;
+        else return fmt::format("{}", x);
+      },
+      v);
+}
+
+std::string canonical_text(const Params& p) {
+  static const Params defaults{};
+  std::string out;
+  std::size_t i = 0;
+  for_each_param(p, [&](const ParamInfo& info, const auto& member) {
+    const std::size_t index = i++;
+    if (info.name == "seed") return;
+    const ParamValue v = value_of(member);
+    if (index > kLastAlwaysCanonical && v == get_param(defaults, info.name)) return;
+    out += fmt::format("{}={};", info.name, value_text(v));
+  });
+  return out;
+}
+
+}  // namespace swarmbuild::world
