@@ -1,5 +1,10 @@
 #include "swarmbuild/world/world.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "swarmbuild/world/physics.hpp"
+
 #include <cassert>
 
 namespace swarmbuild::world {
@@ -88,6 +93,29 @@ void World::reserve(Box box) {
   slot_step_ = {1, width, -1, -width};
   for (Robot& r : robots)
     if (r.on_grid) r.slot = occupancy_.index(r.pos);
+}
+
+double entry_radius(const Scenario& sc, const World& w) {
+  const lattice::Box b = sc.target.bounded() ? sc.target.bounds() : w.structure_bounds();
+  double extent = 0.0;
+  for (const Cell c : {b.min, b.max, Cell{b.min.x, b.max.y}, Cell{b.max.x, b.min.y}})
+    extent = std::max(extent, std::hypot(static_cast<double>(c.x), static_cast<double>(c.y)));
+  const double automatic = extent + 1.5 + sc.params.entry_margin;
+  if (sc.params.entry_radius > 0.0) return std::max(sc.params.entry_radius, extent + 2.0);
+  return automatic;
+}
+
+bool attachment_legal(const World& w, Cell c) {
+  if (w.has_block(c)) return false;
+  bool touches = false;
+  bool two_free = false;
+  for (const Dir d : lattice::kAllDirs) {
+    const bool here = w.has_block(lattice::neighbour(c, d));
+    touches = touches || here;
+    // two adjacent sides free: this side and the next one counter-clockwise
+    if (!here && !w.has_block(lattice::neighbour(c, lattice::left_of(d)))) two_free = true;
+  }
+  return touches && two_free;
 }
 
 }  // namespace swarmbuild::world

@@ -18,10 +18,12 @@
 /// is built), deliver() once a step in the message phase.
 
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
 #include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/world/observer.hpp"
 #include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::algorithms {
@@ -77,6 +79,11 @@ class Algorithm {
   /// A robot is about to attach (and again once its block is in place): Algorithm 1's signal
   /// to the robots following it (§4.1). Default: nothing.
   virtual void signal_attach(const Scenario& /*sc*/, World& /*w*/, const Robot& /*robot*/) const {}
+
+  /// One step of the whole simulation with this algorithm (algorithms/engine.hpp). The default
+  /// runs the engine through this interface; a `final` algorithm class may override it with
+  /// `engine_step(*this, sc, w, observers)` to have its rules inlined (the built-in ones do).
+  virtual void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const;
 
   // --- blocks
   /// Block `b` has just joined the structure (the marker when the world is built).

@@ -1,31 +1,14 @@
 #pragma once
 /// \file
-/// Experiment hooks (ARGoS loop functions without the singleton): metrics, traces and checks
-/// subscribe to step events. The core knows nothing of files or plots.
+/// Experiment hooks (ARGoS loop functions without the singleton). The class lives in the world
+/// layer, where the engine (algorithms/engine.hpp) notifies it; sim::Observer is its usual name.
 
-#include "swarmbuild/world/world.hpp"
+#include "swarmbuild/world/observer.hpp"
 
 namespace swarmbuild::sim {
 
+using world::Observer;
 using world::Scenario;
 using world::World;
-
-/// Receives the events of a run. Every method has an empty default.
-class Observer {
- public:
-  virtual ~Observer() = default;
-  /// Once, after the world is built and before the first step.
-  virtual void on_start(const Scenario& /*sc*/, const World& /*w*/) {}
-  /// A block was just attached at `cell` by robot `robot` (the block is in the world).
-  virtual void on_attach(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/,
-                         lattice::Cell /*cell*/) {}
-  /// An attachment at `cell` broke the rule of Fig. 2 (or the fence) and was refused.
-  virtual void on_refused(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/,
-                          lattice::Cell /*cell*/) {}
-  /// At the end of every step, after messages were delivered.
-  virtual void on_step(const Scenario& /*sc*/, const World& /*w*/) {}
-  /// Once, when the run ends.
-  virtual void on_finish(const Scenario& /*sc*/, const World& /*w*/) {}
-};
 
 }  // namespace swarmbuild::sim

@@ -13,6 +13,7 @@
 
 #include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/sim/observer.hpp"
+#include "swarmbuild/world/physics.hpp"
 #include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::sim {
@@ -24,17 +25,15 @@ namespace swarmbuild::sim {
 /// make_world() with the algorithm given.
 [[nodiscard]] World make_world(const Scenario& sc, const algorithms::Algorithm& alg);
 
-/// The radius of the entry circle for the world as it is now (§6.1).
-[[nodiscard]] double entry_radius(const Scenario& sc, const World& w);
-
-/// Checks the rule of Fig. 2 for a block at `c`: the cell is empty, touches the structure, and
-/// has two adjacent (perpendicular) sides free of blocks.
-[[nodiscard]] bool attachment_legal(const World& w, lattice::Cell c);
+/// The rules of world/physics.hpp, under their usual names.
+using world::attachment_legal;
+using world::entry_radius;
 
 /// Advances the world by one step, with the algorithm named by sc.params.algorithm (looked up
 /// each call; loops that step often resolve it once and call the overload below).
 void step(const Scenario& sc, World& w, std::span<Observer* const> observers = {});
-/// Advances the world by one step with algorithm `alg`.
+/// Advances the world by one step with algorithm `alg` (its Algorithm::step: the engine of
+/// algorithms/engine.hpp).
 void step(const Scenario& sc, const algorithms::Algorithm& alg, World& w, std::span<Observer* const> observers = {});
 
 /// True when the structure holds the goal number of blocks.

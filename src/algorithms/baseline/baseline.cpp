@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "swarmbuild/algorithms/engine.hpp"
+
 namespace swarmbuild::algorithms::baseline {
 
 bool attachable(const LocalView& view) {
@@ -29,6 +31,9 @@ namespace {
 
 class Baseline final : public Algorithm {
  public:
+  void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const override {
+    engine_step(*this, sc, w, observers);
+  }
   [[nodiscard]] std::string_view name() const override { return "baseline"; }
   [[nodiscard]] std::string_view description() const override {
     return "No rules (a baseline, not in the paper): attach wherever Fig. 2 allows inside the target; no corner rule, "

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 
-#include "swarmbuild/algorithms/algorithm.hpp"
+#include "swarmbuild/algorithms/engine.hpp"
 
 namespace swarmbuild::algorithms::communicative {
 
@@ -339,6 +339,9 @@ namespace {
 /// Algorithm 2 as a controller: part B for the robots, part A and the messages for the blocks.
 class Communicative final : public Algorithm {
  public:
+  void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const override {
+    engine_step(*this, sc, w, observers);
+  }
   [[nodiscard]] std::string_view name() const override { return "communicative"; }
   [[nodiscard]] std::string_view description() const override {
     return "Algorithm 2 (§5.1-5.2): communicative blocks keep side states and pass messages along rows; builds any "

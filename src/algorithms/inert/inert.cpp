@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "swarmbuild/algorithms/algorithm.hpp"
+#include "swarmbuild/algorithms/engine.hpp"
 
 namespace swarmbuild::algorithms::inert {
 
@@ -64,6 +64,9 @@ namespace {
 /// Algorithm 1 as a controller: the corner rule once per perimeter cell, the flag reset.
 class Inert final : public Algorithm {
  public:
+  void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const override {
+    engine_step(*this, sc, w, observers);
+  }
   [[nodiscard]] std::string_view name() const override { return "inert"; }
   [[nodiscard]] std::string_view description() const override {
     return "Algorithm 1 (§4.1): inert blocks; robots attach at a right corner, or at a left corner after passing "

@@ -1,0 +1,415 @@
+#pragma once
+/// \file
+/// The engine: one step of the simulation in fixed phases (ARGoS CSpace::Update, MuJoCo
+/// mj_step), the same physics for every algorithm. It does everything a robot does but decide
+/// at the perimeter (entering from the circle or a cache, moving toward the marker's signal,
+/// waiting when blocked, giving up, attaching for A steps, fetching the next block), checks
+/// Fig. 2 and the target on every attachment, and asks the algorithm (Algorithm::at_perimeter,
+/// signal_attach, on_attached, deliver) for the rest.
+///
+/// Update rule (docs/decisions/0001-update-rule.md): every step the robots act one at a time in
+/// a fresh seeded random order; each senses its 3x3 neighbourhood as it is at its turn (so it
+/// sees what robots earlier in the order did), decides, and its move or attachment is applied
+/// at once. A robot whose next cell holds another robot waits. Then block-to-block messages due
+/// this step are delivered, then observers record the step.
+///
+/// engine_step is a template over the algorithm's class so that an algorithm declared `final`
+/// has its rules inlined into the robots' loop; Algorithm::step's default runs it through the
+/// interface (virtual calls), so an algorithm that does not override step() works the same.
+/// Built-in algorithms override step() with `engine_step(*this, ...)` (docs/performance.md).
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <span>
+#include <vector>
+
+#include "swarmbuild/algorithms/algorithm.hpp"
+#include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/world/observer.hpp"
+#include "swarmbuild/world/physics.hpp"
+
+namespace swarmbuild::algorithms {
+
+namespace engine_detail {
+
+using lattice::neighbour;
+using world::Observer;
+using world::RobotId;
+using world::RobotPhase;
+using world::attachment_legal;
+using world::entry_radius;
+
+
+/// East or west (north or south) toward a goal `delta` away along x (y), without a branch.
+inline Dir toward_x(int delta) { return static_cast<Dir>(2 * static_cast<int>(delta <= 0)); }
+inline Dir toward_y(int delta) { return static_cast<Dir>(1 + 2 * static_cast<int>(delta <= 0)); }
+
+/// The moves that bring `p` closer to `goal`, best first (empty when there): of the two axis
+/// moves toward the goal, the one that keeps the robot nearer the straight line from `origin`
+/// to `goal` comes first, so a robot travels a digital straight line (like Bresenham's).
+inline int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
+  const int ddx = goal.x - p.x;
+  const int ddy = goal.y - p.y;
+  int n = 0;
+  const Dir mx = toward_x(ddx);
+  const Dir my = toward_y(ddy);
+  if (ddx == 0 || ddy == 0) {
+    if (ddx != 0) out[n++] = mx;
+    if (ddy != 0) out[n++] = my;
+    return n;
+  }
+  // distance (times the line's length) of a cell from the line origin -> goal
+  const std::int64_t lx = std::int64_t{goal.x} - origin.x;
+  const std::int64_t ly = std::int64_t{goal.y} - origin.y;
+  // the cross product at p, and at its two candidate neighbours by one step either way
+  const std::int64_t e = (std::int64_t{p.x} - origin.x) * ly - (std::int64_t{p.y} - origin.y) * lx;
+  const std::int64_t ex = e + (ddx > 0 ? ly : -ly);
+  const std::int64_t ey = e - (ddy > 0 ? lx : -lx);
+  const bool x_first = (ex < 0 ? -ex : ex) <= (ey < 0 ? -ey : ey);
+  // the two moves in order, swapped without a branch when the y move comes first
+  const auto a = static_cast<unsigned>(mx);
+  const auto b = static_cast<unsigned>(my);
+  const unsigned flip = (a ^ b) & (0U - static_cast<unsigned>(!x_first));
+  out[0] = static_cast<Dir>(a ^ flip);
+  out[1] = static_cast<Dir>(b ^ flip);
+  return 2;
+}
+
+inline bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has_robot(c) && !w.is_cache(c); }
+
+/// free_cell() for the neighbour in direction `d`, read from a view taken since nothing moved.
+inline bool free_in(const LocalView& v, Dir d) { return v.free(d); }
+
+inline void notify_attach(std::span<Observer* const> obs, const Scenario& sc, const World& w, RobotId id, Cell c) {
+  for (Observer* o : obs) o->on_attach(sc, w, id, c);
+}
+
+/// Which cache's signal a robot follows: the nearest.
+inline int nearest_cache(const World& w, Cell p) {
+  int best = -1;
+  int best_d = 0;
+  for (std::size_t i = 0; i < w.caches.size(); ++i) {
+    const int d = lattice::manhattan(p, w.caches[i]);
+    if (best < 0 || d < best_d) {
+      best = static_cast<int>(i);
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+template <class A>
+class StepRunner {
+ public:
+  StepRunner(const Scenario& sc, const A& alg, World& w, std::span<Observer* const> obs)
+      : sc_(sc),
+        alg_(alg),
+        w_(w),
+        obs_(obs),
+        near_structure_(w.structure_bounds().grown(1)),
+        sense_target_(alg.senses_target() && sc.target.bounded()) {}
+
+  void act(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    ++w_.counters.robot_steps;
+    // the two phases that take nearly every turn first, as plain tests (an indirect jump on
+    // the phase of robots taken in random order mispredicts more often)
+    if (r.phase == RobotPhase::approach) {
+      approach(id);
+      return;
+    }
+    if (r.phase == RobotPhase::follow) {
+      follow(id);
+      return;
+    }
+    switch (r.phase) {
+      case RobotPhase::idle: return;
+      case RobotPhase::outside: enter(id); return;
+      case RobotPhase::attaching:
+        if (--r.timer <= 0) finish_attach(id);
+        return;
+      case RobotPhase::picking:
+        if (--r.timer <= 0) {
+          r.carrying = true;
+          r.phase = RobotPhase::approach;
+        }
+        return;
+      case RobotPhase::to_cache: navigate_to_cache(id); return;
+      case RobotPhase::approach: approach(id); return;
+      case RobotPhase::follow: follow(id); return;
+    }
+  }
+
+ private:
+  /// Enter from a uniformly random point of the entry circle, if that cell is free.
+  [[gnu::noinline]] void enter(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    // a finite target's circle never changes: work its radius out once a step
+    if (!sc_.target.bounded() || bounded_radius_ < 0.0) bounded_radius_ = entry_radius(sc_, w_);
+    const double radius = bounded_radius_;
+    const double theta = 2.0 * std::numbers::pi * w_.rng.uniform();
+    const Cell c{static_cast<std::int32_t>(std::lround(radius * std::cos(theta))),
+                 static_cast<std::int32_t>(std::lround(radius * std::sin(theta)))};
+    if (!free_cell(w_, c)) return;
+    w_.put_robot(id, c);
+    r.origin = c;
+    r.phase = r.carrying ? RobotPhase::approach : RobotPhase::to_cache;
+    r.stuck = 0;
+    r.wall_mode = false;
+    if (!r.carrying) r.cache = nearest_cache(w_, c);
+  }
+
+  /// A robot that cannot move: count the steps, and maybe give up and leave (§4.1).
+  void blocked(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    ++r.stuck;
+    const double scale = sc_.params.give_up_steps;
+    if (scale <= 0.0) return;
+    const double p = std::min(1.0, static_cast<double>(r.stuck) / scale);
+    if (w_.rng.uniform() >= p) return;
+    leave(id);
+  }
+
+  /// The robot's local view (with the target's edge for an algorithm whose robots sense it).
+  [[nodiscard]] LocalView look(const Robot& r) const { return algorithms::look(sc_, w_, r, sense_target_); }
+
+  void moved(Robot& r) {
+    r.stuck = 0;
+    ++w_.counters.robot_moves;
+  }
+
+  /// Move toward the marker's signal until the structure is within touch.
+  void approach(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    if (!near_structure_.contains(r.pos)) {
+      // more than one cell beyond the structure's box: no block in sight, so the full view
+      // would say no more than whether the next cell holds a robot or a cache
+      Dir moves[2];
+      const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
+      for (int i = 0; i < n; ++i) {
+        if (!w_.try_move_robot(id, moves[i])) continue;
+        moved(r);
+        return;
+      }
+      blocked(id);
+      return;
+    }
+    const LocalView view = look(r);
+    if (view.touches_structure()) {
+      // reached the perimeter: start following it, and look at this very cell
+      r.phase = RobotPhase::follow;
+      r.heading = algorithms::arrival_heading(view);
+      r.evaluated_here = false;
+      r.passed_left_corner = false;
+      r.perimeter_moves = 0;
+      follow(id);
+      return;
+    }
+    Dir moves[2];
+    const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
+    for (int i = 0; i < n; ++i) {
+      if (!free_in(view, moves[i])) continue;
+      [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, moves[i]);
+      assert(moved_there);  // the view said the cell is free, and nothing has moved since
+      moved(r);
+      return;
+    }
+    blocked(id);
+  }
+
+  /// The algorithm's robot rule at the current perimeter cell, then one counter-clockwise move.
+  void follow(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    algorithms::RobotTurn turn{sc_, w_, r, look(r)};
+    const LocalView& view = turn.view;
+    switch (alg_.at_perimeter(turn)) {
+      case Action::attach: begin_attach(id); return;
+      case Action::wait: return;
+      case Action::leave: leave(id); return;
+      case Action::follow: break;
+    }
+    // the view is still the world around the robot: asking blocks moves nothing
+    const Dir d = algorithms::perimeter_move(view, r.heading);
+    if (!free_in(view, d)) {
+      blocked(id);
+      return;
+    }
+    [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, d);
+    assert(moved_there);  // the view said the cell is free, and nothing has moved since
+    r.heading = d;
+    r.evaluated_here = false;
+    ++r.perimeter_moves;
+    moved(r);
+  }
+
+  /// Give up (§4.1): leave the structure's vicinity and come back later from the circle, with
+  /// the block in hand if it holds one.
+  void leave(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    w_.lift_robot(id);
+    ++w_.counters.give_ups;
+    r.phase = RobotPhase::outside;
+    r.passed_left_corner = false;
+    r.stuck = 0;
+  }
+
+  void begin_attach(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    alg_.signal_attach(sc_, w_, r);
+    r.phase = RobotPhase::attaching;
+    r.timer = sc_.params.attach_time - 1;
+    if (r.timer <= 0) finish_attach(id);
+  }
+
+  [[gnu::noinline]] void finish_attach(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    const Cell c = r.pos;
+    // the world enforces Fig. 2 and the target, whatever the algorithm decided
+    const bool legal = attachment_legal(w_, c) && sc_.target.contains(c);
+    if (!legal) {
+      ++w_.counters.refused_attachments;
+      for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
+      r.phase = RobotPhase::follow;
+      r.evaluated_here = true;
+      return;
+    }
+    alg_.signal_attach(sc_, w_, r);
+    w_.lift_robot(id);
+    const world::BlockId b = w_.add_block(c);
+    near_structure_ = w_.structure_bounds().grown(1);
+    ++w_.counters.attachments;
+    w_.counters.last_attach_step = w_.step;
+    w_.counters.perimeter_moves_at_attach += r.perimeter_moves;
+    ++r.blocks_attached;
+    alg_.on_attached(sc_, w_, b);
+    notify_attach(obs_, sc_, w_, id, c);
+    leave_after_attach(id, c);
+  }
+
+  /// L = 0: fetch the next block at once and re-enter from the circle; with caches, step back
+  /// off the new block and head for the nearest cache.
+  [[gnu::noinline]] void leave_after_attach(RobotId id, Cell c) {
+    Robot& r = w_.robots[id.value];
+    r.passed_left_corner = false;
+    r.stuck = 0;
+    r.wall_mode = false;
+    if (w_.caches.empty()) {
+      r.carrying = true;
+      r.phase = RobotPhase::outside;
+      return;
+    }
+    r.carrying = false;
+    r.phase = RobotPhase::outside;
+    for (const Dir d : lattice::kAllDirs) {
+      const Cell to = neighbour(c, d);
+      if (!free_cell(w_, to)) continue;
+      w_.put_robot(id, to);
+      r.origin = to;
+      r.phase = RobotPhase::to_cache;
+      r.cache = nearest_cache(w_, to);
+      return;
+    }
+  }
+
+  /// Head for the cache's signal; go round the structure when it is in the way (a Bug-style
+  /// wall follow that leaves the wall once closer to the goal than where it met it).
+  [[gnu::noinline]] void navigate_to_cache(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    if (r.cache < 0) r.cache = nearest_cache(w_, r.pos);
+    const Cell goal = w_.caches[static_cast<std::size_t>(r.cache)];
+    const int dist = lattice::manhattan(r.pos, goal);
+    if (dist <= 1) {
+      r.phase = RobotPhase::picking;
+      r.timer = sc_.params.pickup_time;
+      r.wall_mode = false;
+      r.origin = r.pos;
+      if (r.timer <= 0) {
+        r.carrying = true;
+        r.phase = RobotPhase::approach;
+      }
+      return;
+    }
+    const LocalView view = look(r);
+    Dir moves[2];
+    const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
+    const bool may_leave_wall =
+        !r.wall_mode || dist < r.wall_start_distance || r.wall_steps > 8 * (w_.structure_bounds().width() + w_.structure_bounds().height() + 4);
+    if (may_leave_wall) {
+      bool wall = false;
+      for (int i = 0; i < n; ++i) {
+        const Cell to = neighbour(r.pos, moves[i]);
+        if (w_.has_block(to)) {
+          wall = true;
+          continue;
+        }
+        if (!free_cell(w_, to)) continue;
+        if (r.wall_mode) r.origin = r.pos;
+        r.wall_mode = false;
+        w_.move_robot(id, to);
+        moved(r);
+        return;
+      }
+      if (!wall) {
+        blocked(id);
+        return;
+      }
+      if (!r.wall_mode) {
+        r.wall_mode = true;
+        r.wall_start_distance = dist;
+        r.wall_steps = 0;
+        r.heading = algorithms::arrival_heading(view);
+      }
+    }
+    const Dir d = algorithms::perimeter_move(view, r.heading);
+    const Cell to = neighbour(r.pos, d);
+    if (!free_cell(w_, to)) {
+      blocked(id);
+      return;
+    }
+    w_.move_robot(id, to);
+    r.heading = d;
+    ++r.wall_steps;
+    moved(r);
+  }
+
+  const Scenario& sc_;
+  const A& alg_;
+  World& w_;
+  std::span<Observer* const> obs_;
+  /// The cells within one step of the structure's box: only there can a robot touch it.
+  lattice::Box near_structure_;
+  /// Robots sense the target's edge (the algorithm asks for it and the target is finite).
+  bool sense_target_;
+  double bounded_radius_ = -1.0;
+};
+
+}  // namespace engine_detail
+
+/// Advances the world by one step with algorithm `alg` (of class A; see the file comment).
+template <class A>
+void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Observer* const> observers) {
+  using engine_detail::StepRunner;
+  using world::RobotId;
+  // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
+  const auto n = static_cast<std::uint32_t>(w.robots.size());
+  thread_local std::vector<std::uint32_t> order;
+  order.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
+  StepRunner<A> runner(sc, alg, w, observers);
+  const std::int64_t goal = sc.goal_blocks();
+  for (const std::uint32_t i : order) {
+    if (static_cast<std::int64_t>(w.block_count()) >= goal) break;  // complete(sc, w)
+    runner.act(RobotId{i});
+  }
+  // deliver the block-to-block messages due this step
+  alg.deliver(sc, w);
+  // record
+  ++w.step;
+  for (world::Observer* o : observers) o->on_step(sc, w);
+}
+
+}  // namespace swarmbuild::algorithms
