@@ -260,7 +260,23 @@ std::string params_markdown() {
   return out;
 }
 
-int command_params(bool markdown) {
+std::string results_markdown() {
+  std::string out = "| key | type | meaning |\n|---|---|---|\n";
+  for (const experiments::ResultInfo& r : experiments::result_table())
+    out += fmt::format("| `{}` | {} | {} |\n", r.name, r.type, r.help);
+  return out;
+}
+
+int command_params(bool markdown, bool results) {
+  if (results) {
+    if (markdown) {
+      std::fputs(results_markdown().c_str(), stdout);
+      return 0;
+    }
+    for (const experiments::ResultInfo& r : experiments::result_table())
+      std::printf("%-24s %-8s %s\n", std::string(r.name).c_str(), std::string(r.type).c_str(), std::string(r.help).c_str());
+    return 0;
+  }
   if (markdown) {
     std::fputs(params_markdown().c_str(), stdout);
     return 0;

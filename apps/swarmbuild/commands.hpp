@@ -43,9 +43,10 @@ int command_demo(const DemoOptions& o);
 int command_shape_check(const std::string& file);
 /// `swarmbuild algorithms`: name and description of every registered algorithm.
 int command_algorithms();
-/// `swarmbuild params [--markdown]`: the parameter table.
-int command_params(bool markdown);
-/// The parameter table as docs/cli.md holds it (a test compares the two).
+/// `swarmbuild params [--markdown] [--results]`: the parameter table, or the results a summary holds.
+int command_params(bool markdown, bool results);
+/// The parameter and result tables as docs/cli.md holds them (a test compares them).
 [[nodiscard]] std::string params_markdown();
+[[nodiscard]] std::string results_markdown();
 
 }  // namespace swarmbuild::app

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   bool params_markdown = false;
   CLI::App* params = app.add_subcommand("params", "List every run parameter: option, default, range, unit and help");
   params->add_flag("--markdown", params_markdown, "As the Markdown table of docs/cli.md");
+  bool params_results = false;
+  params->add_flag("--results", params_results, "The results a summary and a sweep's results.csv hold, instead");
 
   ReproduceCliOptions reproduce_opts;
   CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
   if (demo->parsed()) return command_demo(demo_opts);
   if (check->parsed()) return command_shape_check(check_file);
   if (algorithms->parsed()) return command_algorithms();
-  if (params->parsed()) return command_params(params_markdown);
+  if (params->parsed()) return command_params(params_markdown, params_results);
   if (reproduce->parsed()) return command_reproduce(reproduce_opts);
   if (sweep->parsed()) return command_sweep(sweep_opts);
   if (render_commands->parsed()) return render_commands->run();

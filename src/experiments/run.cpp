@@ -70,6 +70,13 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
   Summary s;
   while (!sim::complete(sc, w) && w.step < max_steps) {
     sim::step(sc, alg, w, observers);
+    // stop conditions are observers too
+    for (sim::Observer* o : observers)
+      if (std::string why = o->stop_reason(sc, w); !why.empty()) {
+        s.stop_reason = std::move(why);
+        break;
+      }
+    if (!s.stop_reason.empty()) break;
     // the exact check is cheap next to a step only when done now and then
     if ((w.step & 63) == 0 && detect_stuck(sc, w, &s.stuck_reason)) {
       s.stuck = true;

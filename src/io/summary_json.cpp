@@ -31,6 +31,7 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
     j[std::string(info.name)] = json_value(v);
   });
   if (s.stuck) j["stuck_reason"] = s.stuck_reason;
+  if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
   params_to_json(s.params, j);
   if (spec) target_to_json(*spec, j);
   j["target"] = target;

@@ -37,6 +37,8 @@ struct Summary {
   SWARMBUILD_RUN_RESULTS(SWARMBUILD_RESULT_MEMBER)
 #undef SWARMBUILD_RESULT_MEMBER
   std::string stuck_reason;
+  /// Set when an observer ended the run (Observer::stop_reason).
+  std::string stop_reason;
   world::Params params;
   std::int64_t block_limit = 0;  ///< the scenario's, for an unbounded target
 };
@@ -64,7 +66,8 @@ void for_each_result(S& s, F&& f) {
 [[nodiscard]] std::string result_csv_header();
 [[nodiscard]] std::string result_csv(const Summary& s);
 
-/// Steps the world until it completes, reaches max_steps, or is stuck.
+/// Steps the world until it completes, reaches max_steps, is stuck, or an observer asks it to
+/// stop (Observer::stop_reason, asked after every step).
 [[nodiscard]] Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers = {});
 
 /// Is the run stuck? No attachment for stall_steps steps; or, when no attachment was made for

@@ -3,6 +3,8 @@
 /// Experiment hooks (ARGoS loop functions without the singleton): metrics, traces and checks
 /// subscribe to step events. The core knows nothing of files or plots.
 
+#include <string>
+
 #include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::world {
@@ -21,6 +23,9 @@ class Observer {
                           lattice::Cell /*cell*/) {}
   /// At the end of every step, after messages were delivered.
   virtual void on_step(const Scenario& /*sc*/, const World& /*w*/) {}
+  /// A stop condition (experiments::run asks every observer after every step): a non-empty
+  /// reason ends the run there, and the summary reports it as stop_reason.
+  [[nodiscard]] virtual std::string stop_reason(const Scenario& /*sc*/, const World& /*w*/) { return {}; }
   /// Once, when the run ends.
   virtual void on_finish(const Scenario& /*sc*/, const World& /*w*/) {}
 };
