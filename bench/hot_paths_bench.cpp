@@ -47,11 +47,7 @@ void BM_RobotStep(benchmark::State& state) {
   state.SetItemsProcessed(turns);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(turns), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RobotStep)
-    ->ArgNames({"algorithm", "robots"})
-    ->Args({1, 100})
-    ->Args({0, 100})
-    ->Args({1, 10});
+BENCHMARK(BM_RobotStep)->ArgNames({"algorithm", "robots"})->Args({1, 100})->Args({0, 100})->Args({1, 10});
 
 /// One perimeter move of a lone robot going round a fixed 21x21 structure: look, the corner
 /// rule of Algorithm 1, the left-hand move.

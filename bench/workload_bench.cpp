@@ -36,7 +36,8 @@ void BM_Build21x21(benchmark::State& state) {
     turns += w.counters.robot_steps;
   }
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(turns), benchmark::Counter::kIsRate);
-  state.counters["builds_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["builds_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Build21x21)
     ->ArgNames({"algorithm", "robots"})

@@ -37,3 +37,13 @@ add_test(NAME render_browser_replay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/browser)
 set_tests_properties(render_browser_replay PROPERTIES TIMEOUT 600 LABELS browser)
 # --- end render ---------------------------------------------------------------------------------
+
+# --- the CMake package: install, build examples/library against it, compare with the CLI -----
+add_test(NAME library_downstream_example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/library-example)
+set_tests_properties(library_downstream_example PROPERTIES TIMEOUT 900 LABELS library)
+
+# --- lint: the layers of docs/architecture.md, and the tree formatted with .clang-format ------
+add_test(NAME lint_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py)
+add_test(NAME lint_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(lint_layers lint_format PROPERTIES LABELS lint)

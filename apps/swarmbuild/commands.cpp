@@ -16,9 +16,9 @@
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/run_config.hpp"
-#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/render/terminal.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
@@ -103,7 +103,8 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
     error = t.problems.front();
     // one line: the first problem, and how many more `shape check` would list
     if (t.problems.size() > 1)
-      error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " + target.shape + ")";
+      error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " +
+               target.shape + ")";
     return false;
   }
   sc = sim::shape_scenario(std::move(t.shape), p);
@@ -126,8 +127,9 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
         if (info.name == "algorithm")
           opt->check(CLI::Validator(
               [](std::string& name) {
-                return algorithms::find_algorithm(name) ? std::string()
-                                                        : "unknown algorithm '" + name + "' (known: " + algorithms::algorithm_names() + ")";
+                return algorithms::find_algorithm(name)
+                           ? std::string()
+                           : "unknown algorithm '" + name + "' (known: " + algorithms::algorithm_names() + ")";
               },
               "NAME", "registered algorithm"));
       } else if constexpr (!std::is_same_v<T, std::uint64_t>) {
@@ -140,7 +142,8 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
 
 void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)");
-  run.add_option("--square", o.target.square, "An N x N square target, marker at its centre (fenced square for inert blocks)")
+  run.add_option("--square", o.target.square,
+                 "An N x N square target, marker at its centre (fenced square for inert blocks)")
       ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
   run.add_option("--blocks", o.target.blocks, "Unbounded growth until N blocks (marker included) are placed")
       ->check(CLI::Range(std::int64_t{1}, sim::TargetSpec::kMaxBlocks));
@@ -152,7 +155,9 @@ void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_flag("--timing", o.timing, "Add the run's wall time (wall_seconds) to the JSON summary");
   run.add_option("--final", o.final_file, "Write the final structure as a text grid ('M' at the marker)");
   run.add_flag("--watch", o.watch, "Animate the run in the terminal");
-  run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
   run.add_flag("--quiet", o.quiet, "Print nothing but what --json asks for");
   add_render_options(run, o.render);
 }
@@ -247,7 +252,8 @@ int command_algorithms() {
   std::size_t width = 0;
   for (const algorithms::Algorithm* a : algorithms::all_algorithms()) width = std::max(width, a->name().size());
   for (const algorithms::Algorithm* a : algorithms::all_algorithms())
-    std::printf("%-*s  %s\n", static_cast<int>(width), std::string(a->name()).c_str(), std::string(a->description()).c_str());
+    std::printf("%-*s  %s\n", static_cast<int>(width), std::string(a->name()).c_str(),
+                std::string(a->description()).c_str());
   return 0;
 }
 
@@ -255,7 +261,8 @@ std::string params_markdown() {
   std::string out = "| option | TOML / JSON key | default | range | unit | what it is |\n|---|---|---|---|---|---|\n";
   for (const world::ParamInfo& p : world::param_table()) {
     const std::string range = p.range_text();
-    out += fmt::format("| `{}` | `{}` | {} | {} | {} | {} |\n", p.option(), p.name, p.default_text, range, p.unit, p.help);
+    out +=
+        fmt::format("| `{}` | `{}` | {} | {} | {} | {} |\n", p.option(), p.name, p.default_text, range, p.unit, p.help);
   }
   return out;
 }
@@ -274,7 +281,8 @@ int command_params(bool markdown, bool results) {
       return 0;
     }
     for (const experiments::ResultInfo& r : experiments::result_table())
-      std::printf("%-24s %-8s %s\n", std::string(r.name).c_str(), std::string(r.type).c_str(), std::string(r.help).c_str());
+      std::printf("%-24s %-8s %s\n", std::string(r.name).c_str(), std::string(r.type).c_str(),
+                  std::string(r.help).c_str());
     return 0;
   }
   if (markdown) {
@@ -283,8 +291,8 @@ int command_params(bool markdown, bool results) {
   }
   for (const world::ParamInfo& p : world::param_table()) {
     const std::string range = p.ranged() ? " [" + p.range_text() + "]" : "";
-    std::printf("%-18s default %s%s%s\n    %s\n", p.option().c_str(), std::string(p.default_text).c_str(), range.c_str(),
-                p.unit.empty() ? "" : (" " + std::string(p.unit)).c_str(), std::string(p.help).c_str());
+    std::printf("%-18s default %s%s%s\n    %s\n", p.option().c_str(), std::string(p.default_text).c_str(),
+                range.c_str(), p.unit.empty() ? "" : (" " + std::string(p.unit)).c_str(), std::string(p.help).c_str());
   }
   return 0;
 }

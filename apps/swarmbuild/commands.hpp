@@ -12,7 +12,6 @@
 
 namespace swarmbuild::app {
 
-
 struct RunOptions {
   sim::TargetSpec target;
   /// The run parameters, bound to their options directly (made from world/params.hpp's table).

@@ -45,18 +45,16 @@ bool make_out_dir(const std::string& out, std::string& error) {
   return true;
 }
 
-/// The plotting script: $SWARMBUILD_SCRIPTS, or scripts/ of the source tree the binary was
-/// built in (bin/ sits in a build folder at the tree's top), or ./scripts.
+/// The plotting script: $SWARMBUILD_SCRIPTS, or where `cmake --install` put it beside the
+/// binary (<prefix>/share/swarmbuild/scripts), or scripts/ of the source tree this binary was
+/// built from. Never the current folder: a program is not run from wherever the user stands.
 std::string find_script(const char* name) {
   std::vector<fs::path> candidates;
   if (const char* dir = std::getenv("SWARMBUILD_SCRIPTS")) candidates.emplace_back(fs::path(dir) / name);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path().parent_path().parent_path() / "scripts" / name);
-    candidates.push_back(exe.parent_path().parent_path() / "scripts" / name);
-  }
-  candidates.push_back(fs::path("scripts") / name);
+  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "share" / "swarmbuild" / "scripts" / name);
+  candidates.push_back(fs::path(SWARMBUILD_BUILD_SCRIPTS_DIR) / name);
   for (const fs::path& p : candidates)
     if (fs::is_regular_file(p, ec)) return p.string();
   return {};
@@ -128,7 +126,8 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
   cmd.add_option("--dn-radius", o.run.dn_radius, "Radius of the D(n) entry circle (the approach is fast-forwarded)")
       ->check(CLI::Range(1.0, 1e8))
       ->capture_default_str();
-  cmd.add_option("--dn-approach", o.dn_approach, "The D(n) robot's path to the structure: line (the simulator's) or axis_first")
+  cmd.add_option("--dn-approach", o.dn_approach,
+                 "The D(n) robot's path to the structure: line (the simulator's) or axis_first")
       ->capture_default_str();
   cmd.add_option("--dn-approach-runs", o.run.dn_approach_runs, "Runs of D(n) with the other approach (dn_approach.csv)")
       ->check(CLI::Range(1, 100'000))
@@ -145,7 +144,8 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
   cmd.add_option("--give-up-steps", o.run.give_up_steps,
-                 "Fig. 10/11: a robot blocked k steps gives up with probability min(1, k/this) a step (§4.1); 0: it waits for ever")
+                 "Fig. 10/11: a robot blocked k steps gives up with probability min(1, k/this) a step (§4.1); 0: it "
+                 "waits for ever")
       ->check(CLI::Range(0.0, 1e12))
       ->capture_default_str();
 }
@@ -186,7 +186,8 @@ int command_reproduce(const ReproduceCliOptions& c) {
   if (!c.no_plots) {
     const std::string script = find_script("plot_reproduce.py");
     if (script.empty()) {
-      std::fprintf(stderr, "warning: scripts/plot_reproduce.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
+      std::fprintf(stderr,
+                   "warning: scripts/plot_reproduce.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
       status = 1;
     } else if (!run_python(script, {o.out}, error)) {
       std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
@@ -197,11 +198,12 @@ int command_reproduce(const ReproduceCliOptions& c) {
     const auto& s = r.summary;
     std::printf("D(n) exponent: inert %.3f ± %.3f, communicative %.3f ± %.3f (paper 0.994 ± 0.002, 0.61 ± 0.02)\n",
                 s["dn_exponent"]["inert"].get<double>(), s["dn_exponent_stderr"]["inert"].get<double>(),
-                s["dn_exponent"]["communicative"].get<double>(), s["dn_exponent_stderr"]["communicative"].get<double>());
+                s["dn_exponent"]["communicative"].get<double>(),
+                s["dn_exponent_stderr"]["communicative"].get<double>());
     std::printf("large-N exponent: inert %.3f, communicative %.3f (paper 1, 1/2)\n",
                 s["large_n_exponent"]["inert"].get<double>(), s["large_n_exponent"]["communicative"].get<double>());
-    std::printf("wrote %s (REPORT.md, summary.json, CSVs%s) in %.1f s\n", o.out.c_str(), status == 0 && !c.no_plots ? ", figures" : "",
-                s["wall_seconds"].get<double>());
+    std::printf("wrote %s (REPORT.md, summary.json, CSVs%s) in %.1f s\n", o.out.c_str(),
+                status == 0 && !c.no_plots ? ", figures" : "", s["wall_seconds"].get<double>());
   }
   return status;
 }

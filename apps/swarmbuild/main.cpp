@@ -16,21 +16,24 @@ int main(int argc, char** argv) {
   using namespace swarmbuild::app;
   CLI::App app{"swarmbuild: robot swarms building structures out of blocks (Werfel, Bar-Yam & Nagpal 2005)"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", std::string(swarmbuild::version()) + " (" + std::string(swarmbuild::git_commit()) + ")");
+  app.set_version_flag("--version",
+                       std::string(swarmbuild::version()) + " (" + std::string(swarmbuild::git_commit()) + ")");
 
   RunOptions run_opts;
   CLI::App* run = app.add_subcommand("run", "Simulate a swarm building one target");
   add_run_options(*run, run_opts);
 
   DemoOptions demo_opts;
-  CLI::App* demo = app.add_subcommand("demo", "Build the MIT logo of the paper's Fig. 7 with 30 robots (no arguments needed)");
+  CLI::App* demo =
+      app.add_subcommand("demo", "Build the MIT logo of the paper's Fig. 7 with 30 robots (no arguments needed)");
   demo->add_option("--out", demo_opts.out, "Folder for the demo's outputs")->capture_default_str();
   demo->add_option("--seed", demo_opts.seed, "Random seed")->capture_default_str();
 
   CLI::App* shape = app.add_subcommand("shape", "Work with shape files");
   shape->require_subcommand(1);
   std::string check_file;
-  CLI::App* check = shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
+  CLI::App* check =
+      shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
   check->add_option("FILE", check_file, "Shape file (text grid, rectangles, or PNG)")->required();
 
   CLI::App* algorithms = app.add_subcommand("algorithms", "List the registered construction algorithms, one line each");
@@ -41,7 +44,8 @@ int main(int argc, char** argv) {
   params->add_flag("--results", params_results, "The results a summary and a sweep's results.csv hold, instead");
 
   ReproduceCliOptions reproduce_opts;
-  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
+  CLI::App* reproduce =
+      app.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
   add_reproduce_options(*reproduce, reproduce_opts);
   SweepCliOptions sweep_opts;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a grid of parameters (a TOML file) times R runs into one CSV");

@@ -34,10 +34,14 @@ Added& added() {
 
 const char* to_string(Action a) {
   switch (a) {
-    case Action::follow: return "follow";
-    case Action::attach: return "attach";
-    case Action::wait: return "wait";
-    case Action::leave: return "leave";
+    case Action::follow:
+      return "follow";
+    case Action::attach:
+      return "attach";
+    case Action::wait:
+      return "wait";
+    case Action::leave:
+      return "leave";
   }
   return "?";
 }

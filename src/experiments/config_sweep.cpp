@@ -75,7 +75,8 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
     }
     if (old.value("seeds", nlohmann::json()) != manifest["seeds"] ||
         old["config"].value("points", nlohmann::json()) != manifest["config"]["points"])
-      throw SweepError("--resume: " + out + " holds another sweep (its sweep.json differs from this config); use "
+      throw SweepError("--resume: " + out +
+                       " holds another sweep (its sweep.json differs from this config); use "
                        "another --out or run without --resume");
   }
   try {

@@ -48,7 +48,8 @@ std::vector<std::string> check_invariants(const world::Scenario& sc, const world
     if (!sc.target.contains(c)) out.push_back(fmt::format("block at ({}, {}) lies outside the target", c.x, c.y));
     for (const Axis a : {Axis::row, Axis::column})
       if (!segment_contiguous(sc, w, c, a))
-        out.push_back(fmt::format("the {} segment through ({}, {}) has a gap", a == Axis::row ? "row" : "column", c.x, c.y));
+        out.push_back(
+            fmt::format("the {} segment through ({}, {}) has a gap", a == Axis::row ? "row" : "column", c.x, c.y));
   }
   // the structure is one connected piece
   std::unordered_set<Cell> seen{Cell{0, 0}};
@@ -62,7 +63,8 @@ std::vector<std::string> check_invariants(const world::Scenario& sc, const world
     }
   }
   if (seen.size() != cells.size())
-    out.push_back(fmt::format("structure is not connected: {} of {} blocks reach the marker", seen.size(), cells.size()));
+    out.push_back(
+        fmt::format("structure is not connected: {} of {} blocks reach the marker", seen.size(), cells.size()));
   // no refused attachment
   if (w.counters.refused_attachments > 0)
     out.push_back(fmt::format("{} attachments broke the rule of Fig. 2", w.counters.refused_attachments));

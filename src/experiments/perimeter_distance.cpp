@@ -183,8 +183,8 @@ std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::sp
     recorder.attached = false;
     for (std::int64_t k = 0; !recorder.attached; ++k) {
       if (k > bound)
-        throw std::runtime_error("D(n): no site found within " + std::to_string(bound) + " steps at n = " +
-                                 std::to_string(w.block_count()));
+        throw std::runtime_error("D(n): no site found within " + std::to_string(bound) +
+                                 " steps at n = " + std::to_string(w.block_count()));
       sim::step(sc, alg, w, observers);
     }
     sample.d = recorder.last;

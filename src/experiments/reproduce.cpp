@@ -35,11 +35,10 @@ Table dn_table(const ReproduceOptions& o, const char* file, const char* experime
       j.key = fmt::format("{},{}", a, run);
       // the axis-first approach grows inert blocks into a line: D ~ n/2, a quadratic run
       const double n = static_cast<double>(o.dn_max_blocks);
-      j.cost = approach == Approach::axis_first && a == kInert ? n * n / 200.0
-                                                                         : n * (a == kInert ? 4.0 : 8.0);
+      j.cost = approach == Approach::axis_first && a == kInert ? n * n / 200.0 : n * (a == kInert ? 4.0 : 8.0);
       j.expected_rows = static_cast<std::size_t>(o.dn_max_blocks);
-      const std::uint64_t seed = run_seed(o.seed, experiment, fmt::format("algorithm={}", a),
-                                          static_cast<std::uint64_t>(run));
+      const std::uint64_t seed =
+          run_seed(o.seed, experiment, fmt::format("algorithm={}", a), static_cast<std::uint64_t>(run));
       DnOptions d;
       d.algorithm = a;
       d.max_blocks = o.dn_max_blocks;
@@ -49,8 +48,7 @@ Table dn_table(const ReproduceOptions& o, const char* file, const char* experime
         const std::vector<DnSample> samples = measure_dn(d, seed);
         std::string rows;
         rows.reserve(samples.size() * 24);
-        for (const DnSample& s : samples)
-          rows += fmt::format("{},{},{},{},{}\n", key, s.n, s.d, s.width, s.height);
+        for (const DnSample& s : samples) rows += fmt::format("{},{},{},{},{}\n", key, s.n, s.d, s.width, s.height);
         return rows;
       };
       t.jobs.push_back(std::move(j));
@@ -68,10 +66,10 @@ Table large_n_table(const ReproduceOptions& o) {
       Job j;
       j.key = fmt::format("{},{}", a, run);
       const std::int64_t max = a == kInert ? o.large_n_inert_max_blocks : o.large_n_max_blocks;
-      j.cost = a == kInert ? static_cast<double>(max) * static_cast<double>(max) / 2000.0
-                                     : static_cast<double>(max) * 2.0;
-      const std::uint64_t seed = run_seed(o.seed, "large_n", fmt::format("algorithm={}", a),
-                                          static_cast<std::uint64_t>(run));
+      j.cost =
+          a == kInert ? static_cast<double>(max) * static_cast<double>(max) / 2000.0 : static_cast<double>(max) * 2.0;
+      const std::uint64_t seed =
+          run_seed(o.seed, "large_n", fmt::format("algorithm={}", a), static_cast<std::uint64_t>(run));
       j.run = [a, seed, max, key = j.key] {
         std::string rows;
         for (const LargeNStep& s : large_n_growth(a, max, seed))
@@ -109,13 +107,13 @@ Table robots_table(const ReproduceOptions& o) {
         j.key = fmt::format("{},{},{}", a, n, run);
         j.cost = square_cost(a, n) / 1000.0;
         j.expected_rows = 1;
-        const std::uint64_t seed = run_seed(o.seed, "robots", fmt::format("algorithm={};robots={}", a, n),
-                                            static_cast<std::uint64_t>(run));
+        const std::uint64_t seed =
+            run_seed(o.seed, "robots", fmt::format("algorithm={};robots={}", a, n), static_cast<std::uint64_t>(run));
         j.run = [b = square_build(o, a, n), seed, key = j.key] {
           const SquareBuildResult r = run_square_build(b, seed);
-          return fmt::format("{},{},{},{},{},{},{},{},{:.4f}\n", key, seed, r.summary.steps, r.summary.completed ? 1 : 0,
-                             r.gridlocked ? 1 : 0, r.summary.structure_blocks, r.robot_steps, r.summary.give_ups,
-                             r.summary.mean_perimeter_distance);
+          return fmt::format("{},{},{},{},{},{},{},{},{:.4f}\n", key, seed, r.summary.steps,
+                             r.summary.completed ? 1 : 0, r.gridlocked ? 1 : 0, r.summary.structure_blocks,
+                             r.robot_steps, r.summary.give_ups, r.summary.mean_perimeter_distance);
         };
         t.jobs.push_back(std::move(j));
       }
@@ -130,8 +128,8 @@ Table sites_table(const ReproduceOptions& o) {
         Job j;
         j.key = fmt::format("{},{},{}", a, n, run);
         j.cost = square_cost(a, n) / 500.0;
-        const std::uint64_t seed = run_seed(o.seed, "sites", fmt::format("algorithm={};robots={}", a, n),
-                                            static_cast<std::uint64_t>(run));
+        const std::uint64_t seed =
+            run_seed(o.seed, "sites", fmt::format("algorithm={};robots={}", a, n), static_cast<std::uint64_t>(run));
         const std::int64_t every = std::max<std::int64_t>(1, o.sites_scaled_every / std::max(1, n));
         j.run = [b = square_build(o, a, n), seed, every, n, key = j.key] {
           SitesRecorder recorder(every);
@@ -160,7 +158,8 @@ std::string large_n_cells(const ReproduceOptions& o, int steps) {
   struct Recorder final : sim::Observer {
     std::string rows;
     std::string alg;
-    void on_attach(const world::Scenario& /*sc*/, const world::World& w, world::RobotId /*r*/, lattice::Cell c) override {
+    void on_attach(const world::Scenario& /*sc*/, const world::World& w, world::RobotId /*r*/,
+                   lattice::Cell c) override {
       rows += fmt::format("{},{},{},{}\n", alg, c.x, c.y, w.step);
     }
   };
@@ -204,10 +203,10 @@ nlohmann::json conditions_json(const ReproduceOptions& o) {
 
 ReproduceResult reproduce(const ReproduceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Table> tables = {dn_table(o, "dn.csv", "dn", o.dn_approach, o.runs), large_n_table(o), robots_table(o),
-                               sites_table(o),
-                               dn_table(o, "dn_approach.csv", other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
-                                        other_approach(o.dn_approach), approach_runs(o))};
+  std::vector<Table> tables = {
+      dn_table(o, "dn.csv", "dn", o.dn_approach, o.runs), large_n_table(o), robots_table(o), sites_table(o),
+      dn_table(o, "dn_approach.csv", other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
+               other_approach(o.dn_approach), approach_runs(o))};
   // the manifest: conditions, version and every run's seed; a resume must match it
   nlohmann::json manifest;
   manifest["program"] = "swarmbuild";
@@ -225,11 +224,13 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     if (!old.contains("conditions") || old["conditions"] != manifest["conditions"]) {
       std::string diff;
       for (auto it = manifest["conditions"].begin(); it != manifest["conditions"].end(); ++it)
-        if (!old.contains("conditions") || !old["conditions"].contains(it.key()) || old["conditions"][it.key()] != it.value())
-          diff += (diff.empty() ? "" : ", ") + it.key() + " " +
-                  (old.contains("conditions") && old["conditions"].contains(it.key()) ? old["conditions"][it.key()].dump()
-                                                                                      : "(none)") +
-                  " there, " + it.value().dump() + " now";
+        if (!old.contains("conditions") || !old["conditions"].contains(it.key()) ||
+            old["conditions"][it.key()] != it.value())
+          diff +=
+              (diff.empty() ? "" : ", ") + it.key() + " " +
+              (old.contains("conditions") && old["conditions"].contains(it.key()) ? old["conditions"][it.key()].dump()
+                                                                                  : "(none)") +
+              " there, " + it.value().dump() + " now";
       throw SweepError("--resume: " + o.out + " was written under other conditions (" + diff +
                        "); use the same options or another --out");
     }
@@ -245,7 +246,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       manifest["seeds"]["dn.csv"][alg + "," + std::to_string(run)] = run_seed(o.seed, "dn", "algorithm=" + alg, r);
       if (run < approach_runs(o))
         manifest["seeds"]["dn_approach.csv"][alg + "," + std::to_string(run)] =
-            run_seed(o.seed, other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first", "algorithm=" + alg, r);
+            run_seed(o.seed, other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
+                     "algorithm=" + alg, r);
       if (run < large_n_runs(o))
         manifest["seeds"]["large_n.csv"][alg + "," + std::to_string(run)] =
             run_seed(o.seed, "large_n", "algorithm=" + alg, r);

@@ -94,8 +94,8 @@ std::string notes(const ReproduceOptions& o, const json& s) {
       "for any scale from 50 to 5000 steps, and at N = 100 only with 5000 (11 of 100), where an inert build takes "
       "27,500 steps on average against 1,300 with 50. Rare gridlock at both 84 and 100 robots with the paper's "
       "moderate slow-down needs another give-up or entry rule, which the paper does not give.\n\n",
-      ratio(1), ratio(10), ratio(last_robot_count(o)), std::hypot((o.side - 1) / 2.0, (o.side - 1) / 2.0) + 5.5, md_of("inert"), md_of("communicative"),
-      get(s, {"completion_time", "inert", "1"}) / (o.side * o.side - 1),
+      ratio(1), ratio(10), ratio(last_robot_count(o)), std::hypot((o.side - 1) / 2.0, (o.side - 1) / 2.0) + 5.5,
+      md_of("inert"), md_of("communicative"), get(s, {"completion_time", "inert", "1"}) / (o.side * o.side - 1),
       get(s, {"completion_time", "communicative", "1"}) / (o.side * o.side - 1),
       get(s, {"gridlocked_runs", "inert", std::to_string(last_robot_count(o))}) > 0
           ? std::string("some inert runs gridlocked (table above).")
@@ -112,8 +112,8 @@ std::string notes(const ReproduceOptions& o, const json& s) {
         "with the number of robots (mean peak {} with {} robots, {} with {}): the count depends on the structure's "
         "shape and its blocks' states, and a consultation in flight reserves its row segment, so many robots "
         "asking at once do not open more of them.\n",
-        f2(get(s, {"sites", "communicative", lo, "peak_mean"})), lo, f2(get(s, {"sites", "communicative", hi, "peak_mean"})),
-        hi);
+        f2(get(s, {"sites", "communicative", lo, "peak_mean"})), lo,
+        f2(get(s, {"sites", "communicative", hi, "peak_mean"})), hi);
   }
   return md;
 }
@@ -133,19 +133,20 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
   const double mean_c = get(s, {"dn_mean", "communicative", nmax});
   const double aspect_i = get(s, {"dn_final_aspect_ratio", "inert"});
   const double aspect_c = get(s, {"dn_final_aspect_ratio", "communicative"});
-  const std::string dn_cond = fmt::format("n = 1..{}, {} runs, one robot from a circle of radius {:g}, approach '{}', A = 1, message delay 1",
-                                          o.dn_max_blocks, o.runs, o.dn_radius, to_string(o.dn_approach));
-  claims.push_back({"D(n) for inert blocks grows roughly linearly (Fig. 8, Table 1: D = O(n))", "exponent 0.994 ± 0.002",
-                    fmt::format("exponent {} ± {} (fit), ± {} (between runs); mean D at n = {}: {}; final bounding-box aspect "
-                                "ratio {}. With the '{}' approach: {}",
-                                f3(di), f3(dis), f3(dib), nmax, f2(mean_i), f2(aspect_i),
-                                to_string(o.dn_approach == Approach::line ? Approach::axis_first : Approach::line),
-                                f3(get(s, {"dn_other_exponent", "inert"}))),
-                    std::abs(di - 0.994) <= 0.05,
-                    "rule: within 0.05 of 0.994. " + dn_cond});
+  const std::string dn_cond =
+      fmt::format("n = 1..{}, {} runs, one robot from a circle of radius {:g}, approach '{}', A = 1, message delay 1",
+                  o.dn_max_blocks, o.runs, o.dn_radius, to_string(o.dn_approach));
+  claims.push_back(
+      {"D(n) for inert blocks grows roughly linearly (Fig. 8, Table 1: D = O(n))", "exponent 0.994 ± 0.002",
+       fmt::format("exponent {} ± {} (fit), ± {} (between runs); mean D at n = {}: {}; final bounding-box aspect "
+                   "ratio {}. With the '{}' approach: {}",
+                   f3(di), f3(dis), f3(dib), nmax, f2(mean_i), f2(aspect_i),
+                   to_string(o.dn_approach == Approach::line ? Approach::axis_first : Approach::line),
+                   f3(get(s, {"dn_other_exponent", "inert"}))),
+       std::abs(di - 0.994) <= 0.05, "rule: within 0.05 of 0.994. " + dn_cond});
   claims.push_back({"D(n) for communicative blocks grows as about n^0.6 (Fig. 8, Table 1)", "exponent 0.61 ± 0.02",
-                    fmt::format("exponent {} ± {} (fit), ± {} (between runs); mean D at n = {}: {}; aspect ratio {}", f3(dc),
-                                f3(dcs), f3(dcb), nmax, f2(mean_c), f2(aspect_c)),
+                    fmt::format("exponent {} ± {} (fit), ± {} (between runs); mean D at n = {}: {}; aspect ratio {}",
+                                f3(dc), f3(dcs), f3(dcb), nmax, f2(mean_c), f2(aspect_c)),
                     std::abs(dc - 0.61) <= 0.05, "rule: within 0.05 of 0.61. " + dn_cond});
   claims.push_back({"Communicative D(n) grows more slowly than inert D(n) (Fig. 8)", "0.61 < 0.994",
                     fmt::format("{} vs {}; mean D at n = {}: {} vs {}", f3(dc), f3(di), nmax, f2(mean_c), f2(mean_i)),
@@ -156,9 +157,9 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
   const double four = get(s, {"large_n_blocks_per_step", "inert", "fraction_of_steps_after_5_with_exactly_4"});
   const double lin_r2 = get(s, {"large_n_blocks_per_step", "communicative", "linear_r_squared"});
   const double lin_slope = get(s, {"large_n_blocks_per_step", "communicative", "linear_slope"});
-  const std::string ln_cond =
-      fmt::format("every legal site filled each step, up to {} blocks (inert) and {} (communicative), {} runs; fit over steps ≥ 10",
-                  o.large_n_inert_max_blocks, o.large_n_max_blocks, std::max(1, std::min(o.runs, o.large_n_runs)));
+  const std::string ln_cond = fmt::format(
+      "every legal site filled each step, up to {} blocks (inert) and {} (communicative), {} runs; fit over steps ≥ 10",
+      o.large_n_inert_max_blocks, o.large_n_max_blocks, std::max(1, std::min(o.runs, o.large_n_runs)));
   claims.push_back({"Large N, inert blocks: four allowed sites at each step, whatever the size (Fig. 9)", "4 a step",
                     fmt::format("{:.1f}% of steps after step 5 attach exactly 4 (min {}, max {})", 100.0 * four,
                                 get(s, {"large_n_blocks_per_step", "inert", "min_after_step_5"}),
@@ -169,19 +170,19 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
                     std::abs(li - 1.0) <= 0.05, "rule: within 0.05 of 1. " + ln_cond});
   claims.push_back({"Large N, communicative blocks: allowed sites grow linearly with the step number (Fig. 9)",
                     "O(s) blocks at step s",
-                    fmt::format("blocks a step ≈ {} × step, R² = {}", f2(lin_slope), f3(lin_r2)), lin_slope > 0.0 && lin_r2 >= 0.9,
-                    "rule: positive slope, R² ≥ 0.9. " + ln_cond});
+                    fmt::format("blocks a step ≈ {} × step, R² = {}", f2(lin_slope), f3(lin_r2)),
+                    lin_slope > 0.0 && lin_r2 >= 0.9, "rule: positive slope, R² ≥ 0.9. " + ln_cond});
   claims.push_back({"Large N, communicative blocks: t(n) = O(√n A) (Table 1)", "exponent 1/2",
                     fmt::format("exponent {} ± {}", f3(lc), f3(get(s, {"large_n_exponent_stderr", "communicative"}))),
                     std::abs(lc - 0.5) <= 0.05, "rule: within 0.05 of 0.5. " + ln_cond});
 
   // Fig. 10
-  const std::string sq_cond = fmt::format("{0}×{0} square, L = 0, A = 1, message delay 1, {1} runs per point, robots from the entry "
-                                          "circle, a blocked robot {2}; gridlocked = no attachment for {3} steps, left out of the means",
-                                          o.side, o.runs,
-                                          o.give_up_steps > 0.0 ? fmt::format("gives up as in §4.1 (scale {:g})", o.give_up_steps)
-                                                                : std::string("waits"),
-                                          o.stall_steps);
+  const std::string sq_cond = fmt::format(
+      "{0}×{0} square, L = 0, A = 1, message delay 1, {1} runs per point, robots from the entry "
+      "circle, a blocked robot {2}; gridlocked = no attachment for {3} steps, left out of the means",
+      o.side, o.runs,
+      o.give_up_steps > 0.0 ? fmt::format("gives up as in §4.1 (scale {:g})", o.give_up_steps) : std::string("waits"),
+      o.stall_steps);
   bool twice = true;
   std::string ratios;
   double min_ratio = 1e300;
@@ -191,8 +192,9 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
     twice = twice && r > 2.0;
     ratios += fmt::format("{}{}: {}", ratios.empty() ? "" : ", ", n, f2(r));
   }
-  claims.push_back({"Communicative blocks finish more than twice as fast as inert ones, at every N (Fig. 10)", "ratio > 2 at every N",
-                    "t_inert / t_communicative by N: " + ratios, twice, "rule: ratio > 2 at every N. " + sq_cond});
+  claims.push_back({"Communicative blocks finish more than twice as fast as inert ones, at every N (Fig. 10)",
+                    "ratio > 2 at every N", "t_inert / t_communicative by N: " + ratios, twice,
+                    "rule: ratio > 2 at every N. " + sq_cond});
   std::string eff;
   bool linear10 = true;
   for (const char* alg : {"inert", "communicative"})
@@ -202,15 +204,17 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
       linear10 = linear10 && e >= 0.8;
       eff += fmt::format("{}{} {}: {}", eff.empty() ? "" : ", ", alg, n, f2(e));
     }
-  claims.push_back({"Up to 10 robots work without significant interference: N robots take 1/N of one robot's time (Fig. 10)",
-                    "t(N) ≈ t(1)/N for N ≤ 10", "efficiency t(1)/(N t(N)): " + eff, linear10,
-                    "rule: efficiency ≥ 0.8 for every N ≤ 10, both algorithms. " + sq_cond});
+  claims.push_back(
+      {"Up to 10 robots work without significant interference: N robots take 1/N of one robot's time (Fig. 10)",
+       "t(N) ≈ t(1)/N for N ≤ 10", "efficiency t(1)/(N t(N)): " + eff, linear10,
+       "rule: efficiency ≥ 0.8 for every N ≤ 10, both algorithms. " + sq_cond});
   const double ei10 = get(s, {"efficiency", "inert", "10"});
   const double ei20 = get(s, {"efficiency", "inert", "20"});
   const double ec10 = get(s, {"efficiency", "communicative", "10"});
   const double ec20 = get(s, {"efficiency", "communicative", "20"});
   claims.push_back({"By 20 robots interference effects appear (Fig. 10)", "efficiency drops below 1 by N = 20",
-                    fmt::format("efficiency at 10 → 20: inert {} → {}, communicative {} → {}", f2(ei10), f2(ei20), f2(ec10), f2(ec20)),
+                    fmt::format("efficiency at 10 → 20: inert {} → {}, communicative {} → {}", f2(ei10), f2(ei20),
+                                f2(ec10), f2(ec20)),
                     ei20 < ei10 && ec20 < ec10 && ei20 < 0.9 && ec20 < 0.9,
                     "rule: efficiency at 20 below that at 10 and below 0.9, both algorithms"});
   // inert: time rises beyond ~20 robots
@@ -225,11 +229,12 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
   }
   const int last_n = o.robot_counts.empty() ? 0 : o.robot_counts.back();
   const double t_last = get(s, {"completion_time", "inert", std::to_string(last_n)});
-  claims.push_back({"Inert blocks: beyond about 20 robots the completion time increases as robots are added (Fig. 10)",
-                    "minimum near N = 20, rising after",
-                    fmt::format("fastest at N = {} ({:.0f} steps); at N = {}: {:.0f} steps", best_n, best_t, last_n, t_last),
-                    best_n >= 10 && best_n <= 50 && t_last > 1.05 * best_t,
-                    "rule: the fastest N lies in 10..50 and the largest N is over 5% slower than it"});
+  claims.push_back(
+      {"Inert blocks: beyond about 20 robots the completion time increases as robots are added (Fig. 10)",
+       "minimum near N = 20, rising after",
+       fmt::format("fastest at N = {} ({:.0f} steps); at N = {}: {:.0f} steps", best_n, best_t, last_n, t_last),
+       best_n >= 10 && best_n <= 50 && t_last > 1.05 * best_t,
+       "rule: the fastest N lies in 10..50 and the largest N is over 5% slower than it"});
   bool decreasing = true;
   std::string tc;
   double prev = 1e300;
@@ -242,9 +247,10 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
     prev_se = se;
     tc += fmt::format("{}{}: {:.0f}", tc.empty() ? "" : ", ", n, t);
   }
-  claims.push_back({"Communicative blocks: the time keeps decreasing as robots are added, with diminishing returns (Fig. 10)",
-                    "monotone decrease", "mean steps by N: " + tc, decreasing,
-                    "rule: no N slower than the one before by more than two standard errors"});
+  claims.push_back(
+      {"Communicative blocks: the time keeps decreasing as robots are added, with diminishing returns (Fig. 10)",
+       "monotone decrease", "mean steps by N: " + tc, decreasing,
+       "rule: no N slower than the one before by more than two standard errors"});
   int grid_i = 0;
   int grid_c = 0;
   int grid_i_small = 0;
@@ -254,67 +260,79 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
     if (n < 50) grid_i_small += gi;
     grid_c += static_cast<int>(get(s, {"gridlocked_runs", "communicative", std::to_string(n)}));
   }
-  claims.push_back({"Gridlock: a few inert runs with 84 or 100 robots; never with communicative blocks (§6.2, note 2)",
-                    "5 inert runs (N = 84, 100) of 100 each; 0 communicative",
-                    fmt::format("inert {} runs in all ({} with N < 50); communicative {}", grid_i, grid_i_small, grid_c),
-                    grid_c == 0 && grid_i > 0 && grid_i_small == 0 && grid_i <= 2 * o.runs / 10 + 5,
-                    "rule: no communicative gridlock; some inert gridlock, only with N ≥ 50 and in at most ~10% of those runs"});
+  claims.push_back(
+      {"Gridlock: a few inert runs with 84 or 100 robots; never with communicative blocks (§6.2, note 2)",
+       "5 inert runs (N = 84, 100) of 100 each; 0 communicative",
+       fmt::format("inert {} runs in all ({} with N < 50); communicative {}", grid_i, grid_i_small, grid_c),
+       grid_c == 0 && grid_i > 0 && grid_i_small == 0 && grid_i <= 2 * o.runs / 10 + 5,
+       "rule: no communicative gridlock; some inert gridlock, only with N ≥ 50 and in at most ~10% of those runs"});
 
   // Fig. 11
   const auto peak = [&](const char* alg, int n) { return get(s, {"sites", alg, std::to_string(n), "peak_mean"}); };
   if (o.sites_robots.size() >= 2) {
     const int lo = o.sites_robots.front();
     const int hi = o.sites_robots.back();
-    claims.push_back({"Communicative blocks allow many more sites to be open at once than inert ones (Fig. 11)",
-                      "communicative curves far above inert",
-                      fmt::format("peak mean sites, {} robots: communicative {} vs inert {}; {} robots: {} vs {}", lo,
-                                  f2(peak("communicative", lo)), f2(peak("inert", lo)), hi, f2(peak("communicative", hi)),
-                                  f2(peak("inert", hi))),
-                      peak("communicative", lo) >= 2.0 * peak("inert", lo) && peak("communicative", hi) >= 2.0 * peak("inert", hi),
-                      "rule: communicative peak at least twice the inert one, for both N"});
+    claims.push_back(
+        {"Communicative blocks allow many more sites to be open at once than inert ones (Fig. 11)",
+         "communicative curves far above inert",
+         fmt::format("peak mean sites, {} robots: communicative {} vs inert {}; {} robots: {} vs {}", lo,
+                     f2(peak("communicative", lo)), f2(peak("inert", lo)), hi, f2(peak("communicative", hi)),
+                     f2(peak("inert", hi))),
+         peak("communicative", lo) >= 2.0 * peak("inert", lo) && peak("communicative", hi) >= 2.0 * peak("inert", hi),
+         "rule: communicative peak at least twice the inert one, for both N"});
     claims.push_back({"With communicative blocks, more robots raise the peak number of valid sites (Fig. 11)",
-                      "peak(50) > peak(5)", fmt::format("{} → {}", f2(peak("communicative", lo)), f2(peak("communicative", hi))),
+                      "peak(50) > peak(5)",
+                      fmt::format("{} → {}", f2(peak("communicative", lo)), f2(peak("communicative", hi))),
                       peak("communicative", hi) > 1.1 * peak("communicative", lo), "rule: more than 10% higher"});
-    claims.push_back({"With inert blocks only a few sites are ever available, and more robots do not open more (Fig. 11)",
-                      "a few sites; no rise with N", fmt::format("{} → {}", f2(peak("inert", lo)), f2(peak("inert", hi))),
-                      peak("inert", hi) <= 1.25 * peak("inert", lo) && peak("inert", hi) <= 10.0,
-                      "rule: peak at most 10 sites and at most 25% higher with more robots"});
+    claims.push_back(
+        {"With inert blocks only a few sites are ever available, and more robots do not open more (Fig. 11)",
+         "a few sites; no rise with N", fmt::format("{} → {}", f2(peak("inert", lo)), f2(peak("inert", hi))),
+         peak("inert", hi) <= 1.25 * peak("inert", lo) && peak("inert", hi) <= 10.0,
+         "rule: peak at most 10 sites and at most 25% higher with more robots"});
   }
 
   std::string md;
   md += "# Reproducing §6 of Werfel, Bar-Yam & Nagpal (2005)\n\n";
-  md += fmt::format("Generated by `swarmbuild reproduce --out {} --runs {}` ({}; base seed {}). Every number below is "
-                    "computed from the CSVs beside this file; summary.json holds them all; docs/reproduce.md documents "
-                    "the columns and the models.\n\n",
-                    o.out, o.runs, s.value("program", std::string("swarmbuild")), o.seed);
+  md += fmt::format(
+      "Generated by `swarmbuild reproduce --out {} --runs {}` ({}; base seed {}). Every number below is "
+      "computed from the CSVs beside this file; summary.json holds them all; docs/reproduce.md documents "
+      "the columns and the models.\n\n",
+      o.out, o.runs, s.value("program", std::string("swarmbuild")), o.seed);
   int ok = 0;
   for (const Claim& c : claims) ok += c.reproduced ? 1 : 0;
-  md += fmt::format("**{} of {} claims reproduced.** Each verdict follows the rule stated beside it (written in "
-                    "src/experiments/reproduce_report.cpp before the full runs); the paper's figures are compared by "
-                    "eye in the PNGs.\n\n",
-                    ok, claims.size());
+  md += fmt::format(
+      "**{} of {} claims reproduced.** Each verdict follows the rule stated beside it (written in "
+      "src/experiments/reproduce_report.cpp before the full runs); the paper's figures are compared by "
+      "eye in the PNGs.\n\n",
+      ok, claims.size());
   md += "| # | Claim (§6) | Paper | Measured | Verdict | Conditions and rule |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < claims.size(); ++i) {
     const Claim& c = claims[i];
     md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", i + 1, c.what, c.paper, c.measured, verdict(c), c.why);
   }
   md += "\n## Completion time against the number of robots (Fig. 10)\n\n";
-  md += "| N | inert mean ± s.e. | gridlocked | communicative mean ± s.e. | gridlocked | t(1)/N inert | t(1)/N communicative |\n";
+  md +=
+      "| N | inert mean ± s.e. | gridlocked | communicative mean ± s.e. | gridlocked | t(1)/N inert | t(1)/N "
+      "communicative |\n";
   md += "|---|---|---|---|---|---|---|\n";
   for (const int n : o.robot_counts) {
     const std::string k = std::to_string(n);
     md += fmt::format("| {} | {:.1f} ± {:.1f} | {} | {:.1f} ± {:.1f} | {} | {:.1f} | {:.1f} |\n", n,
                       get(s, {"completion_time", "inert", k}), get(s, {"completion_time_stderr", "inert", k}),
                       get(s, {"gridlocked_runs", "inert", k}), get(s, {"completion_time", "communicative", k}),
-                      get(s, {"completion_time_stderr", "communicative", k}), get(s, {"gridlocked_runs", "communicative", k}),
-                      get(s, {"ideal_time", "inert", k}), get(s, {"ideal_time", "communicative", k}));
+                      get(s, {"completion_time_stderr", "communicative", k}),
+                      get(s, {"gridlocked_runs", "communicative", k}), get(s, {"ideal_time", "inert", k}),
+                      get(s, {"ideal_time", "communicative", k}));
   }
-  md += "\n## Table 1\n\n| | Inert blocks (paper → measured) | Communicative blocks (paper → measured) |\n|---|---|---|\n";
+  md +=
+      "\n## Table 1\n\n| | Inert blocks (paper → measured) | Communicative blocks (paper → measured) "
+      "|\n|---|---|---|\n";
   md += "| t(n), N = 1 | O(n(L+D+A)) → holds by definition; D(n) measured below | O(n(L+D+A)) → same |\n";
   md += fmt::format("| t(n), N → ∞ | O(nA) → t ~ n^{} | O(√n A) → t ~ n^{} |\n", f3(li), f3(lc));
   md += fmt::format("| D(n), N = 1 | O(n) → n^{} | O(n^0.6) → n^{} |\n", f3(di), f3(dc));
-  md += "\n## Figures\n\n![Fig. 8](fig8_dn.png)\n\n![Fig. 9](fig9_large_n.png)\n\n![Fig. 10](fig10_robots.png)\n\n"
-        "![Fig. 11](fig11_sites.png)\n";
+  md +=
+      "\n## Figures\n\n![Fig. 8](fig8_dn.png)\n\n![Fig. 9](fig9_large_n.png)\n\n![Fig. 10](fig10_robots.png)\n\n"
+      "![Fig. 11](fig11_sites.png)\n";
   md += "\n## Why a claim is not reproduced\n\n" + notes(o, s);
   return md;
 }

@@ -47,7 +47,8 @@ LineFit fit_from(const std::vector<double>& mean, std::size_t first_n) {
 }
 
 /// The D(n) statistics, under keys beginning with `prefix` ("dn_" or "dn_other_").
-void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lines, const std::string& prefix, json& s) {
+void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lines, const std::string& prefix,
+                  json& s) {
   const auto key = [&prefix](const char* k) { return prefix + k; };
   for (const char* alg : kAlgorithmNames) {
     // D per run per n, and the structure's bounding box at the largest n
@@ -61,7 +62,8 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
       v[n - 1] = num(f[3]);
       const double w = num(f[4]);
       const double h = num(f[5]);
-      if (static_cast<std::int64_t>(n) == o.dn_max_blocks && w > 0 && h > 0) aspect[whole(f[1])] = std::max(w, h) / std::min(w, h);
+      if (static_cast<std::int64_t>(n) == o.dn_max_blocks && w > 0 && h > 0)
+        aspect[whole(f[1])] = std::max(w, h) / std::min(w, h);
     });
     std::vector<std::vector<double>> runs;
     for (auto& [run, v] : by_run) runs.push_back(std::move(v));
@@ -86,7 +88,8 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
       }
     }
     const MeanError boot = mean_error(slopes);
-    s[key("exponent_bootstrap_stderr")][alg] = boot.stderr_ * std::sqrt(static_cast<double>(std::max<std::size_t>(1, boot.count)));
+    s[key("exponent_bootstrap_stderr")][alg] =
+        boot.stderr_ * std::sqrt(static_cast<double>(std::max<std::size_t>(1, boot.count)));
     json at = json::object();
     for (const std::size_t n : {1, 10, 100, 1000, 2000, 5000, 10000})
       if (n <= mean.size()) at[std::to_string(n)] = mean[n - 1];
@@ -161,7 +164,8 @@ void summarise_large_n(const std::vector<std::string>& lines, json& s) {
     s["large_n_steps"][alg] = per_step.size();
     s["large_n_blocks"][alg] = n.empty() ? 0.0 : n.back();
     json bps;
-    bps["fraction_of_steps_after_5_with_exactly_4"] = after5 > 0 ? static_cast<double>(exactly4) / static_cast<double>(after5) : 0.0;
+    bps["fraction_of_steps_after_5_with_exactly_4"] =
+        after5 > 0 ? static_cast<double>(exactly4) / static_cast<double>(after5) : 0.0;
     bps["min_after_step_5"] = after5 > 0 ? min_after5 : 0.0;
     bps["max_after_step_5"] = max_after5;
     // blocks a step against the step number: linear for communicative blocks
@@ -170,7 +174,8 @@ void summarise_large_n(const std::vector<std::string>& lines, json& s) {
     const LineFit lin = fit_line(steps, per_step);
     bps["linear_slope"] = lin.slope;
     bps["linear_r_squared"] = lin.r_squared;
-    bps["first_steps"] = std::vector<double>(per_step.begin(), per_step.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(12, per_step.size())));
+    bps["first_steps"] = std::vector<double>(
+        per_step.begin(), per_step.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(12, per_step.size())));
     s["large_n_blocks_per_step"][alg] = bps;
     s["large_n_runs"][alg] = runs;
   }

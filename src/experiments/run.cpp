@@ -14,9 +14,12 @@ namespace {
 
 template <class T>
 constexpr std::string_view type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "bool";
-  else if constexpr (std::is_floating_point_v<T>) return "number";
-  else return "integer";
+  if constexpr (std::is_same_v<T, bool>)
+    return "bool";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "number";
+  else
+    return "integer";
 }
 
 #define SWARMBUILD_RESULT_ROW(type, member, help) ResultInfo{#member, type_name<type>(), help},
@@ -41,9 +44,12 @@ std::string result_csv(const Summary& s) {
   for_each_result(s, [&](const ResultInfo&, const auto& v) {
     using T = std::decay_t<decltype(v)>;
     if (!out.empty()) out += ',';
-    if constexpr (std::is_same_v<T, bool>) out += v ? '1' : '0';
-    else if constexpr (std::is_floating_point_v<T>) out += fmt::format("{:.6f}", v);
-    else out += std::to_string(v);
+    if constexpr (std::is_same_v<T, bool>)
+      out += v ? '1' : '0';
+    else if constexpr (std::is_floating_point_v<T>)
+      out += fmt::format("{:.6f}", v);
+    else
+      out += std::to_string(v);
   });
   return out;
 }
@@ -94,10 +100,9 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
   s.give_ups = w.counters.give_ups;
   s.robot_moves = w.counters.robot_moves;
   s.robot_steps = w.counters.robot_steps;
-  s.mean_perimeter_distance = w.counters.attachments > 0
-                                  ? static_cast<double>(w.counters.perimeter_moves_at_attach) /
-                                        static_cast<double>(w.counters.attachments)
-                                  : 0.0;
+  s.mean_perimeter_distance = w.counters.attachments > 0 ? static_cast<double>(w.counters.perimeter_moves_at_attach) /
+                                                               static_cast<double>(w.counters.attachments)
+                                                         : 0.0;
   s.params = sc.params;
   s.block_limit = sc.block_limit;
   for (sim::Observer* o : observers) o->on_finish(sc, w);

@@ -56,15 +56,18 @@ void set_target(const std::string& at, sim::TargetSpec& t, const std::string& ke
   const std::int64_t value = n ? *n : (u && *u <= static_cast<std::uint64_t>(hi) ? static_cast<std::int64_t>(*u) : -1);
   if (n == nullptr && u == nullptr) fail(at, key + ": expected an integer");
   if (value < 1 || value > hi) fail(at, key + ": out of range 1.." + std::to_string(hi));
-  if (key == "square") t.square = static_cast<int>(value);
-  else t.blocks = value;
+  if (key == "square")
+    t.square = static_cast<int>(value);
+  else
+    t.blocks = value;
 }
 
 void set_parameter(const std::string& at, RunConfig& c, const std::string& key, const world::ParamValue& v) {
   const std::string problem = world::set_param(c.params, key, v);
   if (!problem.empty()) fail(at, problem);
   if (key == "algorithm" && algorithms::find_algorithm(c.params.algorithm) == nullptr)
-    fail(at, "algorithm: unknown algorithm '" + c.params.algorithm + "' (known: " + algorithms::algorithm_names() + ")");
+    fail(at,
+         "algorithm: unknown algorithm '" + c.params.algorithm + "' (known: " + algorithms::algorithm_names() + ")");
   c.given.push_back(key);
 }
 
@@ -133,13 +136,20 @@ RunConfig load_json(const std::string& path, const std::string& text) {
   for (const auto& [key, value] : j.items()) {
     const std::string at = path + ": " + key;
     world::ParamValue v;
-    if (value.is_boolean()) v = value.get<bool>();
-    else if (value.is_number_unsigned()) v = value.get<std::uint64_t>();
-    else if (value.is_number_integer()) v = value.get<std::int64_t>();
-    else if (value.is_number_float()) v = value.get<double>();
-    else if (value.is_string()) v = value.get<std::string>();
-    else if (is_summary_key(key)) continue;
-    else fail(path, key + ": expected a single value");
+    if (value.is_boolean())
+      v = value.get<bool>();
+    else if (value.is_number_unsigned())
+      v = value.get<std::uint64_t>();
+    else if (value.is_number_integer())
+      v = value.get<std::int64_t>();
+    else if (value.is_number_float())
+      v = value.get<double>();
+    else if (value.is_string())
+      v = value.get<std::string>();
+    else if (is_summary_key(key))
+      continue;
+    else
+      fail(path, key + ": expected a single value");
     if (is_target_key(key)) {
       set_target(path, c.target, key, v);
       continue;

@@ -33,7 +33,8 @@ void SitesRecorder::on_step(const world::Scenario& sc, const world::World& w) {
   if (w.step % every_ == 0) samples_.emplace_back(w.step, available_sites(sc, w));
 }
 
-SquareBuildResult run_square_build(const SquareBuild& b, std::uint64_t seed, std::span<sim::Observer* const> observers) {
+SquareBuildResult run_square_build(const SquareBuild& b, std::uint64_t seed,
+                                   std::span<sim::Observer* const> observers) {
   const world::Scenario sc = square_build_scenario(b, seed);
   world::World w = sim::make_world(sc);
   SquareBuildResult r;

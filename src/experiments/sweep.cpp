@@ -27,7 +27,10 @@ namespace {
 class Progress {
  public:
   Progress(bool enabled, std::string label, std::size_t total, double total_cost)
-      : enabled_(enabled && total > 0), label_(std::move(label)), total_(total), total_cost_(total_cost),
+      : enabled_(enabled && total > 0),
+        label_(std::move(label)),
+        total_(total),
+        total_cost_(total_cost),
         start_(std::chrono::steady_clock::now()) {
     draw(true);
   }
@@ -100,8 +103,9 @@ std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, 
   if (text.empty()) return 0;
   const std::size_t header_end = text.find('\n');
   if (header_end == std::string::npos || text.substr(0, header_end) != t.header)
-    throw SweepError(t.path + ":1: the header is not this sweep's (written by other options or another version); "
-                              "remove the file or run without --resume");
+    throw SweepError(t.path +
+                     ":1: the header is not this sweep's (written by other options or another version); "
+                     "remove the file or run without --resume");
   // whole lines only; a line cut short by a kill belongs to a job that did not finish
   std::vector<std::string> lines;
   std::size_t pos = header_end + 1;

@@ -79,8 +79,8 @@ Value read_value(const std::string& file, const Key& key, const toml::node& node
   const std::string problem = world::set_param(scratch, key.name, *raw);
   if (!problem.empty()) fail(v.where, problem);
   if (key.name == "algorithm" && algorithms::find_algorithm(scratch.algorithm) == nullptr)
-    fail(v.where, "algorithm: unknown algorithm '" + scratch.algorithm + "' (known: " + algorithms::algorithm_names() +
-                      ")");
+    fail(v.where,
+         "algorithm: unknown algorithm '" + scratch.algorithm + "' (known: " + algorithms::algorithm_names() + ")");
   v.v = world::get_param(scratch, key.name);
   return v;
 }
@@ -134,7 +134,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     if (key == "runs") {
       if (!node.is_integer()) fail(where(path, node.source()), "runs: expected an integer");
       const std::int64_t r = node.as_integer()->get();
-      if (r < 1 || r > 1'000'000) fail(where(path, node.source()), fmt::format("runs: {} is out of range 1..1000000", r));
+      if (r < 1 || r > 1'000'000)
+        fail(where(path, node.source()), fmt::format("runs: {} is out of range 1..1000000", r));
       cfg.runs = static_cast<int>(r);
     } else if (key == "seed") {
       if (!node.is_integer() || node.as_integer()->get() < 0)
@@ -142,7 +143,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       cfg.seed = static_cast<std::uint64_t>(node.as_integer()->get());
     } else if (key == "target" || key == "params") {
       if (!node.is_table()) fail(at, "[" + key + "] must be a table");
-      for (auto&& [pk, pnode] : *node.as_table()) add_fixed(std::string(pk.str()), pnode, where(path, pk.source()), key == "target");
+      for (auto&& [pk, pnode] : *node.as_table())
+        add_fixed(std::string(pk.str()), pnode, where(path, pk.source()), key == "target");
     } else if (key == "grid") {
       if (!node.is_table()) fail(at, "[grid] must be a table");
       // in the order the file lists them (toml++ keeps a table's keys sorted)
@@ -189,8 +191,10 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       const std::int64_t n = node.as_integer()->get();
       if (key == "runs" && (n < 1 || n > 1'000'000)) fail(at, fmt::format("runs: {} is out of range 1..1000000", n));
       if (key == "seed" && n < 0) fail(at, "seed: expected a non-negative integer");
-      if (key == "runs") cfg.runs = static_cast<int>(n);
-      else cfg.seed = static_cast<std::uint64_t>(n);
+      if (key == "runs")
+        cfg.runs = static_cast<int>(n);
+      else
+        cfg.seed = static_cast<std::uint64_t>(n);
       continue;
     }
     const Key* spec = find_key(key);
@@ -285,7 +289,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       point.scenario = sim::unbounded_scenario(spec.blocks, p);
     } else {
       const Value& sv = at["shape"];
-      const std::string file = std::filesystem::path(spec.shape).is_absolute() ? spec.shape : (base / spec.shape).string();
+      const std::string file =
+          std::filesystem::path(spec.shape).is_absolute() ? spec.shape : (base / spec.shape).string();
       if (!shapes.count(file)) {
         shape::Shape loaded;
         std::string error;

@@ -5,12 +5,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <fmt/format.h>
 #include <optional>
 #include <utility>
 
@@ -166,8 +166,10 @@ std::int64_t parse_integer(const Token& t, const std::string& path, std::int64_t
   const char* first = t.text.data();
   const char* last = first + t.text.size();
   const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec == std::errc::result_out_of_range) fail_at(path, line, t.col, fmt::format("integer {} is out of range", quoted(t.text)));
-  if (ec != std::errc{} || ptr != last) fail_at(path, line, t.col, fmt::format("expected an integer, got {}", quoted(t.text)));
+  if (ec == std::errc::result_out_of_range)
+    fail_at(path, line, t.col, fmt::format("integer {} is out of range", quoted(t.text)));
+  if (ec != std::errc{} || ptr != last)
+    fail_at(path, line, t.col, fmt::format("expected an integer, got {}", quoted(t.text)));
   return value;
 }
 
@@ -181,7 +183,8 @@ std::int64_t parse_coordinate(const Token& t, const std::string& path, std::int6
 std::int64_t parse_length(const Token& t, const char* name, const std::string& path, std::int64_t line) {
   const std::int64_t v = parse_integer(t, path, line);
   if (v < 1) fail_at(path, line, t.col, fmt::format("{} must be at least 1, got {}", name, v));
-  if (v > kMaxExtent) fail_at(path, line, t.col, fmt::format("{} {} is more than the limit of {}", name, v, kMaxExtent));
+  if (v > kMaxExtent)
+    fail_at(path, line, t.col, fmt::format("{} {} is more than the limit of {}", name, v, kMaxExtent));
   return v;
 }
 
@@ -216,8 +219,9 @@ LoadedShape parse_text_grid(std::string_view text, const std::string& path) {
 
   // translate so the marker lands on the origin, and map lattice cells back to line:col
   const Position m = *marker;
-  LoadedShape out{shape::Shape::from_cells(blocks, Cell{static_cast<std::int32_t>(m.col), static_cast<std::int32_t>(-m.line)}),
-                  path, nullptr};
+  LoadedShape out{
+      shape::Shape::from_cells(blocks, Cell{static_cast<std::int32_t>(m.col), static_cast<std::int32_t>(-m.line)}),
+      path, nullptr};
   out.locate = [path, m](Cell c) { return fmt::format("{}:{}:{}", path, m.line - c.y, m.col + c.x); };
   return out;
 }
@@ -241,8 +245,8 @@ LoadedShape parse_rectangles(std::string_view text, const std::string& path) {
     if (tokens.size() != fields + 1) {
       const std::int64_t col = tokens.size() > fields + 1 ? tokens[fields + 1].col : keyword.col;
       fail_at(path, line, col,
-              fmt::format("'{}' takes {} numbers ({}), got {}", keyword.text, fields,
-                          fields == 4 ? "X Y W H" : "X Y", tokens.size() - 1));
+              fmt::format("'{}' takes {} numbers ({}), got {}", keyword.text, fields, fields == 4 ? "X Y W H" : "X Y",
+                          tokens.size() - 1));
     }
     if (fields == 2) {
       if (marker)
@@ -266,8 +270,9 @@ LoadedShape parse_rectangles(std::string_view text, const std::string& path) {
     }
     if (max_x - min_x + 1 > kMaxExtent || max_y - min_y + 1 > kMaxExtent)
       fail_at(path, line, keyword.col,
-              fmt::format("the rectangles' bounding box grows to {} by {} cells, more than the limit of {} in width or height",
-                          max_x - min_x + 1, max_y - min_y + 1, kMaxExtent));
+              fmt::format(
+                  "the rectangles' bounding box grows to {} by {} cells, more than the limit of {} in width or height",
+                  max_x - min_x + 1, max_y - min_y + 1, kMaxExtent));
     rects.push_back(r);
   });
 
@@ -277,7 +282,8 @@ LoadedShape parse_rectangles(std::string_view text, const std::string& path) {
   const bool inside = std::any_of(rects.begin(), rects.end(), [&](const Rect& r) {
     return m.x >= r.x && m.x < r.x + r.w && m.y >= r.y && m.y < r.y + r.h;
   });
-  if (!inside) fail_at(path, marker_at.line, marker_at.col, fmt::format("marker ({}, {}) is not inside any rectangle", m.x, m.y));
+  if (!inside)
+    fail_at(path, marker_at.line, marker_at.col, fmt::format("marker ({}, {}) is not inside any rectangle", m.x, m.y));
 
   // rasterise the union row by row: a 2D difference array whose events are kept per row
   const auto width = static_cast<std::size_t>(max_x - min_x + 1);
@@ -361,7 +367,8 @@ LoadedShape parse_png(std::string_view bytes, const std::string& path) {
   if (!marker) fail(path, "no marker pixel (one pixel must be chromatic: max(r,g,b) - min(r,g,b) >= 96)");
 
   const Position m = *marker;
-  LoadedShape out{shape::Shape::from_cells(blocks, Cell{static_cast<std::int32_t>(m.col - 1), static_cast<std::int32_t>(1 - m.line)}),
+  LoadedShape out{shape::Shape::from_cells(
+                      blocks, Cell{static_cast<std::int32_t>(m.col - 1), static_cast<std::int32_t>(1 - m.line)}),
                   path, nullptr};
   out.locate = [path, m](Cell c) { return fmt::format("{}:{}:{}", path, m.line - c.y, m.col + c.x); };
   return out;

@@ -16,7 +16,8 @@ nlohmann::json json_value(const T& v) {
 }  // namespace
 
 void params_to_json(const world::Params& p, nlohmann::json& j) {
-  world::for_each_param(p, [&](const world::ParamInfo& info, const auto& member) { j[std::string(info.name)] = member; });
+  world::for_each_param(p,
+                        [&](const world::ParamInfo& info, const auto& member) { j[std::string(info.name)] = member; });
 }
 
 void target_to_json(const sim::TargetSpec& t, nlohmann::json& j) {
@@ -27,9 +28,8 @@ void target_to_json(const sim::TargetSpec& t, nlohmann::json& j) {
 
 nlohmann::json summary_to_json(const experiments::Summary& s, const std::string& target, const sim::TargetSpec* spec) {
   nlohmann::json j;
-  experiments::for_each_result(s, [&](const experiments::ResultInfo& info, const auto& v) {
-    j[std::string(info.name)] = json_value(v);
-  });
+  experiments::for_each_result(
+      s, [&](const experiments::ResultInfo& info, const auto& v) { j[std::string(info.name)] = json_value(v); });
   if (s.stuck) j["stuck_reason"] = s.stuck_reason;
   if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
   params_to_json(s.params, j);

@@ -6,10 +6,14 @@ namespace swarmbuild::lattice {
 
 const char* to_string(Dir d) {
   switch (d) {
-    case Dir::east: return "east";
-    case Dir::north: return "north";
-    case Dir::west: return "west";
-    case Dir::south: return "south";
+    case Dir::east:
+      return "east";
+    case Dir::north:
+      return "north";
+    case Dir::west:
+      return "west";
+    case Dir::south:
+      return "south";
   }
   return "?";
 }

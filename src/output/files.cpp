@@ -26,7 +26,8 @@ void check_writable(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw OutputError(path + ": cannot write: is a directory");
   const fs::path dir = folder_of(path);
-  if (!fs::is_directory(dir, ec)) throw OutputError(path + ": cannot write: folder " + dir.string() + " does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw OutputError(path + ": cannot write: folder " + dir.string() + " does not exist");
   if (::access(dir.c_str(), W_OK) != 0) throw OutputError(path + ": cannot write: " + std::strerror(errno));
 }
 

@@ -99,10 +99,10 @@ void write_snapshots(const Trace& t, const RenderOptions& o, const std::vector<s
     player.seek(s);
     const fs::path dir(o.snapshots_dir);
     output::write_file_atomic((dir / snapshot_name(s, t.last_step(), "png")).string(),
-                          snapshot_image(t, player.frame(), style, ImageFormat::png));
+                              snapshot_image(t, player.frame(), style, ImageFormat::png));
     if (o.svg)
       output::write_file_atomic((dir / snapshot_name(s, t.last_step(), "svg")).string(),
-                            snapshot_image(t, player.frame(), style, ImageFormat::svg));
+                                snapshot_image(t, player.frame(), style, ImageFormat::svg));
   }
 }
 

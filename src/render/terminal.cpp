@@ -48,8 +48,8 @@ std::string terminal_frame(const world::Scenario& sc, const world::World& w, boo
     }
     out += '\n';
   }
-  out += fmt::format("step {}  blocks {}/{}  robots {} ({} carrying)  messages in flight {}\n", w.step,
-                     w.block_count(), sc.goal_blocks(), w.robots.size(), carrying, w.messages.size());
+  out += fmt::format("step {}  blocks {}/{}  robots {} ({} carrying)  messages in flight {}\n", w.step, w.block_count(),
+                     sc.goal_blocks(), w.robots.size(), carrying, w.messages.size());
   return out;
 }
 

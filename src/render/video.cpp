@@ -170,7 +170,8 @@ void VideoWriter::close() {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(tmp_.c_str());
     throw output::OutputError(path_ + ": cannot write: ffmpeg failed (" +
-                          (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : "killed") + ")");
+                              (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : "killed") +
+                              ")");
   }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);

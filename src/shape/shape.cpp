@@ -16,7 +16,8 @@ Shape Shape::from_cells(const std::vector<Cell>& cells, Cell marker) {
   for (const Cell c : cells) s.cells_.push_back(Cell{c.x - marker.x, c.y - marker.y});
   // sort by row then column (rectangles and grids come sorted already), and merge duplicates
   const auto row_major = [](Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; };
-  if (!std::is_sorted(s.cells_.begin(), s.cells_.end(), row_major)) std::sort(s.cells_.begin(), s.cells_.end(), row_major);
+  if (!std::is_sorted(s.cells_.begin(), s.cells_.end(), row_major))
+    std::sort(s.cells_.begin(), s.cells_.end(), row_major);
   s.cells_.erase(std::unique(s.cells_.begin(), s.cells_.end()), s.cells_.end());
   for (const Cell c : s.cells_) s.bounds_.include(c);
   s.mask_.reserve(s.bounds_);

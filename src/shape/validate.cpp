@@ -97,13 +97,15 @@ std::vector<Problem> validate(const Shape& s) {
   // size limits: a box beyond kMaxExtent is not rasterised at all
   const Box b = s.bounds();
   if (s.size() > kMaxCells)
-    problems.push_back({fmt::format("target has {} cells, more than the limit of {}", s.size(), kMaxCells), {},
-                        Problem::Kind::too_large});
-  if (b.width() > kMaxExtent || b.height() > kMaxExtent) {
-    problems.push_back({fmt::format("target's bounding box is {} by {} cells, more than the limit of {} in width or height",
-                                    b.width(), b.height(), kMaxExtent),
+    problems.push_back({fmt::format("target has {} cells, more than the limit of {}", s.size(), kMaxCells),
                         {},
                         Problem::Kind::too_large});
+  if (b.width() > kMaxExtent || b.height() > kMaxExtent) {
+    problems.push_back(
+        {fmt::format("target's bounding box is {} by {} cells, more than the limit of {} in width or height", b.width(),
+                     b.height(), kMaxExtent),
+         {},
+         Problem::Kind::too_large});
     return problems;
   }
 
@@ -129,10 +131,10 @@ std::vector<Problem> validate(const Shape& s) {
     if (!r.target(i) && !r.seen(i)) {
       const Cell first = r.cell(i);
       const std::int64_t n = r.fill(i);
-      problems.push_back({fmt::format("hole: {} empty cell{} enclosed by the target, unreachable by robots", n,
-                                      n == 1 ? "" : "s"),
-                          {first},
-                          Problem::Kind::hole});
+      problems.push_back(
+          {fmt::format("hole: {} empty cell{} enclosed by the target, unreachable by robots", n, n == 1 ? "" : "s"),
+           {first},
+           Problem::Kind::hole});
     }
   });
 
@@ -141,12 +143,14 @@ std::vector<Problem> validate(const Shape& s) {
   scan_north_to_south(r, [&](std::size_t i) {
     const Cell c = r.cell(i);
     if (r.target(i) || !b.contains(c)) return;
-    const bool row = target_at(lattice::neighbour(c, lattice::Dir::west)) && target_at(lattice::neighbour(c, lattice::Dir::east));
+    const bool row =
+        target_at(lattice::neighbour(c, lattice::Dir::west)) && target_at(lattice::neighbour(c, lattice::Dir::east));
     const bool column =
         target_at(lattice::neighbour(c, lattice::Dir::south)) && target_at(lattice::neighbour(c, lattice::Dir::north));
     if (!row && !column) return;
     const char* along = row && column ? "its row and its column" : (row ? "its row" : "its column");
-    problems.push_back({fmt::format("gap one cell wide: empty cell between target cells along {}", along), {c}, Problem::Kind::gap});
+    problems.push_back(
+        {fmt::format("gap one cell wide: empty cell between target cells along {}", along), {c}, Problem::Kind::gap});
   });
   return problems;
 }

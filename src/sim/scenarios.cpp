@@ -26,9 +26,7 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   return {};
 }
 
-world::Scenario square_scenario(int n, world::Params params) {
-  return shape_scenario(shape::Shape::square(n), params);
-}
+world::Scenario square_scenario(int n, world::Params params) { return shape_scenario(shape::Shape::square(n), params); }
 
 world::Scenario unbounded_scenario(std::int64_t blocks, world::Params params) {
   world::Scenario sc;

@@ -13,11 +13,16 @@ namespace {
 
 template <class T>
 constexpr ParamKind kind_of() {
-  if constexpr (std::is_same_v<T, bool>) return ParamKind::boolean;
-  else if constexpr (std::is_same_v<T, std::string>) return ParamKind::text;
-  else if constexpr (std::is_floating_point_v<T>) return ParamKind::real;
-  else if constexpr (std::is_unsigned_v<T>) return ParamKind::unsigned_integer;
-  else return ParamKind::integer;
+  if constexpr (std::is_same_v<T, bool>)
+    return ParamKind::boolean;
+  else if constexpr (std::is_same_v<T, std::string>)
+    return ParamKind::text;
+  else if constexpr (std::is_floating_point_v<T>)
+    return ParamKind::real;
+  else if constexpr (std::is_unsigned_v<T>)
+    return ParamKind::unsigned_integer;
+  else
+    return ParamKind::integer;
 }
 
 #define SWARMBUILD_STRINGIFY_VALUE(v) #v
@@ -39,11 +44,16 @@ std::string clean_default(std::string_view text) {
 
 const char* kind_name(ParamKind k) {
   switch (k) {
-    case ParamKind::integer: return "an integer";
-    case ParamKind::unsigned_integer: return "a non-negative integer";
-    case ParamKind::real: return "a number";
-    case ParamKind::boolean: return "true or false";
-    case ParamKind::text: return "a string";
+    case ParamKind::integer:
+      return "an integer";
+    case ParamKind::unsigned_integer:
+      return "a non-negative integer";
+    case ParamKind::real:
+      return "a number";
+    case ParamKind::boolean:
+      return "true or false";
+    case ParamKind::text:
+      return "a string";
   }
   return "?";
 }
@@ -63,10 +73,14 @@ std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
     out = std::get<std::string>(v);
   } else if constexpr (std::is_floating_point_v<T>) {
     double x = 0.0;
-    if (const auto* i = std::get_if<std::int64_t>(&v)) x = static_cast<double>(*i);
-    else if (const auto* u = std::get_if<std::uint64_t>(&v)) x = static_cast<double>(*u);
-    else if (const auto* r = std::get_if<double>(&v)) x = *r;
-    else return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    if (const auto* i = std::get_if<std::int64_t>(&v))
+      x = static_cast<double>(*i);
+    else if (const auto* u = std::get_if<std::uint64_t>(&v))
+      x = static_cast<double>(*u);
+    else if (const auto* r = std::get_if<double>(&v))
+      x = *r;
+    else
+      return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
     if (!(x >= info.lowest && x <= info.highest)) return range_problem(info, fmt::format("{}", x));
     out = x;
   } else {
@@ -78,8 +92,8 @@ std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
       magnitude = negative ? 0U - static_cast<std::uint64_t>(*i) : static_cast<std::uint64_t>(*i);
     } else if (const auto* u = std::get_if<std::uint64_t>(&v)) {
       magnitude = *u;
-    } else if (const auto* r = std::get_if<double>(&v); r && std::isfinite(*r) && std::floor(*r) == *r &&
-                                                         std::fabs(*r) < 9.007199254740992e15) {
+    } else if (const auto* r = std::get_if<double>(&v);
+               r && std::isfinite(*r) && std::floor(*r) == *r && std::fabs(*r) < 9.007199254740992e15) {
       // a JSON or TOML writer may have put an integer as 3.0
       negative = *r < 0;
       magnitude = static_cast<std::uint64_t>(std::fabs(*r));
@@ -101,8 +115,10 @@ template <class T>
 ParamValue value_of(const T& member) {
   if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string> || std::is_same_v<T, double>)
     return member;
-  else if constexpr (std::is_unsigned_v<T>) return static_cast<std::uint64_t>(member);
-  else return static_cast<std::int64_t>(member);
+  else if constexpr (std::is_unsigned_v<T>)
+    return static_cast<std::uint64_t>(member);
+  else
+    return static_cast<std::int64_t>(member);
 }
 
 }  // namespace
@@ -167,9 +183,12 @@ std::string value_text(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>) return x;
-        else return fmt::format("{}", x);
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>)
+          return x;
+        else
+          return fmt::format("{}", x);
       },
       v);
 }

@@ -11,34 +11,50 @@ namespace swarmbuild::world {
 
 const char* to_string(SideState s) {
   switch (s) {
-    case SideState::open: return "open";
-    case SideState::closed: return "closed";
-    case SideState::corner: return "corner";
-    case SideState::done: return "done";
+    case SideState::open:
+      return "open";
+    case SideState::closed:
+      return "closed";
+    case SideState::corner:
+      return "corner";
+    case SideState::done:
+      return "done";
   }
   return "?";
 }
 
 const char* to_string(MessageKind k) {
   switch (k) {
-    case MessageKind::consult: return "consult";
-    case MessageKind::confirm: return "confirm";
-    case MessageKind::deny: return "deny";
-    case MessageKind::close: return "close";
-    case MessageKind::attached: return "attached";
+    case MessageKind::consult:
+      return "consult";
+    case MessageKind::confirm:
+      return "confirm";
+    case MessageKind::deny:
+      return "deny";
+    case MessageKind::close:
+      return "close";
+    case MessageKind::attached:
+      return "attached";
   }
   return "?";
 }
 
 const char* to_string(RobotPhase p) {
   switch (p) {
-    case RobotPhase::outside: return "outside";
-    case RobotPhase::approach: return "approach";
-    case RobotPhase::follow: return "follow";
-    case RobotPhase::attaching: return "attaching";
-    case RobotPhase::to_cache: return "to_cache";
-    case RobotPhase::picking: return "picking";
-    case RobotPhase::idle: return "idle";
+    case RobotPhase::outside:
+      return "outside";
+    case RobotPhase::approach:
+      return "approach";
+    case RobotPhase::follow:
+      return "follow";
+    case RobotPhase::attaching:
+      return "attaching";
+    case RobotPhase::to_cache:
+      return "to_cache";
+    case RobotPhase::picking:
+      return "picking";
+    case RobotPhase::idle:
+      return "idle";
   }
   return "?";
 }

@@ -38,7 +38,8 @@ struct Model {
   bool allowed(Cell p) const {
     for (const bool horizontal : {true, false}) {
       const Dir a = horizontal ? Dir::east : Dir::north;
-      const bool beside = placed.count(lattice::neighbour(p, a)) || placed.count(lattice::neighbour(p, lattice::opposite(a)));
+      const bool beside =
+          placed.count(lattice::neighbour(p, a)) || placed.count(lattice::neighbour(p, lattice::opposite(a)));
       const auto it = line_count.find(line(p, horizontal));
       if (!beside && it != line_count.end() && it->second > 0) return false;
     }

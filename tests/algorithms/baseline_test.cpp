@@ -76,7 +76,8 @@ TEST(Baseline, ItsSitesAreWhereFig2AllowsABlockInTheTarget) {
   (void)w.add_block({1, -1});
   (void)w.add_block({-1, -1});
   const auto later = open_sites(sc, w);
-  EXPECT_EQ(std::count(later.begin(), later.end(), lattice::Cell{0, -1}), 0) << "between (-1,-1) and (1,-1) with (0,0) above";
+  EXPECT_EQ(std::count(later.begin(), later.end(), lattice::Cell{0, -1}), 0)
+      << "between (-1,-1) and (1,-1) with (0,0) above";
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ struct Case {
 TEST(CommunicativeCompletion, BuildsManyRandomValidShapesExactlyWithAnyRobotsAndDelays) {
   const int shapes = testing::env_int("SWARMBUILD_STRESS_SHAPES", 60);
   world::Rng rng(20261214);
-  const Case cases[] = {{1, 0}, {3, 1}, {10, 2}, {30, 1}, {100, 0}, {100, 4}, {7, 7}, {20, 3, 3}, {15, 1, 1, 3}, {50, 10, 2}};
+  const Case cases[] = {{1, 0},   {3, 1}, {10, 2},    {30, 1},       {100, 0},
+                        {100, 4}, {7, 7}, {20, 3, 3}, {15, 1, 1, 3}, {50, 10, 2}};
   int runs = 0;
   for (int i = 0; i < shapes; ++i) {
     const int size = 10 + static_cast<int>(rng.below(testing::env_int("SWARMBUILD_STRESS_SIZE", 300)));
@@ -34,10 +35,11 @@ TEST(CommunicativeCompletion, BuildsManyRandomValidShapesExactlyWithAnyRobotsAnd
       const world::Scenario sc = sim::shape_scenario(target, p);
       const testing::CheckedRun r = testing::run_checked(sc);
       ++runs;
-      ASSERT_TRUE(r.violations.empty()) << r.violations.front() << " robots=" << c.robots << " delay=" << c.delay << " attach=" << c.attach
-                                        << " caches=" << c.caches << " seed=" << p.seed << testing::describe(sc);
-      ASSERT_TRUE(r.summary.completed) << "stuck=" << r.summary.stuck << " (" << r.summary.stuck_reason
-                                       << ") blocks " << r.summary.structure_blocks << "/" << r.summary.target_blocks
+      ASSERT_TRUE(r.violations.empty()) << r.violations.front() << " robots=" << c.robots << " delay=" << c.delay
+                                        << " attach=" << c.attach << " caches=" << c.caches << " seed=" << p.seed
+                                        << testing::describe(sc);
+      ASSERT_TRUE(r.summary.completed) << "stuck=" << r.summary.stuck << " (" << r.summary.stuck_reason << ") blocks "
+                                       << r.summary.structure_blocks << "/" << r.summary.target_blocks
                                        << " robots=" << c.robots << " delay=" << c.delay << " seed=" << p.seed
                                        << testing::describe(sc);
       ASSERT_EQ(r.summary.structure_blocks, target.size());

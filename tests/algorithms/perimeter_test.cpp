@@ -105,7 +105,8 @@ TEST(PerimeterMove, TableAgreesWithTheLeftHandRuleForEveryNeighbourhood) {
           expected = d;
           break;
         }
-      ASSERT_EQ(algorithms::perimeter_move(v, heading), expected) << "blocks " << blocks << " heading " << lattice::to_string(heading);
+      ASSERT_EQ(algorithms::perimeter_move(v, heading), expected)
+          << "blocks " << blocks << " heading " << lattice::to_string(heading);
     }
 }
 

@@ -32,7 +32,9 @@ TEST(Registry, AnUnknownNameIsRefusedNamingTheKnownOnes) {
     (void)algorithm_named("lazy");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("algorithm: unknown algorithm 'lazy' (known: communicative, inert, baseline", 0), 0U)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("algorithm: unknown algorithm 'lazy' (known: communicative, inert, baseline", 0),
+        0U)
         << e.what();
   }
 }
@@ -51,8 +53,12 @@ class Forwarding : public Algorithm {
   void signal_attach(const Scenario& sc, World& w, const Robot& r) const override { inner_.signal_attach(sc, w, r); }
   void on_attached(const Scenario& sc, World& w, BlockId b) const override { inner_.on_attached(sc, w, b); }
   void deliver(const Scenario& sc, World& w) const override { inner_.deliver(sc, w); }
-  [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override { return inner_.sites(sc, w); }
-  [[nodiscard]] bool may_progress(const Scenario& sc, const World& w) const override { return inner_.may_progress(sc, w); }
+  [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
+    return inner_.sites(sc, w);
+  }
+  [[nodiscard]] bool may_progress(const Scenario& sc, const World& w) const override {
+    return inner_.may_progress(sc, w);
+  }
 
  private:
   const Algorithm& inner_;
@@ -73,9 +79,10 @@ class Reckless final : public Algorithm {
 TEST(Registry, AProgramsOwnAlgorithmRunsThroughTheSameEngineAsTheBuiltInOnes) {
   register_algorithm(std::make_shared<Forwarding>(algorithm_named("communicative"), "test-forward-communicative"));
   register_algorithm(std::make_shared<Forwarding>(algorithm_named("inert"), "test-forward-inert"));
-  EXPECT_THROW(register_algorithm(std::make_shared<Forwarding>(algorithm_named("inert"), "inert")), std::invalid_argument);
-  for (const auto& [builtin, forward] : {std::pair{"communicative", "test-forward-communicative"},
-                                         std::pair{"inert", "test-forward-inert"}}) {
+  EXPECT_THROW(register_algorithm(std::make_shared<Forwarding>(algorithm_named("inert"), "inert")),
+               std::invalid_argument);
+  for (const auto& [builtin, forward] :
+       {std::pair{"communicative", "test-forward-communicative"}, std::pair{"inert", "test-forward-inert"}}) {
     world::Params p;
     p.robots = 20;
     p.seed = 5;

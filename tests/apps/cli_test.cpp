@@ -70,7 +70,8 @@ TEST_F(Cli, RunPrintsAJsonSummaryWithTheDocumentedKeys) {
 
 TEST_F(Cli, TheFinalStructureOfACompletedRunIsTheTarget) {
   const fs::path final = dir_ / "final.txt";
-  const Result r = run("run --shape " + examples("comb.txt") + " --robots 25 --message-delay 2 --final " + final.string());
+  const Result r =
+      run("run --shape " + examples("comb.txt") + " --robots 25 --message-delay 2 --final " + final.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("completed"), std::string::npos);
   EXPECT_EQ(swarmbuild::testing::read_file(final), swarmbuild::testing::read_file(examples("comb.txt")));
@@ -89,7 +90,8 @@ TEST_F(Cli, InertBlocksGrowAnUnboundedSheetAndTheDefaultsAreTheIssuesOnes) {
 TEST_F(Cli, ShapeCheckSaysValidWithTheCellCount) {
   const Result r = run("shape check " + examples("u.txt"));
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "valid: " + std::to_string(swarmbuild::io::load_shape_file(examples("u.txt")).shape.size()) + " cells\n");
+  EXPECT_EQ(r.out,
+            "valid: " + std::to_string(swarmbuild::io::load_shape_file(examples("u.txt")).shape.size()) + " cells\n");
 }
 
 TEST_F(Cli, ShapeCheckListsEveryProblemWithItsLineAndColumn) {

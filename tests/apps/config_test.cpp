@@ -32,22 +32,27 @@ class Config : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   Result run(const std::string& args) {
-    return swarmbuild::testing::run_shell("cd '" + dir_.string() + "' && " + std::string(SWARMBUILD_BINARY) + " " + args, dir_);
+    return swarmbuild::testing::run_shell(
+        "cd '" + dir_.string() + "' && " + std::string(SWARMBUILD_BINARY) + " " + args, dir_);
   }
   fs::path write(const std::string& name, const std::string& content) {
     const fs::path p = dir_ / name;
     std::ofstream(p) << content;
     return p;
   }
-  static std::string example(const std::string& name) { return std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/" + name; }
+  static std::string example(const std::string& name) {
+    return std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/" + name;
+  }
   fs::path dir_;
 };
 
 TEST_F(Config, ASummaryReRunsItsRunByteForByte) {
-  for (const std::string& args : std::vector<std::string>{
-           "--square 11 --algorithm inert --robots 6 --seed 9 --attach-time 2", "--shape " + example("u.txt") + " --robots 7 --message-delay 3",
-        "--blocks 150 --algorithm inert --robots 3 --give-up-steps 20", "--square 9 --algorithm baseline --robots 4 --stall-steps 900",
-        "--square 7 --caches 2 --robots 5 --pickup-time 3 --entry-margin 6"}) {
+  for (const std::string& args :
+       std::vector<std::string>{"--square 11 --algorithm inert --robots 6 --seed 9 --attach-time 2",
+                                "--shape " + example("u.txt") + " --robots 7 --message-delay 3",
+                                "--blocks 150 --algorithm inert --robots 3 --give-up-steps 20",
+                                "--square 9 --algorithm baseline --robots 4 --stall-steps 900",
+                                "--square 7 --caches 2 --robots 5 --pickup-time 3 --entry-margin 6"}) {
     ASSERT_EQ(run("run " + args + " --json first.json --quiet").status, 0) << args;
     const Result again = run("run --config first.json --json second.json --quiet");
     ASSERT_EQ(again.status, 0) << again.err;
@@ -126,7 +131,8 @@ TEST_F(Config, TheCliAndTheSweepEngineAgreeOnARun) {
     const auto fields = swarmbuild::experiments::split_csv(row);
     std::map<std::string, std::string> at;
     for (std::size_t i = 0; i < names.size(); ++i) at[names[i]] = fields[i];
-    ASSERT_EQ(run("run --square 11 --robots 8 --message-delay 2 --seed " + at["seed"] + " --json s.json --quiet").status, 0);
+    ASSERT_EQ(
+        run("run --square 11 --robots 8 --message-delay 2 --seed " + at["seed"] + " --json s.json --quiet").status, 0);
     const auto j = nlohmann::json::parse(read_file(dir_ / "s.json"));
     for (const char* key : {"steps", "structure_blocks", "messages_sent", "give_ups", "robot_moves", "robot_steps"})
       EXPECT_EQ(std::to_string(j[key].get<long long>()), at[key]) << key;

@@ -26,13 +26,13 @@ TEST(LargeN, CommunicativeGrowthAttachesMoreBlocksEveryStepAndBreaksNoInvariant)
   experiments::InvariantChecker checker(1);
   const auto steps = experiments::large_n_growth("communicative", 3000, 7, &checker);
   ASSERT_GE(steps.size(), 10U);
-  for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_GT(steps[i].attached, steps[i - 1].attached) << "step " << i + 1;
+  for (std::size_t i = 1; i < steps.size(); ++i)
+    EXPECT_GT(steps[i].attached, steps[i - 1].attached) << "step " << i + 1;
   EXPECT_TRUE(checker.violations().empty()) << checker.violations().front();
 }
 
 TEST(LargeN, TimeGrowsLinearlyWithSizeForInertBlocksAndAsItsSquareRootForCommunicativeOnes) {
-  for (const auto& [a, max, expected] : {std::tuple{"inert", 1200, 1.0},
-                                         std::tuple{"communicative", 8000, 0.5}}) {
+  for (const auto& [a, max, expected] : {std::tuple{"inert", 1200, 1.0}, std::tuple{"communicative", 8000, 0.5}}) {
     std::vector<double> t;
     std::vector<double> n;
     for (const LargeNStep& s : experiments::large_n_growth(a, max, 3)) {

@@ -46,8 +46,10 @@ TEST(Reproduce, WritesEveryTableTheSummaryAndTheReportTheSameWithOneAndTwoThread
     EXPECT_FALSE(a.empty()) << t;
     EXPECT_EQ(a, testing::read_file(base / "two" / t)) << t;
   }
-  EXPECT_EQ(testing::read_file(base / "one" / "REPORT.md").size(), testing::read_file(base / "two" / "REPORT.md").size());
-  EXPECT_EQ(testing::read_file(base / "one" / "large_n_cells.csv"), testing::read_file(base / "two" / "large_n_cells.csv"));
+  EXPECT_EQ(testing::read_file(base / "one" / "REPORT.md").size(),
+            testing::read_file(base / "two" / "REPORT.md").size());
+  EXPECT_EQ(testing::read_file(base / "one" / "large_n_cells.csv"),
+            testing::read_file(base / "two" / "large_n_cells.csv"));
   EXPECT_EQ(testing::read_file(base / "one" / "large_n_cells.csv").rfind("algorithm,x,y,step\ninert,0,0,0\n", 0), 0U);
   // the public keys of summary.json
   const auto& s = one.summary;
@@ -75,7 +77,8 @@ TEST(Reproduce, AResumedReproductionEndsWithTheRowsOfAnUninterruptedOne) {
   }
   o.resume = true;
   const auto r = experiments::reproduce(o);
-  for (const char* t : kTables) EXPECT_EQ(testing::read_file(base / "cut" / t), testing::read_file(base / "whole" / t)) << t;
+  for (const char* t : kTables)
+    EXPECT_EQ(testing::read_file(base / "cut" / t), testing::read_file(base / "whole" / t)) << t;
   EXPECT_GT(r.summary["jobs_resumed"].get<int>(), 0);
   // a resume under other conditions is refused
   o.seed = 2;
@@ -87,11 +90,12 @@ TEST(Reproduce, TheCommandWritesTheFiguresWhenMatplotlibIsThere) {
   if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) GTEST_SKIP() << "no matplotlib";
   const fs::path out = fs::temp_directory_path() / ("swarmbuild-reproduce-cli-" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string cmd = std::string(SWARMBUILD_BINARY) + " reproduce --out " + out.string() +
-                          " --runs 2 --dn-max-blocks 30 --large-n-max-blocks 200 --large-n-inert-max-blocks 100 --quiet";
+  const std::string cmd =
+      std::string(SWARMBUILD_BINARY) + " reproduce --out " + out.string() +
+      " --runs 2 --dn-max-blocks 30 --large-n-max-blocks 200 --large-n-inert-max-blocks 100 --quiet";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  for (const char* f : {"fig8_dn.png", "fig9_large_n.png", "fig10_robots.png", "fig11_sites.png", "summary.json", "REPORT.md",
-                        "manifest.json"})
+  for (const char* f : {"fig8_dn.png", "fig9_large_n.png", "fig10_robots.png", "fig11_sites.png", "summary.json",
+                        "REPORT.md", "manifest.json"})
     EXPECT_GT(fs::file_size(out / f), 1000U) << f;
   fs::remove_all(out);
 }
@@ -99,7 +103,8 @@ TEST(Reproduce, TheCommandWritesTheFiguresWhenMatplotlibIsThere) {
 TEST(Reproduce, ABadOptionIsRefusedWithStatusTwoAndNoFolder) {
   const fs::path out = fs::temp_directory_path() / ("swarmbuild-reproduce-bad-" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string cmd = std::string(SWARMBUILD_BINARY) + " reproduce --out " + out.string() + " --dn-approach spiral 2>/dev/null";
+  const std::string cmd =
+      std::string(SWARMBUILD_BINARY) + " reproduce --out " + out.string() + " --dn-approach spiral 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
   EXPECT_FALSE(fs::exists(out));
 }

@@ -32,7 +32,8 @@ TEST(SquareBuild, CrowdedInertRobotsThatOnlyWaitGridlockAndAreCounted) {
   b.give_up_steps = 0.0;  // nobody ever gives up
   b.stall_steps = 500;
   int gridlocked = 0;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) gridlocked += experiments::run_square_build(b, seed).gridlocked ? 1 : 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    gridlocked += experiments::run_square_build(b, seed).gridlocked ? 1 : 0;
   EXPECT_GT(gridlocked, 0);
   // with the give-up rule of §4.1 the same builds finish
   b.give_up_steps = 50.0;

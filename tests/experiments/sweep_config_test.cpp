@@ -67,20 +67,25 @@ TEST(SweepConfig, ATargetCanBeSweptToo) {
 }
 
 TEST(SweepConfig, BadConfigsAreRefusedWithTheFileLineAndColumn) {
-  const std::string file = (fs::temp_directory_path() / ("swarmbuild-config-test-" + std::to_string(::getpid())) / "bad.toml").string();
+  const std::string file =
+      (fs::temp_directory_path() / ("swarmbuild-config-test-" + std::to_string(::getpid())) / "bad.toml").string();
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobts = 3\n"),
-            file + ":4:1: unknown parameter 'robts' (known: square, blocks, shape, algorithm, robots, max_steps, "
-                   "message_delay, attach_time, pickup_time, entry_radius, entry_margin, caches, give_up_steps, "
-                   "stall_steps, literal_rules)");
-  EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobots = \"ten\"\n"), file + ":4:10: robots: expected an integer");
-  EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = [1, 0]\n"), file + ":4:14: robots: 0 is out of range 1..100000");
+            file +
+                ":4:1: unknown parameter 'robts' (known: square, blocks, shape, algorithm, robots, max_steps, "
+                "message_delay, attach_time, pickup_time, entry_radius, entry_margin, caches, give_up_steps, "
+                "stall_steps, literal_rules)");
+  EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobots = \"ten\"\n"),
+            file + ":4:10: robots: expected an integer");
+  EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = [1, 0]\n"),
+            file + ":4:14: robots: 0 is out of range 1..100000");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nalgorithm = \"lazy\"\n"),
             file + ":4:13: algorithm: unknown algorithm 'lazy' (known: communicative, inert, baseline)");
   EXPECT_EQ(error_of("[params]\nrobots = 3\n"),
             file + ": no target: give one of square = N, blocks = N or shape = \"FILE\" under [target]");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = 3\n"),
             file + ":4:10: grid.robots: expected a non-empty list of values, like [1, 2, 3]");
-  EXPECT_EQ(error_of("[target]\nsquare = 21\nblocks = 9\n"), file + ":3:10: give exactly one kind of target (square, blocks or shape)");
+  EXPECT_EQ(error_of("[target]\nsquare = 21\nblocks = 9\n"),
+            file + ":3:10: give exactly one kind of target (square, blocks or shape)");
   EXPECT_EQ(error_of("[target]\nshape = \"x.txt\"\n[params]\nalgorithm = \"inert\"\n").substr(0, file.size() + 24),
             file + ":4:13: algorithm inert: ");
   EXPECT_EQ(error_of("[target]\nshape = \"x.txt\"\n"), file + ":2:9: shape: no shapes in this test");
@@ -118,7 +123,8 @@ TEST(SweepConfig, TheExamplesAreValid) {
       out = shape::Shape::square(3);
       return true;
     };
-    EXPECT_NO_THROW((void)experiments::load_sweep_config(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/sweeps/" + name, loader))
+    EXPECT_NO_THROW(
+        (void)experiments::load_sweep_config(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/sweeps/" + name, loader))
         << name;
   }
   EXPECT_GE(seen, 4);

@@ -87,9 +87,15 @@ robots = [1, 2]
 
 TEST(Sweep, TheCsvIsIdenticalWithOneAndTwoThreads) {
   const fs::path d = fresh_dir("threads");
-  spit(d / "config.toml", "runs = 6\nseed = 9\n[target]\nsquare = 15\n[grid]\nrobots = [1, 4, 20]\nalgorithm = [\"inert\", \"communicative\"]\n");
-  ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "one").string(), "--threads", "1", "--quiet"}), 0);
-  ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "two").string(), "--threads", "2", "--quiet"}), 0);
+  spit(d / "config.toml",
+       "runs = 6\nseed = 9\n[target]\nsquare = 15\n[grid]\nrobots = [1, 4, 20]\nalgorithm = [\"inert\", "
+       "\"communicative\"]\n");
+  ASSERT_EQ(
+      swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "one").string(), "--threads", "1", "--quiet"}),
+      0);
+  ASSERT_EQ(
+      swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "two").string(), "--threads", "2", "--quiet"}),
+      0);
   const std::string one = testing::read_file(d / "one" / "results.csv");
   EXPECT_EQ(count_lines(one), 1U + 3 * 2 * 6);
   EXPECT_EQ(one, testing::read_file(d / "two" / "results.csv"));
@@ -109,7 +115,8 @@ TEST(Sweep, AKilledSweepResumesToTheRowsOfAnUninterruptedOne) {
   ASSERT_EQ(count_lines(whole), 1U + 2 * 120);
   // start again with one thread, and kill it once some runs are recorded
   pid_t pid = 0;
-  (void)swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "killed").string(), "--threads", "1", "--quiet"}, &pid);
+  (void)swarmbuild(
+      {"sweep", (d / "config.toml").string(), "--out", (d / "killed").string(), "--threads", "1", "--quiet"}, &pid);
   const fs::path csv = d / "killed" / "results.csv";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline && count_lines(testing::read_file(csv)) < 12)
@@ -124,7 +131,8 @@ TEST(Sweep, AKilledSweepResumesToTheRowsOfAnUninterruptedOne) {
   std::istringstream rows(partial);
   std::string line;
   while (std::getline(rows, line)) EXPECT_NE(whole.find(line + "\n"), std::string::npos) << line;
-  ASSERT_EQ(swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "killed").string(), "--resume", "--quiet"}), 0);
+  ASSERT_EQ(
+      swarmbuild({"sweep", (d / "config.toml").string(), "--out", (d / "killed").string(), "--resume", "--quiet"}), 0);
   EXPECT_EQ(testing::read_file(csv), whole);
   fs::remove_all(d);
 }

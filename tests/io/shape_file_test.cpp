@@ -70,8 +70,7 @@ TEST(TextGrid, ReportsUnprintableCharactersEscaped) {
 }
 
 TEST(TextGrid, RejectsCommentLines) {
-  EXPECT_EQ(error_of([] { return parse_text_grid("; a comment\nM\n", "f.txt"); }),
-            "f.txt:1:1: unknown character ';'");
+  EXPECT_EQ(error_of([] { return parse_text_grid("; a comment\nM\n", "f.txt"); }), "f.txt:1:1: unknown character ';'");
 }
 
 TEST(TextGrid, ReportsAMissingMarker) {
@@ -229,7 +228,8 @@ class ShapeFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("swarmbuild_shape_file_test_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ =
+        fs::temp_directory_path() / ("swarmbuild_shape_file_test_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -274,12 +274,24 @@ class ShapeFiles : public ::testing::Test {
     for (const std::string& row : rows)
       for (const char c : row) {
         switch (c) {
-          case '#': px.insert(px.end(), {0, 0, 0}); break;
-          case 'R': px.insert(px.end(), {220, 0, 0}); break;
-          case 'Y': px.insert(px.end(), {255, 255, 0}); break;
-          case 'g': px.insert(px.end(), {127, 127, 127}); break;
-          case 'G': px.insert(px.end(), {128, 128, 128}); break;
-          default: px.insert(px.end(), {255, 255, 255}); break;
+          case '#':
+            px.insert(px.end(), {0, 0, 0});
+            break;
+          case 'R':
+            px.insert(px.end(), {220, 0, 0});
+            break;
+          case 'Y':
+            px.insert(px.end(), {255, 255, 0});
+            break;
+          case 'g':
+            px.insert(px.end(), {127, 127, 127});
+            break;
+          case 'G':
+            px.insert(px.end(), {128, 128, 128});
+            break;
+          default:
+            px.insert(px.end(), {255, 255, 255});
+            break;
         }
       }
     return write_png(name, static_cast<png_uint_32>(rows[0].size()), static_cast<png_uint_32>(rows.size()),
@@ -434,7 +446,8 @@ std::string png_chunk(const std::string& type, const std::string& data) {
 TEST_F(ShapeFiles, PngLargerThanTheLimitIsRefusedBeforeItsPixelsAreDecoded) {
   // a valid header claiming 100000 by 100000 pixels, then an IDAT chunk of garbage: decoding would fail
   const std::string ihdr = big_endian(100000) + big_endian(100000) + std::string("\x08\x02\x00\x00\x00", 5);
-  const std::string bytes = std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", "garbage");
+  const std::string bytes =
+      std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", "garbage");
   const std::string p = write("huge.png", bytes);
   EXPECT_EQ(error_of([&] { return load_shape_file(p); }),
             p + ": image is 100000 by 100000 pixels, more than the limit of 4096 in width or height");
@@ -481,7 +494,8 @@ TEST(CheckShape, FormatsEachProblemAtItsPositionInTheTextGrid) {
 }
 
 TEST(CheckShape, FormatsProblemsOfARectanglesFileByCellInTheFilesCoordinates) {
-  const LoadedShape s = parse_rectangles("marker 5 5\nrect 5 5 3 1\nrect 5 7 3 1\nrect 5 5 1 3\nrect 7 5 1 3\n", "f.rects");
+  const LoadedShape s =
+      parse_rectangles("marker 5 5\nrect 5 5 3 1\nrect 5 7 3 1\nrect 5 5 1 3\nrect 7 5 1 3\n", "f.rects");
   EXPECT_EQ(check_shape(s), (std::vector<std::string>{
                                 "f.rects:cell 6,6: hole: 1 empty cell enclosed by the target, unreachable by robots",
                                 "f.rects:cell 6,6: gap one cell wide: empty cell between target cells along its row "
@@ -490,11 +504,11 @@ TEST(CheckShape, FormatsProblemsOfARectanglesFileByCellInTheFilesCoordinates) {
 
 TEST(CheckShape, GivesOneLinePerCutOffComponent) {
   const LoadedShape s = parse_text_grid("#.#.M\n", "f.txt");
-  EXPECT_EQ(check_shape(s), (std::vector<std::string>{
-                                "f.txt:1:1: target is not connected: cell is cut off from the marker",
-                                "f.txt:1:3: target is not connected: cell is cut off from the marker",
-                                "f.txt:1:2: gap one cell wide: empty cell between target cells along its row",
-                                "f.txt:1:4: gap one cell wide: empty cell between target cells along its row"}));
+  EXPECT_EQ(check_shape(s),
+            (std::vector<std::string>{"f.txt:1:1: target is not connected: cell is cut off from the marker",
+                                      "f.txt:1:3: target is not connected: cell is cut off from the marker",
+                                      "f.txt:1:2: gap one cell wide: empty cell between target cells along its row",
+                                      "f.txt:1:4: gap one cell wide: empty cell between target cells along its row"}));
 }
 
 TEST(CheckShape, IsEmptyForAValidShape) { EXPECT_TRUE(check_shape(parse_text_grid("##\n#M\n", "f.txt")).empty()); }
@@ -542,8 +556,8 @@ TEST(ExampleShapes, EveryExampleLoadsAndIsValid) {
       EXPECT_EQ(text, read_whole_file(p));
     }
   }
-  for (const char* expected : {"square21.txt", "u.txt", "comb.txt", "spiral.txt", "ring_c.txt", "mit.txt",
-                               "cross.rects", "arrow.png"})
+  for (const char* expected :
+       {"square21.txt", "u.txt", "comb.txt", "spiral.txt", "ring_c.txt", "mit.txt", "cross.rects", "arrow.png"})
     EXPECT_EQ(names.count(expected), 1u) << expected;
 }
 

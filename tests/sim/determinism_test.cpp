@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
+#include "golden_values.hpp"
 #include "support/test_support.hpp"
 #include "swarmbuild/io/shape_file.hpp"
-#include "golden_values.hpp"
 
 namespace swarmbuild {
 namespace {

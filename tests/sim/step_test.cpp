@@ -37,7 +37,8 @@ TEST(AttachmentRule, ACellBetweenTwoOppositeBlocksIsRefused) {
   const world::World w2 = world_with({{2, 0}, {1, 1}, {1, -1}});
   EXPECT_FALSE(sim::attachment_legal(w2, Cell{1, 0})) << "C: a tunnel, three sides taken";
   const world::World w3 = world_with({{2, 0}});
-  EXPECT_FALSE(sim::attachment_legal(w3, Cell{1, 0})) << "between the marker and (2,0): the open sides are opposite, not adjacent";
+  EXPECT_FALSE(sim::attachment_legal(w3, Cell{1, 0}))
+      << "between the marker and (2,0): the open sides are opposite, not adjacent";
 }
 
 TEST(AttachmentRule, NoAttachmentAwayFromTheStructureOrOnABlock) {

@@ -41,9 +41,12 @@ enum class Answer : std::uint8_t {
   const world::BlockSide& s = w.sides[b.value][lattice::index(side)];
   switch (s.state) {
     case world::SideState::done:
-    case world::SideState::closed: return Answer::no;
-    case world::SideState::corner: return Answer::yes;
-    case world::SideState::open: break;
+    case world::SideState::closed:
+      return Answer::no;
+    case world::SideState::corner:
+      return Answer::yes;
+    case world::SideState::open:
+      break;
   }
   if (!s.has_claim) return Answer::consult;
   if (s.claim != lattice::neighbour(w.block_cell(b), side)) return Answer::no;

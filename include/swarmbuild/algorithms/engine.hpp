@@ -36,12 +36,11 @@ namespace swarmbuild::algorithms {
 namespace engine_detail {
 
 using lattice::neighbour;
+using world::attachment_legal;
+using world::entry_radius;
 using world::Observer;
 using world::RobotId;
 using world::RobotPhase;
-using world::attachment_legal;
-using world::entry_radius;
-
 
 /// East or west (north or south) toward a goal `delta` away along x (y), without a branch.
 inline Dir toward_x(int delta) { return static_cast<Dir>(2 * static_cast<int>(delta <= 0)); }
@@ -126,8 +125,11 @@ class StepRunner {
       return;
     }
     switch (r.phase) {
-      case RobotPhase::idle: return;
-      case RobotPhase::outside: enter(id); return;
+      case RobotPhase::idle:
+        return;
+      case RobotPhase::outside:
+        enter(id);
+        return;
       case RobotPhase::attaching:
         if (--r.timer <= 0) finish_attach(id);
         return;
@@ -137,9 +139,15 @@ class StepRunner {
           r.phase = RobotPhase::approach;
         }
         return;
-      case RobotPhase::to_cache: navigate_to_cache(id); return;
-      case RobotPhase::approach: approach(id); return;
-      case RobotPhase::follow: follow(id); return;
+      case RobotPhase::to_cache:
+        navigate_to_cache(id);
+        return;
+      case RobotPhase::approach:
+        approach(id);
+        return;
+      case RobotPhase::follow:
+        follow(id);
+        return;
     }
   }
 
@@ -226,10 +234,16 @@ class StepRunner {
     algorithms::RobotTurn turn{sc_, w_, r, look(r)};
     const LocalView& view = turn.view;
     switch (alg_.at_perimeter(turn)) {
-      case Action::attach: begin_attach(id); return;
-      case Action::wait: return;
-      case Action::leave: leave(id); return;
-      case Action::follow: break;
+      case Action::attach:
+        begin_attach(id);
+        return;
+      case Action::wait:
+        return;
+      case Action::leave:
+        leave(id);
+        return;
+      case Action::follow:
+        break;
     }
     // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
@@ -335,8 +349,8 @@ class StepRunner {
     const LocalView view = look(r);
     Dir moves[2];
     const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
-    const bool may_leave_wall =
-        !r.wall_mode || dist < r.wall_start_distance || r.wall_steps > 8 * (w_.structure_bounds().width() + w_.structure_bounds().height() + 4);
+    const bool may_leave_wall = !r.wall_mode || dist < r.wall_start_distance ||
+                                r.wall_steps > 8 * (w_.structure_bounds().width() + w_.structure_bounds().height() + 4);
     if (may_leave_wall) {
       bool wall = false;
       for (int i = 0; i < n; ++i) {

@@ -8,8 +8,8 @@
 
 #include <cstdint>
 #include <span>
-#include <string_view>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "swarmbuild/lattice/cell.hpp"
@@ -51,9 +51,9 @@ struct DnOptions {
 
 /// One measurement: the n-th robot's perimeter distance, and the structure it met.
 struct DnSample {
-  std::int64_t n = 0;  ///< blocks already in the structure (marker included)
-  std::int64_t d = 0;  ///< perimeter cells moved before attaching (D)
-  std::int64_t width = 0;   ///< the structure's bounding box, before the attachment
+  std::int64_t n = 0;      ///< blocks already in the structure (marker included)
+  std::int64_t d = 0;      ///< perimeter cells moved before attaching (D)
+  std::int64_t width = 0;  ///< the structure's bounding box, before the attachment
   std::int64_t height = 0;
 };
 

@@ -15,6 +15,7 @@ namespace swarmbuild::experiments {
 using world::Scenario;
 using world::World;
 
+// clang-format off
 // The results of a run, one row each: X(type, member, help). The Summary's members, the JSON
 // summary's keys (beside every parameter) and the result columns of a sweep's results.csv are
 // made from this list, in this order.
@@ -30,6 +31,7 @@ using world::World;
   X(std::int64_t, robot_moves, "cells moved by all robots")                                               \
   X(std::int64_t, robot_steps, "robot turns taken (robots on duty times steps)")                          \
   X(double, mean_perimeter_distance, "D: mean perimeter cells a robot travelled per block attached (§6.1)")
+// clang-format on
 
 /// The outcome of one run.
 struct Summary {

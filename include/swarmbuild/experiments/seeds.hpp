@@ -23,8 +23,8 @@ namespace swarmbuild::experiments {
 
 /// The seed of run `run` of `experiment` with parameters `params` (a canonical text such as
 /// "algorithm=inert;robots=5"), under the base seed `base`.
-[[nodiscard]] constexpr std::uint64_t run_seed(std::uint64_t base, std::string_view experiment,
-                                               std::string_view params, std::uint64_t run) {
+[[nodiscard]] constexpr std::uint64_t run_seed(std::uint64_t base, std::string_view experiment, std::string_view params,
+                                               std::uint64_t run) {
   std::uint64_t s = world::mix_seed(base, fnv1a(experiment));
   s = world::mix_seed(s, fnv1a(params));
   return world::mix_seed(s, run);

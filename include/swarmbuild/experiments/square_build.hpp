@@ -5,8 +5,8 @@
 /// which no block is attached for 12000 steps is gridlocked (§6.2, note 2).
 
 #include <cstdint>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swarmbuild/experiments/run.hpp"

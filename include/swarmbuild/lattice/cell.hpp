@@ -34,9 +34,7 @@ enum class Axis : std::uint8_t { row = 0, column = 1 };
 [[nodiscard]] constexpr Dir right_of(Dir d) { return dir_from_index(index(d) + 3); }
 [[nodiscard]] constexpr Dir opposite(Dir d) { return dir_from_index(index(d) + 2); }
 /// The axis along which a move in direction `d` travels.
-[[nodiscard]] constexpr Axis axis_of(Dir d) {
-  return (d == Dir::east || d == Dir::west) ? Axis::row : Axis::column;
-}
+[[nodiscard]] constexpr Axis axis_of(Dir d) { return (d == Dir::east || d == Dir::west) ? Axis::row : Axis::column; }
 [[nodiscard]] constexpr Axis other(Axis a) { return a == Axis::row ? Axis::column : Axis::row; }
 
 namespace detail {

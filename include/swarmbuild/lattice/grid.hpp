@@ -55,9 +55,7 @@ class Grid {
   /// The low three bits of each cell of the 3x3 block around `c`, packed three bits a cell:
   /// the cell at offset (ox, oy) at bits 3k to 3k + 2, k = (ox + 1) + 3 * (oy + 1). For byte
   /// grids of flags: each row is one 4-byte load, folded without branches (a robot's local view).
-  [[nodiscard]] std::uint32_t packed3x3(Cell c) const
-    requires std::is_same_v<T, std::uint8_t>
-  {
+  [[nodiscard]] std::uint32_t packed3x3(Cell c) const requires std::is_same_v<T, std::uint8_t> {
     const std::int64_t lx = std::int64_t{c.x} - origin_.x;
     const std::int64_t ly = std::int64_t{c.y} - origin_.y;
     if (lx < 1 || ly < 1 || lx + 2 > width_ || ly + 2 > height_) return packed3x3_slow(c);
@@ -65,9 +63,7 @@ class Grid {
   }
   /// packed3x3 around the cell at storage index `i`, which must not lie on the allocated box's
   /// outermost ring (so its whole 3x3 is in storage): no bounds check.
-  [[nodiscard]] std::uint32_t packed3x3_at(std::int64_t i) const
-    requires std::is_same_v<T, std::uint8_t>
-  {
+  [[nodiscard]] std::uint32_t packed3x3_at(std::int64_t i) const requires std::is_same_v<T, std::uint8_t> {
     const std::uint8_t* r0 = data_.data() + i - width_ - 1;
     std::uint32_t packed = 0;
     for (int row = 0; row < 3; ++row) {
@@ -82,8 +78,9 @@ class Grid {
     const std::int64_t lx = std::int64_t{c.x} - origin_.x;
     const std::int64_t ly = std::int64_t{c.y} - origin_.y;
     // unsigned compares fold the four bounds tests into two, combined without branching
-    const bool inside = static_cast<bool>(static_cast<int>(static_cast<std::uint64_t>(lx) < static_cast<std::uint64_t>(width_)) &
-                                          static_cast<int>(static_cast<std::uint64_t>(ly) < static_cast<std::uint64_t>(height_)));
+    const bool inside =
+        static_cast<bool>(static_cast<int>(static_cast<std::uint64_t>(lx) < static_cast<std::uint64_t>(width_)) &
+                          static_cast<int>(static_cast<std::uint64_t>(ly) < static_cast<std::uint64_t>(height_)));
     return inside ? ly * width_ + lx : -1;
   }
   /// The value at a storage index from index() (not -1).
@@ -120,8 +117,7 @@ class Grid {
       target.include(box.min);
       target.include(box.max);
     }
-    if (!allocated().empty() && target.min == origin_ && target.width() == width_ && target.height() == height_)
-      return;
+    if (!allocated().empty() && target.min == origin_ && target.width() == width_ && target.height() == height_) return;
     // kPad spare elements at the end let flags3x3 load a whole word at the last cell
     std::vector<T> next(static_cast<std::size_t>(target.width() * target.height()) + kPad, fill_);
     for (std::int64_t y = 0; y < height_; ++y)
@@ -137,7 +133,8 @@ class Grid {
   }
   [[nodiscard]] Box allocated() const {
     if (width_ == 0) return Box{};
-    return Box{origin_, {static_cast<std::int32_t>(origin_.x + width_ - 1), static_cast<std::int32_t>(origin_.y + height_ - 1)}};
+    return Box{origin_,
+               {static_cast<std::int32_t>(origin_.x + width_ - 1), static_cast<std::int32_t>(origin_.y + height_ - 1)}};
   }
   [[nodiscard]] T fill() const { return fill_; }
 

@@ -16,8 +16,8 @@ class Observer {
   /// Once, after the world is built and before the first step.
   virtual void on_start(const Scenario& /*sc*/, const World& /*w*/) {}
   /// A block was just attached at `cell` by robot `robot` (the block is in the world).
-  virtual void on_attach(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/,
-                         lattice::Cell /*cell*/) {}
+  virtual void on_attach(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/, lattice::Cell /*cell*/) {
+  }
   /// An attachment at `cell` broke the rule of Fig. 2 (or the fence) and was refused.
   virtual void on_refused(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/,
                           lattice::Cell /*cell*/) {}

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <variant>
 
+// clang-format off
 // X(type, member, default, lowest, highest, unit, help)
 // A range of 0..0 means no range (text and booleans).
 #define SWARMBUILD_RUN_PARAMETERS(X)                                                                                  \
@@ -43,6 +44,7 @@
   X(bool, literal_rules, false, 0, 0, "",                                                                             \
     "Communicative blocks exactly as the paper states them: whole rows, across cells outside the target (fails on "  \
     "many compound shapes; docs/decisions/0002)")
+// clang-format on
 
 namespace swarmbuild::world {
 

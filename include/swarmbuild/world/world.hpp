@@ -62,8 +62,8 @@ struct Message {
   bool nonempty = false;    ///< for deny: the segment already holds a block
   std::uint32_t epoch = 0;  ///< for confirm/deny: the initiator's consultation number
   BlockId to;
-  Cell site{0, 0};          ///< the site a consultation concerns
-  std::int64_t due = 0;     ///< the step at which it is delivered
+  Cell site{0, 0};       ///< the site a consultation concerns
+  std::int64_t due = 0;  ///< the step at which it is delivered
 };
 
 /// What a robot is doing (the phases of Algorithms 1 and 2, part B, plus delivery).

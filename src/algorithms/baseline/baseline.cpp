@@ -47,9 +47,7 @@ class Baseline final : public Algorithm {
     return Action::attach;
   }
 
-  [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
-    return open_sites(sc, w);
-  }
+  [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override { return open_sites(sc, w); }
   [[nodiscard]] bool sites_are_local() const override { return true; }
   [[nodiscard]] bool is_site(const Scenario& sc, const World& w, Cell c) const override {
     return !w.has_block(c) && sc.target.contains(c) && attachable(look(sc, w, c, false));

@@ -204,7 +204,6 @@ Answer answer_from(const Scenario& sc, const World& w, BlockId b, Dir side) {
 
 }  // namespace
 
-
 Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side) { return answer_from(sc, w, b, side); }
 
 Answer answer(const Scenario& sc, World& w, BlockId b, Dir side) {
@@ -251,8 +250,7 @@ void on_attached(const Scenario& sc, World& w, BlockId nb) {
       if (!beside.valid() || !in_scope(sc, neighbour(neighbour(c, a), s))) continue;
       const BlockSide& known = w.sides[beside.value][lattice::index(s)];
       raise(side, f(known.state));
-      if (known.state == SideState::open && known.has_claim &&
-          (!side.has_claim || wins(known.claim, side.claim))) {
+      if (known.state == SideState::open && known.has_claim && (!side.has_claim || wins(known.claim, side.claim))) {
         side.has_claim = true;
         side.claim = known.claim;
       }
@@ -375,9 +373,12 @@ class Communicative final : public Algorithm {
       any_wait = any_wait || a == Answer::wait;
     }
     switch (decide(any_no, any_wait, n > 0)) {
-      case Decision::attach: return Action::attach;
-      case Decision::wait: return Action::wait;
-      case Decision::move: break;
+      case Decision::attach:
+        return Action::attach;
+      case Decision::wait:
+        return Action::wait;
+      case Decision::move:
+        break;
     }
     return Action::follow;
   }
