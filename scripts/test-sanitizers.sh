@@ -8,7 +8,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
   -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint"
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results"
 
 # fuzz the shape-file parsers for a short while (libFuzzer needs clang)
 if command -v clang++ >/dev/null; then

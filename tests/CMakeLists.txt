@@ -47,3 +47,8 @@ set_tests_properties(library_downstream_example PROPERTIES TIMEOUT 900 LABELS li
 add_test(NAME lint_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py)
 add_test(NAME lint_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(lint_layers lint_format PROPERTIES LABELS lint)
+
+# --- docs/results: the committed reproduction's CSVs, regenerated and checked by checksum ------
+add_test(NAME results_reproduction_checksums
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/check.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/results-check --sweep)
+set_tests_properties(results_reproduction_checksums PROPERTIES TIMEOUT 900 LABELS results)
