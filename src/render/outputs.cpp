@@ -183,7 +183,7 @@ void check_outputs(const RenderOptions& o, bool has_sides) {
   if (o.side_states && !images && o.html_file.empty())
     bad("--side-states: needs --snapshots, --panel, --video or --html");
   if (o.side_states && !has_sides)
-    bad("--side-states: inert blocks have no side states (Algorithm 1); use --algorithm communicative");
+    bad("--side-states: this algorithm's blocks keep no side states (only communicative blocks do, Algorithm 2)");
   // formats the file names ask for
   if (!o.panel_file.empty()) {
     const std::string e = lower_extension(o.panel_file);
