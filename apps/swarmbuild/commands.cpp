@@ -22,6 +22,7 @@
 #include "swarmbuild/render/terminal.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
+#include "validators.hpp"
 
 namespace swarmbuild::app {
 
@@ -132,7 +133,11 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
                            : "unknown algorithm '" + name + "' (known: " + algorithms::algorithm_names() + ")";
               },
               "NAME", "registered algorithm"));
-      } else if constexpr (!std::is_same_v<T, std::uint64_t>) {
+      } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        opt->check(decimal_u64());
+      } else if constexpr (std::is_floating_point_v<T>) {
+        opt->check(finite_range(info.lowest, info.highest));
+      } else {
         opt->check(CLI::Range(static_cast<T>(info.lowest), static_cast<T>(info.highest)));
       }
     }
@@ -141,7 +146,8 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
 }
 
 void add_run_options(CLI::App& run, RunOptions& o) {
-  run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)");
+  run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)")
+      ->check(non_empty());
   run.add_option("--square", o.target.square,
                  "An N x N square target, marker at its centre (fenced square for inert blocks)")
       ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
@@ -149,11 +155,14 @@ void add_run_options(CLI::App& run, RunOptions& o) {
       ->check(CLI::Range(std::int64_t{1}, sim::TargetSpec::kMaxBlocks));
   run.add_option("--config", o.config,
                  "Read the target and parameters from FILE: a TOML run config or a JSON summary written by --json "
-                 "(options given here override it)");
+                 "(options given here override it)")
+      ->check(non_empty());
   add_param_options(run, o.params, o.param_options);
-  run.add_option("--json", o.json_file, "Write the summary as JSON to FILE, or '-' for standard output");
+  run.add_option("--json", o.json_file, "Write the summary as JSON to FILE, or '-' for standard output")
+      ->check(non_empty());
   run.add_flag("--timing", o.timing, "Add the run's wall time (wall_seconds) to the JSON summary");
-  run.add_option("--final", o.final_file, "Write the final structure as a text grid ('M' at the marker)");
+  run.add_option("--final", o.final_file, "Write the final structure as a text grid ('M' at the marker)")
+      ->check(non_empty());
   run.add_flag("--watch", o.watch, "Animate the run in the terminal");
   run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")
       ->check(CLI::Range(1.0, 1000.0))
@@ -167,6 +176,7 @@ int command_run(const RunOptions& o) {
   sim::TargetSpec target;
   std::string error;
   if (!build_scenario(o, sc, target, error)) return fail(error);
+  if (const std::string problem = sim::workspace_problem(sc); !problem.empty()) return fail("--" + problem);
   const std::string name = target.name();
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts

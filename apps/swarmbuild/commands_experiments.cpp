@@ -14,6 +14,7 @@
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/version.hpp"
+#include "validators.hpp"
 
 namespace swarmbuild::app {
 
@@ -109,7 +110,9 @@ bool load_shape(const std::string& path, shape::Shape& out, std::string& error) 
 }  // namespace
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
-  cmd.add_option("--out", o.run.out, "Folder for the CSVs, figures, summary.json and REPORT.md")->required();
+  cmd.add_option("--out", o.run.out, "Folder for the CSVs, figures, summary.json and REPORT.md")
+      ->required()
+      ->check(non_empty());
   cmd.add_option("--runs", o.run.runs, "Runs per experiment and condition (the paper: 100)")
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
@@ -119,12 +122,14 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
   cmd.add_flag("--resume", o.run.resume, "Keep the runs already recorded in --out and run only the missing ones");
   cmd.add_flag("--quiet", o.quiet, "No progress bar");
   cmd.add_flag("--no-plots", o.no_plots, "Write the data and the report but do not draw the figures");
-  cmd.add_option("--seed", o.run.seed, "Base seed; each run's seed is a hash of it and the run")->capture_default_str();
+  cmd.add_option("--seed", o.run.seed, "Base seed; each run's seed is a hash of it and the run")
+      ->check(decimal_u64())
+      ->capture_default_str();
   cmd.add_option("--dn-max-blocks", o.run.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
       ->check(CLI::Range(std::int64_t{2}, std::int64_t{1'000'000}))
       ->capture_default_str();
   cmd.add_option("--dn-radius", o.run.dn_radius, "Radius of the D(n) entry circle (the approach is fast-forwarded)")
-      ->check(CLI::Range(1.0, 1e8))
+      ->check(finite_range(1.0, 1e8))
       ->capture_default_str();
   cmd.add_option("--dn-approach", o.dn_approach,
                  "The D(n) robot's path to the structure: line (the simulator's) or axis_first")
@@ -146,13 +151,13 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
   cmd.add_option("--give-up-steps", o.run.give_up_steps,
                  "Fig. 10/11: a robot blocked k steps gives up with probability min(1, k/this) a step (§4.1); 0: it "
                  "waits for ever")
-      ->check(CLI::Range(0.0, 1e12))
+      ->check(finite_range(0.0, 1e12))
       ->capture_default_str();
 }
 
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
   cmd.add_option("CONFIG", o.config, "Sweep config (TOML; docs/reproduce.md, examples/sweeps/)")->required();
-  cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json");
+  cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json")->check(non_empty());
   cmd.add_option("--set", o.set,
                  "Override the config: KEY=VALUE (runs, seed, a target or a parameter; a list like robots=[1,5] "
                  "sweeps it); repeatable")

@@ -1,5 +1,7 @@
 #include "commands_render.hpp"
 
+#include "validators.hpp"
+
 #include <cstdio>
 
 #include "swarmbuild/output/files.hpp"
@@ -9,12 +11,14 @@ namespace swarmbuild::app {
 
 void add_render_options(CLI::App& cmd, render::RenderOptions& o, bool with_trace) {
   cmd.add_option("--snapshots", o.snapshots_dir,
-                 "Write PNG snapshots of the world to DIR every --every steps and at the end");
+                 "Write PNG snapshots of the world to DIR every --every steps and at the end")
+      ->check(non_empty());
   cmd.add_option("--every", o.every, "Steps between snapshots (default: about 12 over the run)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
   cmd.add_flag("--svg", o.svg, "Also write each snapshot as SVG");
   cmd.add_option("--panel", o.panel_file,
-                 "Write one contact sheet of the snapshots (FILE.png or FILE.svg), like Figs. 5 and 7");
+                 "Write one contact sheet of the snapshots (FILE.png or FILE.svg), like Figs. 5 and 7")
+      ->check(non_empty());
   cmd.add_option("--panel-columns", o.panel_columns, "Tiles per row in the panel (default: about square)")
       ->check(CLI::Range(1, 100));
   cmd.add_option("--panel-max", o.panel_max, "Most tiles in the panel; more snapshots are thinned evenly (default: 36)")
@@ -23,13 +27,16 @@ void add_render_options(CLI::App& cmd, render::RenderOptions& o, bool with_trace
                "Colour each block side by its state, as in Fig. 6 (communicative blocks)");
   cmd.add_option("--cell-px", o.cell_px, "Pixels per lattice cell in images and video (default: 16)")
       ->check(CLI::Range(1, 256));
-  cmd.add_option("--html", o.html_file, "Write a self-contained replay of the run to open in a browser");
+  cmd.add_option("--html", o.html_file, "Write a self-contained replay of the run to open in a browser")
+      ->check(non_empty());
   if (with_trace)
     cmd.add_option("--trace", o.trace_file,
-                   "Record the run's compact trace to FILE (for `swarmbuild replay` or the viewer)");
-  cmd.add_option("--video", o.video_file, "Encode a video (FILE.mp4, .mkv, .mov or .webm) with ffmpeg");
+                   "Record the run's compact trace to FILE (for `swarmbuild replay` or the viewer)")
+        ->check(non_empty());
+  cmd.add_option("--video", o.video_file, "Encode a video (FILE.mp4, .mkv, .mov or .webm) with ffmpeg")
+      ->check(non_empty());
   cmd.add_option("--video-fps", o.video_fps, "Frames a second in the video (default: 30)")
-      ->check(CLI::Range(1.0, 240.0));
+      ->check(finite_range(1.0, 240.0));
   cmd.add_option("--video-every", o.video_every, "Steps per video frame (default: the run in at most 20 seconds)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
 }

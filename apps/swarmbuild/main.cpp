@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "commands_experiments.hpp"
 #include "swarmbuild/version.hpp"
+#include "validators.hpp"
 
 int main(int argc, char** argv) {
   using namespace swarmbuild::app;
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
   DemoOptions demo_opts;
   CLI::App* demo =
       app.add_subcommand("demo", "Build the MIT logo of the paper's Fig. 7 with 30 robots (no arguments needed)");
-  demo->add_option("--out", demo_opts.out, "Folder for the demo's outputs")->capture_default_str();
-  demo->add_option("--seed", demo_opts.seed, "Random seed")->capture_default_str();
+  demo->add_option("--out", demo_opts.out, "Folder for the demo's outputs")->check(non_empty())->capture_default_str();
+  demo->add_option("--seed", demo_opts.seed, "Random seed")->check(decimal_u64())->capture_default_str();
 
   CLI::App* shape = app.add_subcommand("shape", "Work with shape files");
   shape->require_subcommand(1);

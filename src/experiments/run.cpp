@@ -56,8 +56,9 @@ std::string result_csv(const Summary& s) {
 
 bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
   const std::int64_t idle = w.step - w.counters.last_attach_step;
-  if (sc.params.stall_steps > 0 && idle > sc.params.stall_steps) {
-    if (reason) *reason = "no block attached for " + std::to_string(sc.params.stall_steps) + " steps";
+  if (sc.params.stall_steps > 0 && w.counters.quiet_steps > sc.params.stall_steps) {
+    if (reason)
+      *reason = "no block attached for " + std::to_string(sc.params.stall_steps) + " steps with no message in flight";
     return true;
   }
   if (idle < 64 || sim::complete(sc, w)) return false;

@@ -8,6 +8,7 @@
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
+#include "swarmbuild/sim/step.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -56,9 +57,10 @@ using detail::where;
 [[noreturn]] void fail(const std::string& at, const std::string& message) { throw ConfigError(at + ": " + message); }
 
 /// Reads `node` as a value of `key`, checking type and range (the table's, for parameters).
-Value read_value(const std::string& file, const Key& key, const toml::node& node) {
+/// `at`, when given, names the place instead of the node's position (a --set value).
+Value read_value(const std::string& file, const Key& key, const toml::node& node, const std::string* at = nullptr) {
   Value v;
-  v.where = where(file, node.source());
+  v.where = at != nullptr ? *at : where(file, node.source());
   const std::optional<ParamValue> raw = detail::toml_value(node);
   if (key.target) {
     if (key.name == "shape") {
@@ -205,15 +207,11 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       if (list->empty()) fail(at, key + ": expected a non-empty list of values");
       std::vector<Value> values;
       for (const toml::node& e : *list) {
-        Value v = read_value(at, *spec, e);
-        v.where = at;
-        values.push_back(std::move(v));
+        values.push_back(read_value(path, *spec, e, &at));
       }
       grid.emplace_back(key, std::move(values));
     } else {
-      Value v = read_value(at, *spec, node);
-      v.where = at;
-      fixed[key] = std::move(v);
+      fixed[key] = read_value(path, *spec, node, &at);
     }
   }
   // a target given on the command line replaces the file's target of another kind
@@ -299,6 +297,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       }
       point.scenario = sim::shape_scenario(shapes[file], p);
     }
+    if (const std::string problem = sim::workspace_problem(point.scenario); !problem.empty())
+      fail(at.count("caches") ? at["caches"].where : path, problem);
     // every parameter, for the seed and the resolved config
     nlohmann::json all = nlohmann::json::object();
     for (const char* t : {"square", "blocks", "shape"})

@@ -5,6 +5,10 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "swarmbuild/algorithms/engine.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
@@ -27,9 +31,13 @@ using algorithms::engine_detail::free_cell;
 using algorithms::engine_detail::nearest_cache;
 
 /// A random cell of the disc of radius `radius` outside `keep_out`, free of everything.
+/// workspace_problem() has checked that at least half the disc's free cells stay free, so a
+/// try succeeds with probability above a quarter; the bound on tries is a safety net.
 Cell random_workspace_cell(World& w, double radius, lattice::Box keep_out) {
   const auto span = static_cast<std::uint32_t>(2 * std::lround(radius) + 1);
-  for (;;) {
+  for (int tries = 0;; ++tries) {
+    if (tries > 100'000'000)
+      throw std::runtime_error("no free cell left in the workspace for a cache or a robot (see --caches, --robots)");
     const Cell c{static_cast<std::int32_t>(w.rng.below(span)) - static_cast<std::int32_t>(std::lround(radius)),
                  static_cast<std::int32_t>(w.rng.below(span)) - static_cast<std::int32_t>(std::lround(radius))};
     if (std::hypot(c.x, c.y) > radius || keep_out.contains(c) || !free_cell(w, c)) continue;
@@ -38,6 +46,49 @@ Cell random_workspace_cell(World& w, double radius, lattice::Box keep_out) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The cells of the disc of radius `r` round the marker that lie outside the box `keep_out`,
+/// counted row by row (random_workspace_cell draws from exactly these).
+double free_workspace_cells(double r, lattice::Box keep_out) {
+  const std::int64_t reach = std::lround(r);
+  double count = 0.0;
+  for (std::int64_t y = -reach; y <= reach; ++y) {
+    const double half = r * r - static_cast<double>(y * y);
+    if (half < 0.0) continue;
+    const auto x = static_cast<std::int64_t>(std::floor(std::sqrt(half)));
+    double row = static_cast<double>(2 * x + 1);
+    if (y >= keep_out.min.y && y <= keep_out.max.y) {
+      const std::int64_t lo = std::max<std::int64_t>(-x, keep_out.min.x);
+      const std::int64_t hi = std::min<std::int64_t>(x, keep_out.max.x);
+      if (hi >= lo) row -= static_cast<double>(hi - lo + 1);
+    }
+    count += row;
+  }
+  return count;
+}
+
+lattice::Box cache_keep_out(const Scenario& sc) {
+  return (sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}}).grown(3);
+}
+
+}  // namespace
+
+std::string workspace_problem(const Scenario& sc) {
+  if (sc.params.caches <= 0) return {};
+  const double radius = world::entry_radius(sc, World{});
+  const lattice::Box keep_out = cache_keep_out(sc);
+  // caches and robots take at most half the free cells, so random placement stays quick
+  const double room = free_workspace_cells(radius, keep_out.grown(-2)) / 2.0;
+  const double wanted = static_cast<double>(sc.params.caches) + static_cast<double>(sc.params.robots);
+  if (wanted > room)
+    return fmt::format(
+        "caches: {} caches and {} robots do not fit in the workspace: the disc of radius {:.1f} round the target "
+        "holds room for {:.0f} (at most half its free cells); use fewer, or a larger --entry-radius",
+        sc.params.caches, sc.params.robots, radius, std::max(0.0, room));
+  return {};
+}
 
 World make_world(const Scenario& sc) { return make_world(sc, algorithms::algorithm_named(sc.params.algorithm)); }
 
@@ -60,7 +111,8 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
     return w;
   }
   // caches and robots deployed at random in the workspace, clear of the target
-  const lattice::Box keep_out = (sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}}).grown(3);
+  if (const std::string problem = workspace_problem(sc); !problem.empty()) throw std::invalid_argument(problem);
+  const lattice::Box keep_out = cache_keep_out(sc);
   for (int k = 0; k < sc.params.caches; ++k) w.add_cache(random_workspace_cell(w, radius, keep_out));
   for (std::size_t i = 0; i < w.robots.size(); ++i) {
     const Cell c = random_workspace_cell(w, radius, keep_out.grown(-2));

@@ -156,7 +156,7 @@ TEST_F(Config, SweepOverridesAndDryRun) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;
   r = run("sweep grid.toml --set robots=0 --dry-run");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("robots: 0 is out of range 1..100000"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "error: --set robots=0: robots: 0 is out of range 1..100000\n");
   r = run("sweep grid.toml --set nonsense=1 --dry-run");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--set nonsense=1: unknown parameter 'nonsense'"), std::string::npos) << r.err;

@@ -421,6 +421,11 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   }
   // deliver the block-to-block messages due this step
   alg.deliver(sc, w);
+  // the stall clock runs only while nothing is attached and nothing is in flight
+  if (w.counters.last_attach_step == w.step)
+    w.counters.quiet_steps = 0;
+  else if (w.messages.empty() && w.immediate.empty())
+    ++w.counters.quiet_steps;
   // record
   ++w.step;
   for (world::Observer* o : observers) o->on_step(sc, w);

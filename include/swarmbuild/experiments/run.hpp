@@ -72,7 +72,8 @@ void for_each_result(S& s, F&& f) {
 /// stop (Observer::stop_reason, asked after every step).
 [[nodiscard]] Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers = {});
 
-/// Is the run stuck? No attachment for stall_steps steps; or, when no attachment was made for
+/// Is the run stuck? No attachment for stall_steps steps in which no message was in flight
+/// (World's quiet_steps: steps spent waiting for messages do not count); or, when no attachment was made for
 /// 64 steps, nothing is in flight, no robot is attaching and the algorithm says it cannot
 /// progress (Algorithm::may_progress: for communicative blocks, no site can be granted).
 [[nodiscard]] bool detect_stuck(const Scenario& sc, const World& w, std::string* reason = nullptr);

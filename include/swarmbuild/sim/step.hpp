@@ -9,6 +9,7 @@
 /// this step are delivered, then observers record the step.
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "swarmbuild/algorithms/algorithm.hpp"
@@ -18,9 +19,15 @@
 
 namespace swarmbuild::sim {
 
+/// What keeps the caches and robots of `sc` from being placed at random in the workspace (the
+/// disc of the entry circle outside the target), or the empty string: they may take at most half
+/// of its free cells.
+[[nodiscard]] std::string workspace_problem(const Scenario& sc);
+
 /// Builds the initial world: the marker block, caches, robots off-grid (or, with caches,
 /// deployed at random in the workspace). The algorithm is sc.params.algorithm, looked up in
-/// the registry (throws std::invalid_argument for an unknown name).
+/// the registry. Throws std::invalid_argument for an unknown name, or for caches and robots
+/// that do not fit (workspace_problem).
 [[nodiscard]] World make_world(const Scenario& sc);
 /// make_world() with the algorithm given.
 [[nodiscard]] World make_world(const Scenario& sc, const algorithms::Algorithm& alg);

@@ -118,6 +118,9 @@ struct Counters {
   std::int64_t robot_steps = 0;
   std::int64_t give_ups = 0;
   std::int64_t last_attach_step = 0;
+  /// Steps since the last attachment that ended with no block-to-block message in flight: the
+  /// stall detector's clock (a step spent waiting for messages is not a stalled step).
+  std::int64_t quiet_steps = 0;
   /// Sum over attachments of the perimeter cells the attaching robot travelled (D of §6.1).
   std::int64_t perimeter_moves_at_attach = 0;
 };

@@ -1,0 +1,128 @@
+// Hostile input to the command line (issue 10, first part): placements that cannot succeed are
+// refused at once instead of spinning, numbers the option parser would take silently (a negative
+// seed wrapping round, NaN passing every range, an empty file name) are refused, and two identical
+// runs write identical files.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using Result = swarmbuild::testing::CommandResult;
+using swarmbuild::testing::read_file;
+
+class Hardening : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("swarmbuild-hard-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Result run(const std::string& args) {
+    return swarmbuild::testing::run_shell(
+        "cd '" + dir_.string() + "' && timeout 20 " + std::string(SWARMBUILD_BINARY) + " " + args, dir_);
+  }
+  /// Exit 2, one line beginning with `starts`, within a few seconds, nothing written.
+  void expect_refused(const std::string& args, const std::string& starts) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Result r = run(args + " --json out.json");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(starts, 0), 0U) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_LT(seconds, 10.0) << args;
+    EXPECT_FALSE(fs::exists(dir_ / "out.json")) << args;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Hardening, CachesAndRobotsThatCannotBePlacedAreRefusedAtOnce) {
+  expect_refused("run --square 5 --caches 1000", "error: --caches: 1000 caches and 10 robots do not fit");
+  expect_refused("run --square 5 --robots 1000 --caches 1", "error: --caches: 1 caches and 1000 robots do not fit");
+  expect_refused("run --square 21 --caches 10000", "error: --caches: 10000 caches and 10 robots do not fit");
+  // what fits still runs
+  const Result ok = run("run --square 5 --caches 3 --robots 10 --json ok.json --quiet");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+TEST_F(Hardening, ASweepPointWhoseCachesCannotBePlacedIsRefusedWithItsPlace) {
+  std::ofstream(dir_ / "s.toml") << "[target]\nsquare = 5\n[grid]\ncaches = [1, 5000]\n";
+  const Result r = run("sweep s.toml --dry-run");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("error: --set", 0), std::string::npos);
+  EXPECT_NE(r.err.find("s.toml:4:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("do not fit in the workspace"), std::string::npos) << r.err;
+}
+
+TEST_F(Hardening, NumbersTheParserWouldTakeSilentlyAreRefused) {
+  expect_refused("run --square 5 --seed -1", "error: --seed: expected a decimal number");
+  expect_refused("run --square 5 --seed ''", "error: --seed: expected a decimal number");
+  expect_refused("run --square 5 --seed 18446744073709551616", "error: --seed: '18446744073709551616' is out of range");
+  expect_refused("run --square 5 --seed 0x10", "error: --seed: expected a decimal number");
+  expect_refused("run --square 5 --give-up-steps nan", "error: --give-up-steps: expected a finite number");
+  expect_refused("run --square 5 --entry-radius inf", "error: --entry-radius: expected a finite number");
+  expect_refused("run --square 5 --entry-radius -1", "error: --entry-radius: -1 is out of range");
+  // the largest seed is a seed
+  EXPECT_EQ(run("run --square 5 --seed 18446744073709551615 --json s.json --quiet").status, 0);
+  EXPECT_NE(read_file(dir_ / "s.json").find("\"seed\": 18446744073709551615"), std::string::npos);
+}
+
+TEST_F(Hardening, NaNInAConfigIsRefusedWithItsPlace) {
+  std::ofstream(dir_ / "r.toml") << "[target]\nsquare = 5\n[params]\ngive_up_steps = nan\n";
+  const Result r = run("run --config r.toml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("error: r.toml:4:17: give_up_steps: nan is out of range", 0), 0U) << r.err;
+}
+
+TEST_F(Hardening, EmptyOutputNamesAreRefusedNotIgnored) {
+  for (const char* option : {"--json", "--final", "--trace", "--snapshots", "--panel", "--html", "--video"}) {
+    const Result r = run(std::string("run --square 5 ") + option + " ''");
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_EQ(r.err, std::string("error: ") + option + ": expected a name, not an empty string\n") << option;
+  }
+  EXPECT_EQ(run("sweep x.toml --out ''").status, 2);
+  EXPECT_EQ(run("reproduce --out ''").status, 2);
+  EXPECT_EQ(run("demo --out ''").status, 2);
+}
+
+TEST_F(Hardening, IdenticalRunsWriteIdenticalFiles) {
+  const std::string args = "run --square 9 --robots 6 --seed 4 --quiet";
+  ASSERT_EQ(run(args + " --json a.json --trace a.trace --html a.html").status, 0);
+  ASSERT_EQ(run(args + " --json b.json --trace b.trace --html b.html").status, 0);
+  EXPECT_EQ(read_file(dir_ / "a.json"), read_file(dir_ / "b.json"));
+  EXPECT_EQ(read_file(dir_ / "a.trace"), read_file(dir_ / "b.trace"));
+  EXPECT_EQ(read_file(dir_ / "a.html"), read_file(dir_ / "b.html"));
+}
+
+TEST_F(Hardening, LongMessageDelaysAreNotMistakenForAStall) {
+  // 500 steps a hop: rows of the MIT logo take thousands of steps to consult, with nothing
+  // attached meanwhile; that is waiting, not a stall (before, this stopped at 22 of 299 blocks)
+  const Result r = run("run --shape " + std::string(SWARMBUILD_SOURCE_DIR) +
+                       "/examples/shapes/mit.txt --robots 30 --message-delay 500 --seed 1 --json - --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"completed\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"steps\": 45029"), std::string::npos) << r.out;
+}
+
+TEST_F(Hardening, AGridlockThatNoStepCanUndoIsStillCalledStuck) {
+  // inert robots that never give up gridlock; nothing is in flight, so the stall clock runs
+  const Result r =
+      run("run --square 21 --algorithm inert --robots 60 --give-up-steps 0 --stall-steps 2000 --seed 2 "
+          "--json - --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"stuck\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("with no message in flight"), std::string::npos) << r.out;
+}
+
+}  // namespace
