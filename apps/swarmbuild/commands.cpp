@@ -181,6 +181,15 @@ int command_run(const RunOptions& o) {
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {
+    output::check_distinct({{"--json", o.json_file},
+                            {"--final", o.final_file},
+                            {"--html", o.render.html_file},
+                            {"--trace", o.render.trace_file},
+                            {"--panel", o.render.panel_file},
+                            {"--video", o.render.video_file},
+                            {"--snapshots", o.render.snapshots_dir},
+                            {"--config", o.config},
+                            {"--shape", target.shape}});
     render::check_outputs(o.render, alg.has_side_states());
     if (!o.json_file.empty()) output::check_writable(o.json_file);
     if (!o.final_file.empty()) output::check_writable(o.final_file);

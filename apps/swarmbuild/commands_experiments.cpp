@@ -164,6 +164,8 @@ void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.add_flag("--dry-run", o.dry_run, "List the grid's points and the run count, and run nothing");
+  cmd.add_flag("--force", o.force,
+               "Replace the results a non-empty --out already holds (without it, only --resume may use it)");
   cmd.add_option("--threads", o.threads, "Worker threads (0: every core); results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
@@ -234,6 +236,15 @@ int command_sweep(const SweepCliOptions& c) {
     return 0;
   }
   if (c.out.empty()) return fail("sweep: --out DIR is required (or --dry-run)");
+  // another sweep's results are not replaced without a word
+  {
+    std::error_code ec;
+    const fs::path csv = fs::path(c.out) / "results.csv";
+    if (!c.resume && !c.force && fs::exists(csv, ec) && fs::file_size(csv, ec) > 0)
+      return fail("--out: " + c.out +
+                  " already holds a sweep's results (results.csv); --resume finishes that sweep "
+                  "(same config), --force replaces it");
+  }
   std::string error;
   if (!make_out_dir(c.out, error)) return fail(error);
   experiments::SweepOptions so;

@@ -30,6 +30,7 @@ struct SweepCliOptions {
   bool quiet = false;
   std::vector<std::string> set;
   bool dry_run = false;
+  bool force = false;
 };
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o);

@@ -4,14 +4,77 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "commands_experiments.hpp"
 #include "swarmbuild/version.hpp"
 #include "validators.hpp"
+
+namespace {
+
+/// Edit distance between two option names (for "did you mean").
+std::size_t distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0U : 1U)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The parse error as one line in the house style; an unknown option gets the nearest known one.
+std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::string line = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) return line;
+  // the deepest subcommand named on the command line, and the first argument it did not expect
+  const CLI::App* cmd = &app;
+  std::string unknown;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    bool descended = false;
+    for (const CLI::App* sub : cmd->get_subcommands({}))
+      if (sub->get_name() == arg) {
+        cmd = sub;
+        descended = true;
+      }
+    if (descended) continue;
+    if (arg.rfind("--", 0) == 0 && unknown.empty()) {
+      const std::string name = arg.substr(0, arg.find('='));
+      bool known = false;
+      for (const CLI::Option* opt : cmd->get_options())
+        for (const std::string& n : opt->get_lnames()) known = known || "--" + n == name;
+      if (!known) unknown = name;
+    }
+  }
+  if (unknown.empty()) return line;
+  std::string best;
+  std::size_t best_d = 4;  // suggest only what is close
+  for (const CLI::Option* opt : cmd->get_options())
+    for (const std::string& n : opt->get_lnames()) {
+      const std::size_t d = distance(unknown, "--" + n);
+      if (d < best_d) {
+        best_d = d;
+        best = "--" + n;
+      }
+    }
+  line = unknown + ": unknown option" + (cmd != &app ? " of " + cmd->get_name() : std::string());
+  if (!best.empty()) line += "; did you mean " + best + "?";
+  return line;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace swarmbuild::app;
@@ -62,17 +125,28 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: %s\n", parse_error_line(app, e, argc, argv).c_str());
     return 2;
   }
-  if (run->parsed()) return command_run(run_opts);
-  if (demo->parsed()) return command_demo(demo_opts);
-  if (check->parsed()) return command_shape_check(check_file);
-  if (algorithms->parsed()) return command_algorithms();
-  if (params->parsed()) return command_params(params_markdown, params_results);
-  if (reproduce->parsed()) return command_reproduce(reproduce_opts);
-  if (sweep->parsed()) return command_sweep(sweep_opts);
-  if (render_commands->parsed()) return render_commands->run();
-  std::cout << app.help();
-  return 0;
+  const auto run_command = [&]() -> int {
+    if (run->parsed()) return command_run(run_opts);
+    if (demo->parsed()) return command_demo(demo_opts);
+    if (check->parsed()) return command_shape_check(check_file);
+    if (algorithms->parsed()) return command_algorithms();
+    if (params->parsed()) return command_params(params_markdown, params_results);
+    if (reproduce->parsed()) return command_reproduce(reproduce_opts);
+    if (sweep->parsed()) return command_sweep(sweep_opts);
+    if (render_commands->parsed()) return render_commands->run();
+    // no command: the usage, on stderr, and the status of bad input
+    std::fputs(app.help().c_str(), stderr);
+    return 2;
+  };
+  const int status = run_command();
+  // what went to standard output through stdio must have arrived too
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || std::cout.fail()) {
+    std::fprintf(stderr, "error: standard output: cannot write: %s\n", std::strerror(errno));
+    return 2;
+  }
+  return status;
 }

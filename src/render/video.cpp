@@ -75,10 +75,10 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     : path_(path), width_(width), height_(height) {
   const std::string ffmpeg = find_program("ffmpeg");
   if (ffmpeg.empty()) throw output::OutputError("--video needs ffmpeg, which is not installed");
-  // ffmpeg writes a hidden file beside the target (same extension, so the same container)
-  const fs::path p(path);
+  // ffmpeg writes a hidden file beside the target (same extension, so the same container),
+  // created exclusively first so that nothing planted under its name is followed
   const std::string ext = lower_extension(path);
-  tmp_ = (p.parent_path() / fmt::format(".{}.tmp-{}{}", p.stem().string(), ::getpid(), ext)).string();
+  tmp_ = std::make_unique<output::TempFile>(path, ext);
   std::vector<std::string> args = {"ffmpeg",
                                    "-hide_banner",
                                    "-loglevel",
@@ -100,7 +100,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     args.insert(args.end(), {"-c:v", "libx264", "-preset", "medium", "-crf", "18", "-pix_fmt", "yuv420p"});
     if (ext == ".mp4" || ext == ".mov") args.insert(args.end(), {"-movflags", "+faststart"});
   }
-  args.push_back(tmp_);
+  args.push_back(tmp_->name());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -136,7 +136,7 @@ void VideoWriter::abandon() {
     ::waitpid(pid_, &status, 0);
   }
   pid_ = -1;
-  std::remove(tmp_.c_str());
+  tmp_.reset();
   closed_ = true;
 }
 
@@ -168,17 +168,13 @@ void VideoWriter::close() {
   pid_ = -1;
   closed_ = true;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::remove(tmp_.c_str());
+    tmp_.reset();
     throw output::OutputError(path_ + ": cannot write: ffmpeg failed (" +
                               (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : "killed") +
                               ")");
   }
-  std::error_code ec;
-  fs::rename(tmp_, path_, ec);
-  if (ec) {
-    std::remove(tmp_.c_str());
-    throw output::OutputError(path_ + ": cannot write: " + ec.message());
-  }
+  tmp_->commit();
+  tmp_.reset();
 }
 
 }  // namespace swarmbuild::render

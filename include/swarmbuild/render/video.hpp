@@ -4,8 +4,10 @@
 /// images in between. The file appears only when ffmpeg finishes cleanly.
 
 #include <sys/types.h>
+#include <memory>
 #include <string>
 
+#include "swarmbuild/output/files.hpp"
 #include "swarmbuild/render/image.hpp"
 
 namespace swarmbuild::render {
@@ -33,7 +35,8 @@ class VideoWriter {
  private:
   void abandon();
   std::string path_;
-  std::string tmp_;
+  /// The file ffmpeg writes, created exclusively beside the target (output/files.hpp).
+  std::unique_ptr<output::TempFile> tmp_;
   int width_;
   int height_;
   int fd_ = -1;
