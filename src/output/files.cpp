@@ -72,8 +72,9 @@ void check_distinct(const std::vector<std::pair<std::string, std::string>>& outp
   for (const auto& [option, path] : outputs) {
     if (path.empty() || path == "-") continue;
     std::error_code ec;
-    fs::path real = fs::weakly_canonical(resolve(path), ec);
-    if (ec) real = fs::absolute(path, ec);
+    const fs::path plain = fs::absolute(resolve(path), ec).lexically_normal();
+    fs::path real = fs::weakly_canonical(plain, ec);
+    if (ec) real = plain;
     for (const auto& [other, other_real] : seen)
       if (other_real == real) throw OutputError(option + ": " + path + " is also where " + other + " writes");
     seen.emplace_back(option, real);

@@ -4,6 +4,7 @@
 // runs write identical files.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -123,6 +124,92 @@ TEST_F(Hardening, AGridlockThatNoStepCanUndoIsStillCalledStuck) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("\"stuck\": true"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("with no message in flight"), std::string::npos) << r.out;
+}
+
+TEST_F(Hardening, ADeviceIsWrittenToNeverReplaced) {
+  ASSERT_EQ(run("run --square 5 --json /dev/null --quiet").status, 0);
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null was replaced by a regular file";
+  const Result full = run("run --square 5 --json /dev/full --quiet");
+  EXPECT_EQ(full.status, 2);
+  EXPECT_EQ(full.err, "error: /dev/full: cannot write: No space left on device\n");
+}
+
+TEST_F(Hardening, WriteErrorsOnStandardOutputAreReported) {
+  for (const std::string& args :
+       {std::string("run --square 5 --json -"), std::string("run --square 5 --final - --quiet"),
+        "shape check " + std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/u.txt", std::string("algorithms")}) {
+    const Result r = swarmbuild::testing::run_shell(
+        "cd '" + dir_.string() + "' && (" + std::string(SWARMBUILD_BINARY) + " " + args + " > /dev/full)", dir_);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find("cannot write: No space left on device"), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+TEST_F(Hardening, ReplacingAFileKeepsItsModeFollowsLinksAndLeavesNoTemporary) {
+  std::ofstream(dir_ / "private.json") << "old";
+  fs::permissions(dir_ / "private.json", fs::perms::owner_read | fs::perms::owner_write);
+  ASSERT_EQ(run("run --square 5 --json private.json --quiet").status, 0);
+  EXPECT_EQ(fs::status(dir_ / "private.json").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_NE(read_file(dir_ / "private.json").find("\"completed\""), std::string::npos);
+  // a link is followed: the file it names gets the summary, the link stays a link
+  fs::create_symlink("target.json", dir_ / "link.json");
+  ASSERT_EQ(run("run --square 5 --json link.json --quiet").status, 0);
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_NE(read_file(dir_ / "target.json").find("\"completed\""), std::string::npos);
+  // a legal 250-byte name is not made too long by a temporary's suffix
+  const std::string long_name(250, 'a');
+  EXPECT_EQ(run("run --square 5 --json " + long_name + " --quiet").status, 0);
+  EXPECT_TRUE(fs::exists(dir_ / long_name));
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().rfind(".swarmbuild-", 0), std::string::npos) << e.path();
+}
+
+TEST_F(Hardening, TwoOutputsOfOneCommandCannotBeTheSameFile) {
+  Result r = run("run --square 11 --json a.json --final a.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: --final: a.json is also where --json writes\n");
+  EXPECT_FALSE(fs::exists(dir_ / "a.json"));
+  fs::create_directories(dir_ / "sub");
+  r = run("run --square 11 --json sub/../b.json --trace b.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: --trace: b.json is also where --json writes\n");
+}
+
+TEST_F(Hardening, ASweepDoesNotReplaceAnotherSweepsResultsUnasked) {
+  std::ofstream(dir_ / "a.toml") << "[target]\nsquare = 5\n";
+  std::ofstream(dir_ / "b.toml") << "[target]\nsquare = 7\n";
+  ASSERT_EQ(run("sweep a.toml --out out --quiet").status, 0);
+  const std::string first = read_file(dir_ / "out" / "results.csv");
+  Result r = run("sweep b.toml --out out --quiet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("already holds a sweep's results"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(dir_ / "out" / "results.csv"), first);
+  EXPECT_EQ(run("sweep a.toml --out out --resume --quiet").status, 0);
+  EXPECT_EQ(run("sweep b.toml --out out --force --quiet").status, 0);
+  EXPECT_NE(read_file(dir_ / "out" / "results.csv"), first);
+}
+
+TEST_F(Hardening, TheCommandLineSpeaksInOneLineAndSuggests) {
+  Result r = run("run --square 5 --robot 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: --robot: unknown option of run; did you mean --robots?\n");
+  r = run("");
+  EXPECT_EQ(r.status, 2) << "no command";
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("Usage:"), std::string::npos);
+}
+
+TEST_F(Hardening, ThePlottingScriptIsNeverTakenFromTheCurrentFolder) {
+  fs::create_directories(dir_ / "scripts");
+  std::ofstream(dir_ / "scripts" / "plot_reproduce.py") << "open('planted-ran', 'w').write('x')\n";
+  const Result r =
+      run("reproduce --out out --runs 1 --dn-max-blocks 20 --large-n-max-blocks 40 "
+          "--large-n-inert-max-blocks 40 --quiet");
+  EXPECT_FALSE(fs::exists(dir_ / "planted-ran")) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "planted-ran"));
 }
 
 }  // namespace
