@@ -28,12 +28,6 @@ namespace swarmbuild::app {
 
 namespace {
 
-/// Bad input: one line on stderr beginning "error:", exit status 2.
-int fail(const std::string& message) {
-  std::fprintf(stderr, "error: %s\n", message.c_str());
-  return 2;
-}
-
 /// A target read from a file, refused with every problem when it is not buildable.
 struct TargetOrError {
   shape::Shape shape;
@@ -197,6 +191,16 @@ int command_run(const RunOptions& o) {
     return fail(e.what());
   }
   world::World w = sim::make_world(sc);
+  // pictures of a finite target have their size before the run: refuse one too large now
+  if (o.render.any() && sc.target.bounded()) {
+    lattice::Box view = sc.target.bounds();
+    for (const lattice::Cell c : w.caches) view.include(c);
+    try {
+      render::check_image_size(o.render, view.grown(3));
+    } catch (const output::OutputError& e) {
+      return fail(e.what());
+    }
+  }
   std::FILE* watch_out = o.json_file == "-" ? stderr : stdout;
   render::TerminalWatch watch(watch_out, o.watch_fps, ::isatty(::fileno(watch_out)) != 0);
   std::vector<sim::Observer*> observers;
@@ -208,11 +212,14 @@ int command_run(const RunOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json j = io::summary_to_json(s, name, &target);
   if (o.timing) j["wall_seconds"] = seconds;
+  // all the outputs or none: what was written before a failing one is taken back
+  output::Journal journal;
   try {
     if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.block_cells()));
     if (!o.json_file.empty()) output::write_file_atomic(o.json_file, j.dump(2) + "\n");
     if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
   } catch (const output::OutputError& e) {
+    journal.rollback();
     return fail(e.what());
   }
   if (!o.quiet && o.json_file != "-") {
@@ -260,7 +267,7 @@ int command_demo(const DemoOptions& o) {
 int command_shape_check(const std::string& file) {
   TargetOrError t = load_target(file);
   if (!t.problems.empty()) {
-    for (const std::string& p : t.problems) std::fprintf(stderr, "error: %s\n", p.c_str());
+    for (const std::string& p : t.problems) (void)fail(p);
     return 2;
   }
   std::printf("valid: %lld cells\n", static_cast<long long>(t.shape.size()));

@@ -22,11 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "error: %s\n", message.c_str());
-  return 2;
-}
-
 /// Makes the output folder (and its parents), or says why it cannot be.
 bool make_out_dir(const std::string& out, std::string& error) {
   std::error_code ec;
@@ -95,8 +90,11 @@ bool load_shape(const std::string& path, shape::Shape& out, std::string& error) 
     io::LoadedShape loaded = io::load_shape_file(path);
     const std::vector<std::string> problems = io::check_shape(loaded);
     if (!problems.empty()) {
+      // one line, as `run` says it: the first problem and how many more `shape check` lists
       error = problems.front();
-      for (std::size_t i = 1; i < problems.size(); ++i) error += "\nerror: " + problems[i];
+      if (problems.size() > 1)
+        error +=
+            " (and " + std::to_string(problems.size() - 1) + " more problems: swarmbuild shape check " + path + ")";
       return false;
     }
     out = std::move(loaded.shape);

@@ -50,10 +50,6 @@ RenderCommands::RenderCommands(CLI::App& app)
 }
 
 int RenderCommands::run() const {
-  const auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "error: %s\n", message.c_str());
-    return 2;
-  };
   if (!options_.any()) return fail("replay: give at least one of --html, --snapshots, --panel or --video");
   render::Trace trace;
   try {

@@ -125,8 +125,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", parse_error_line(app, e, argc, argv).c_str());
-    return 2;
+    return fail(parse_error_line(app, e, argc, argv));
   }
   const auto run_command = [&]() -> int {
     if (run->parsed()) return command_run(run_opts);

@@ -17,3 +17,12 @@ namespace swarmbuild::app {
 [[nodiscard]] CLI::Validator non_empty();
 
 }  // namespace swarmbuild::app
+
+namespace swarmbuild::app {
+
+/// Bad input: one line on stderr, "error: " and `message` with every control character (a newline
+/// or an escape byte in a file name) written as \n, \t or \xHH, so the report stays one line;
+/// returns exit status 2.
+int fail(const std::string& message);
+
+}  // namespace swarmbuild::app

@@ -55,7 +55,25 @@ void close_checked(int fd, const std::string& path) {
   if (::close(fd) != 0) fail(path, std::strerror(errno));
 }
 
+thread_local Journal* current_journal = nullptr;
+
 }  // namespace
+
+Journal::Journal() : outer_(current_journal) { current_journal = this; }
+Journal::~Journal() { current_journal = outer_; }
+
+void Journal::note(const std::string& path) {
+  if (current_journal != nullptr) current_journal->written_.push_back(path);
+}
+
+void Journal::rollback() {
+  for (auto it = written_.rbegin(); it != written_.rend(); ++it) {
+    mode_t mode = 0;
+    const fs::path real = resolve(*it);
+    if (kind_of(real, mode) == Kind::regular) ::unlink(real.c_str());
+  }
+  written_.clear();
+}
 
 void write_all(int fd, std::string_view content, const std::string& path) {
   std::size_t done = 0;
@@ -132,6 +150,7 @@ void TempFile::commit() {
   close_checked(fd, path_);
   if (::rename(tmp_.c_str(), real.c_str()) != 0) fail(path_, std::strerror(errno));
   committed_ = true;
+  Journal::note(path_);
 }
 
 void write_file_atomic(const std::string& path, std::string_view content) {

@@ -77,6 +77,18 @@ ImageStyle style_for(const Trace& t, const RenderOptions& o, const std::string& 
   return s;
 }
 
+}  // namespace
+
+void check_image_size(const RenderOptions& o, lattice::Box view) {
+  Trace t;
+  t.view = view;
+  if (!o.snapshots_dir.empty()) (void)style_for(t, o, "--snapshots");
+  if (!o.panel_file.empty()) (void)style_for(t, o, "--panel");
+  if (!o.video_file.empty()) (void)style_for(t, o, "--video");
+}
+
+namespace {
+
 /// Every frame at `steps` (increasing), played once through the trace.
 std::vector<Frame> frames_at(const Trace& t, const std::vector<std::int64_t>& steps) {
   TracePlayer player(t);

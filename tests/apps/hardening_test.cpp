@@ -212,4 +212,33 @@ TEST_F(Hardening, ThePlottingScriptIsNeverTakenFromTheCurrentFolder) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "planted-ran"));
 }
 
+TEST_F(Hardening, NoPartialOutputsAreLeftBehindOnExitTwo) {
+  // the panel's size is known before the run for a finite target: refused at once
+  const auto t0 = std::chrono::steady_clock::now();
+  Result r = run("run --square 100 --cell-px 256 --panel p.png --json j.json --final f.txt --trace t.bin");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("error: --panel: a 106-cell view at --cell-px 256", 0), 0U) << r.err;
+  // an unbounded structure's only after it: what was written before is taken back
+  r =
+      run("run --blocks 400 --algorithm inert --robots 20 --cell-px 256 --panel p.png --json j.json --final f.txt "
+          "--trace t.bin");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("error: --panel: ", 0), 0U) << r.err;
+  for (const char* f : {"p.png", "j.json", "f.txt", "t.bin"}) EXPECT_FALSE(fs::exists(dir_ / f)) << f;
+}
+
+TEST_F(Hardening, EveryErrorIsOneLineEvenForStrangeFileNames) {
+  Result r = run("run --shape \"$(printf 'bad\\nname\\033[31m.txt')\"");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: bad\\nname\\x1b[31m.txt: cannot read: No such file or directory\n");
+  // a sweep's shape with several problems: one line, as run says it
+  std::ofstream(dir_ / "holes.txt") << "#####\n#.#.#\n##M##\n#.#.#\n#####\n";
+  std::ofstream(dir_ / "s.toml") << "[target]\nshape = \"holes.txt\"\n";
+  r = run("sweep s.toml --dry-run");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("more problems: swarmbuild shape check"), std::string::npos) << r.err;
+}
+
 }  // namespace

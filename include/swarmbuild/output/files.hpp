@@ -64,4 +64,23 @@ class TempFile {
   bool committed_ = false;
 };
 
+/// Records every file this thread writes while it lives (write_file_atomic, TempFile::commit),
+/// so that a command that fails half-way can take back what it wrote: rollback() removes them.
+/// Journals nest: the innermost one records.
+class Journal {
+ public:
+  Journal();
+  ~Journal();
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+  /// Removes every regular file recorded (devices and standard output are left alone).
+  void rollback();
+  /// Records `path` (done by the writers themselves).
+  static void note(const std::string& path);
+
+ private:
+  std::vector<std::string> written_;
+  Journal* outer_ = nullptr;
+};
+
 }  // namespace swarmbuild::output

@@ -46,6 +46,11 @@ inline constexpr std::int64_t kDefaultSnapshots = 12;
 /// output::OutputError whose what() names the option ("--panel: ...") for an "error:" line.
 void check_outputs(const RenderOptions& o, bool has_sides);
 
+/// Checks, once the world is built, that the pictures asked for can be drawn for a view of
+/// `view` (a finite target's: its box, the caches and the margin), so that a run is not made
+/// for a picture refused afterwards. Throws output::OutputError naming the option.
+void check_image_size(const RenderOptions& o, lattice::Box view);
+
 /// Writes every output asked for in `o`, drawn from `t`. Notes (a thinned panel) go to stderr
 /// unless `quiet`. Throws output::OutputError; each file is written whole or not at all.
 void write_outputs(const Trace& t, const RenderOptions& o, bool quiet);
