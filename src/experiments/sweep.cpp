@@ -95,6 +95,19 @@ std::string read_all(const std::string& path) {
   return ss.str();
 }
 
+/// The newline that ends the CSV record starting at `pos` (a newline inside a quoted field is
+/// part of the field), or npos when the record is cut short.
+std::size_t record_end(const std::string& text, std::size_t pos) {
+  bool quoted = false;
+  for (std::size_t i = pos; i < text.size(); ++i) {
+    if (text[i] == '"')
+      quoted = !quoted;
+    else if (text[i] == '\n' && !quoted)
+      return i;
+  }
+  return std::string::npos;
+}
+
 /// Loads the jobs already recorded in `t.path` into `rows`, and rewrites the file with only
 /// whole jobs. Returns how many jobs were recorded.
 std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, std::size_t>& index,
@@ -112,7 +125,7 @@ std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, 
   bool cut = false;
   std::string cut_line;
   while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
+    const std::size_t end = record_end(text, pos);
     if (end == std::string::npos) {
       cut = true;
       cut_line = text.substr(pos);

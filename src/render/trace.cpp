@@ -3,7 +3,9 @@
 #include <zlib.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -17,6 +19,11 @@ namespace {
 constexpr std::string_view kMagic = "SWBTRACE";
 /// Inflated bodies above this are refused as corrupt (a 10^5-step, 10^3-robot run is ~100 MB).
 constexpr std::uint64_t kMaxBody = std::uint64_t{1} << 32;
+/// The largest trace file read, the farthest target cell and the most target cells in one (well
+/// beyond the largest run's: --square 4096 has 16.8 M cells within 2048 of the marker).
+constexpr std::uintmax_t kMaxTraceFileBytes = std::uintmax_t{1} << 30;
+constexpr std::int64_t kMaxTraceCoordinate = std::int64_t{1} << 22;
+constexpr std::int64_t kMaxTraceTargetCells = std::int64_t{1} << 25;
 
 // --- byte writing
 
@@ -101,6 +108,8 @@ std::string deflate_bytes(std::string_view raw) {
 
 std::string inflate_bytes(std::string_view packed, std::uint64_t raw_size, const Reader& r) {
   if (raw_size > kMaxBody) r.fail("body too large");
+  // deflate packs at most about 1032 to 1: a larger claim is a damaged or hostile trace
+  if (raw_size > 1100 * static_cast<std::uint64_t>(packed.size()) + 1024) r.fail("body claims more than it can hold");
   std::string out(static_cast<std::size_t>(raw_size), '\0');
   uLongf size = static_cast<uLongf>(raw_size);
   const int rc = uncompress(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(packed.data()),
@@ -234,6 +243,12 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
         const auto x0 = run.at(1).get<std::int32_t>();
         const auto x1 = run.at(2).get<std::int32_t>();
         if (x1 < x0 || std::int64_t{x1} - x0 > 1'000'000) r.fail("bad target run");
+        // a target the simulator could have built: within its extent and cell count
+        if (std::abs(std::int64_t{y}) > kMaxTraceCoordinate || std::abs(std::int64_t{x0}) > kMaxTraceCoordinate ||
+            std::abs(std::int64_t{x1}) > kMaxTraceCoordinate)
+          r.fail("a target run lies beyond the largest target");
+        if (static_cast<std::int64_t>(cells.size()) + (x1 - x0 + 1) > kMaxTraceTargetCells)
+          r.fail("the target has more cells than the largest target");
         for (std::int32_t x = x0; x <= x1; ++x) cells.push_back({x, y});
       }
       bool has_marker = false;
@@ -245,6 +260,8 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
     const auto& v = h.at("view");
     t.view = lattice::Box{{v.at(0).get<std::int32_t>(), v.at(1).get<std::int32_t>()},
                           {v.at(2).get<std::int32_t>(), v.at(3).get<std::int32_t>()}};
+    if (t.view.width() > 2 * kMaxTraceCoordinate || t.view.height() > 2 * kMaxTraceCoordinate)
+      r.fail("the view is larger than any run's");
     const auto& b = h.at("body");
     n_robots = b.at("robots").get<std::size_t>();
     n_blocks = b.at("blocks").get<std::size_t>();
@@ -305,6 +322,14 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
 }
 
 Trace read_trace_file(const std::string& path) {
+  // a trace is a regular file of bounded size: not a folder, not /dev/zero
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    if (!std::filesystem::exists(path, ec)) throw TraceError(path + ": cannot read: No such file or directory");
+    throw TraceError(path + ": cannot read: not a regular file");
+  }
+  if (std::filesystem::file_size(path, ec) > kMaxTraceFileBytes)
+    throw TraceError(path + ": cannot read: larger than " + std::to_string(kMaxTraceFileBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TraceError(path + ": cannot read: " + std::strerror(errno));
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,6 +1,7 @@
 #include "swarmbuild/render/trace_player.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace swarmbuild::render {
 
@@ -19,7 +20,11 @@ std::uint64_t read_varint(const std::vector<std::uint8_t>& s, std::size_t& pos) 
 
 std::int32_t read_zigzag(const std::vector<std::uint8_t>& s, std::size_t& pos) {
   const std::uint64_t u = read_varint(s, pos);
-  return static_cast<std::int32_t>(static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1U));
+  const std::int64_t v = static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1U);
+  // a lattice coordinate is 32 bits: anything wider is a damaged trace, not a place
+  if (v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
+    throw TraceError("trace: a robot coordinate beyond 32 bits");
+  return static_cast<std::int32_t>(v);
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "support/test_support.hpp"
 
 namespace {
@@ -239,6 +241,72 @@ TEST_F(Hardening, EveryErrorIsOneLineEvenForStrangeFileNames) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("more problems: swarmbuild shape check"), std::string::npos) << r.err;
+}
+
+TEST_F(Hardening, ResumingASweepWhoseShapeNameHoldsANewlineReadsTheCsvByItsQuotes) {
+  fs::copy_file(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/u.txt", dir_ / "u.txt");
+  fs::copy_file(std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/u.txt", dir_ / "u\nv.txt");
+  std::ofstream(dir_ / "s.toml") << "runs = 2\n[grid]\nshape = [\"u.txt\", \"u\\nv.txt\"]\n";
+  ASSERT_EQ(run("sweep s.toml --out o --quiet").status, 0);
+  const std::string first = read_file(dir_ / "o" / "results.csv");
+  const Result r = run("sweep s.toml --out o --resume --quiet");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_file(dir_ / "o" / "results.csv"), first);
+}
+
+/// A trace's parts: magic and version (12 bytes), the header's length and text, the body.
+struct TraceParts {
+  std::string head;
+  nlohmann::json header;
+  std::string rest;  // the raw size (4 bytes) and the packed body
+};
+TraceParts split_trace(const std::string& bytes) {
+  TraceParts t;
+  t.head = bytes.substr(0, 12);
+  std::uint32_t n = 0;
+  for (int i = 0; i < 4; ++i) n |= std::uint32_t{static_cast<unsigned char>(bytes[12 + i])} << (8 * i);
+  t.header = nlohmann::json::parse(bytes.substr(16, n));
+  t.rest = bytes.substr(16 + n);
+  return t;
+}
+std::string join_trace(const TraceParts& t) {
+  const std::string h = t.header.dump();
+  std::string out = t.head;
+  for (int i = 0; i < 4; ++i) out += static_cast<char>((h.size() >> (8 * i)) & 0xffU);
+  return out + h + t.rest;
+}
+
+TEST_F(Hardening, HostileTracesAreRefusedWithoutEatingMemory) {
+  ASSERT_EQ(run("run --square 9 --robots 4 --trace t.bin --quiet").status, 0);
+  const std::string good = read_file(dir_ / "t.bin");
+  ASSERT_EQ(run("replay t.bin --html ok.html --quiet").status, 0);
+  // a body that claims 4 GB
+  TraceParts t = split_trace(good);
+  std::string claim = t.rest;
+  for (int i = 0; i < 4; ++i) claim[i] = static_cast<char>(0xf0);
+  TraceParts big = t;
+  big.rest = claim;
+  // with section sizes that add up to the claim, so that only the claim itself is wrong
+  std::uint64_t raw = 0;
+  for (int i = 0; i < 4; ++i) raw |= std::uint64_t{static_cast<unsigned char>(t.rest[i])} << (8 * i);
+  big.header["body"]["robots"] = big.header["body"]["robots"].get<std::uint64_t>() + (0xf0f0f0f0ULL - raw);
+  std::ofstream(dir_ / "big.bin", std::ios::binary) << join_trace(big);
+  Result r = run("replay big.bin --html x.html");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("body claims more than it can hold"), std::string::npos) << r.err;
+  // target runs four billion rows apart
+  TraceParts far = t;
+  far.header["target"]["runs"] = nlohmann::json::array({{0, 0, 0}, {2000000000, 0, 0}});
+  std::ofstream(dir_ / "far.bin", std::ios::binary) << join_trace(far);
+  r = run("replay far.bin --html x.html");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("beyond the largest target"), std::string::npos) << r.err;
+  // a folder and an endless device
+  EXPECT_EQ(run("replay . --html x.html").status, 2);
+  r = run("replay /dev/zero --html x.html");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.html"));
 }
 
 }  // namespace
