@@ -205,6 +205,17 @@ test('the viewer opens trace files from its button and by drag and drop', async 
   await page.close();
 });
 
+test('64-bit numbers are shown exactly, not rounded to doubles', async () => {
+  const seeded = record('bigseed', '--square', '7', '--robots', '3', '--seed', '15754304677553393362');
+  const { page, errors } = await open(seeded.html);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  const text = await page.textContent('body');
+  assert.ok(text.includes('15754304677553393362'), 'the seed as given');
+  assert.ok(!text.includes('15754304677553394000'), 'not the double it rounds to');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a 100,000-step trace of 100 robots scrubs smoothly', async () => {
   const big = record('square301', '--square', '301', '--robots', '100', '--max-steps', '100000', '--seed', '1');
   assert.equal(big.summary.steps, 100000);
