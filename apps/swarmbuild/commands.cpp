@@ -48,6 +48,14 @@ TargetOrError load_target(const std::string& file) {
   return t;
 }
 
+/// A problem that begins with a parameter's table name ("entry_radius: ...", "algorithm inert:
+/// ..."), named by its option instead ("--entry-radius: ...").
+std::string as_option_message(const std::string& problem) {
+  const std::size_t end = problem.find_first_of(": ");
+  if (const world::ParamInfo* p = world::find_param(problem.substr(0, end))) return p->option() + problem.substr(end);
+  return problem;
+}
+
 /// The run parameters and target: the config file's, then what the command line gave.
 bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params& p, std::string& error) {
   target = o.target;
@@ -82,7 +90,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
     return false;
   }
   if (std::string problem = sim::combination_problem(target, p); !problem.empty()) {
-    error = "--" + problem;
+    error = as_option_message(problem);
     return false;
   }
   if (target.blocks > 0) {
@@ -170,7 +178,7 @@ int command_run(const RunOptions& o) {
   sim::TargetSpec target;
   std::string error;
   if (!build_scenario(o, sc, target, error)) return fail(error);
-  if (const std::string problem = sim::workspace_problem(sc); !problem.empty()) return fail("--" + problem);
+  if (const std::string problem = sim::workspace_problem(sc); !problem.empty()) return fail(as_option_message(problem));
   const std::string name = target.name();
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts

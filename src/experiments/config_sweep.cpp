@@ -40,10 +40,11 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
       Job j;
       j.key = key;
       j.expected_rows = 1;
-      j.cost = static_cast<double>(std::max<std::int64_t>(1, point.scenario.goal_blocks())) *
-               (algorithms::algorithm_named(point.scenario.params.algorithm).builds_shapes() ? 1.0 : 2.0);
+      const std::int64_t goal = point.target && point.target->bounded() ? point.target->size() : point.block_limit;
+      j.cost = static_cast<double>(std::max<std::int64_t>(1, goal)) *
+               (algorithms::algorithm_named(point.params.algorithm).builds_shapes() ? 1.0 : 2.0);
       j.run = [&point, seed, key] {
-        world::Scenario sc = point.scenario;
+        world::Scenario sc = point.scenario();
         sc.params.seed = seed;
         world::World w = sim::make_world(sc);
         const Summary s = experiments::run(sc, w);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "config_values.hpp"
@@ -105,6 +106,14 @@ const std::vector<std::string>& sweep_parameter_names() {
     return n;
   }();
   return names;
+}
+
+world::Scenario SweepPoint::scenario() const {
+  world::Scenario sc;
+  sc.target = target ? *target : shape::Shape::unbounded();
+  sc.params = params;
+  sc.block_limit = block_limit;
+  return sc;
 }
 
 SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape,
@@ -253,7 +262,11 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     count *= values.size();
     if (count > 1'000'000) fail(values.front().where, "the grid has more than a million points");
   }
-  std::map<std::string, shape::Shape> shapes;
+  // a run count the engine can hold (each run is a job)
+  if (static_cast<double>(count) * cfg.runs > 10'000'000.0)
+    fail(path, fmt::format("{} points x {} runs is more than 10000000 runs", count, cfg.runs));
+  // one copy of each target, shared by every point that builds it (a point holds a pointer)
+  std::map<std::string, std::shared_ptr<const shape::Shape>> shapes;
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t index = 0; index < count; ++index) {
@@ -281,24 +294,34 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       fail(at.count(named) ? at[named].where : at[target_key].where, problem);
     }
     point.target_name = spec.name();
+    point.params = p;
     if (spec.square > 0) {
-      point.scenario = sim::square_scenario(spec.square, p);
+      auto& shared = shapes["square:" + std::to_string(spec.square)];
+      if (!shared) shared = std::make_shared<const shape::Shape>(shape::Shape::square(spec.square));
+      point.target = shared;
     } else if (spec.blocks > 0) {
-      point.scenario = sim::unbounded_scenario(spec.blocks, p);
+      auto& shared = shapes["unbounded"];
+      if (!shared) shared = std::make_shared<const shape::Shape>(shape::Shape::unbounded());
+      point.target = shared;
+      point.block_limit = spec.blocks;
     } else {
       const Value& sv = at["shape"];
       const std::string file =
           std::filesystem::path(spec.shape).is_absolute() ? spec.shape : (base / spec.shape).string();
-      if (!shapes.count(file)) {
+      auto& shared = shapes["file:" + file];
+      if (!shared) {
         shape::Shape loaded;
         std::string error;
         if (!load_shape(file, loaded, error)) throw ConfigError(sv.where + ": shape: " + error);
-        shapes[file] = std::move(loaded);
+        shared = std::make_shared<const shape::Shape>(std::move(loaded));
       }
-      point.scenario = sim::shape_scenario(shapes[file], p);
+      point.target = shared;
     }
-    if (const std::string problem = sim::workspace_problem(point.scenario); !problem.empty())
-      fail(at.count("caches") ? at["caches"].where : path, problem);
+    if (p.caches > 0 || p.entry_radius > 0.0)
+      if (const std::string problem = sim::workspace_problem(point.scenario()); !problem.empty()) {
+        const std::string named = problem.substr(0, problem.find(':'));
+        fail(at.count(named) ? at[named].where : path, problem);
+      }
     // every parameter, for the seed and the resolved config
     nlohmann::json all = nlohmann::json::object();
     for (const char* t : {"square", "blocks", "shape"})

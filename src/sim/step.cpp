@@ -49,6 +49,11 @@ Cell random_workspace_cell(World& w, double radius, lattice::Box keep_out) {
 
 namespace {
 
+/// What one cell of the world's layers takes (the block id and the occupancy flags), and the
+/// most the layers may take.
+constexpr double kWorldBytesPerCell = 5.0;
+constexpr double kMaxWorldBytes = 4.0 * 1073741824.0;
+
 /// The cells of the disc of radius `r` round the marker that lie outside the box `keep_out`,
 /// counted row by row (random_workspace_cell draws from exactly these).
 double free_workspace_cells(double r, lattice::Box keep_out) {
@@ -76,8 +81,17 @@ lattice::Box cache_keep_out(const Scenario& sc) {
 }  // namespace
 
 std::string workspace_problem(const Scenario& sc) {
-  if (sc.params.caches <= 0) return {};
   const double radius = world::entry_radius(sc, World{});
+  // the world's layers cover the entry circle (robots walk in from it): bound what that takes
+  const double side = 2.0 * (std::ceil(radius) + 3.0) + 1.0;
+  const double bytes = side * side * kWorldBytesPerCell;
+  if (bytes > kMaxWorldBytes)
+    return fmt::format(
+        "entry_radius: an entry circle of radius {:.0f} needs {:.1f} GiB for the world's layers, more than the "
+        "limit of {:.0f} GiB; the largest radius is about {:.0f}",
+        radius, bytes / 1073741824.0, kMaxWorldBytes / 1073741824.0,
+        (std::sqrt(kMaxWorldBytes / kWorldBytesPerCell) - 1.0) / 2.0 - 3.0);
+  if (sc.params.caches <= 0) return {};
   const lattice::Box keep_out = cache_keep_out(sc);
   // caches and robots take at most half the free cells, so random placement stays quick
   const double room = free_workspace_cells(radius, keep_out.grown(-2)) / 2.0;

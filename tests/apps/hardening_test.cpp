@@ -309,4 +309,42 @@ TEST_F(Hardening, HostileTracesAreRefusedWithoutEatingMemory) {
   EXPECT_FALSE(fs::exists(dir_ / "x.html"));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;  // ASan reserves terabytes of address space: no ulimit -v then
+#else
+constexpr bool kSanitized = false;
+#endif
+
+TEST_F(Hardening, WhatAnInputMayMakeTheProgramAllocateIsBoundedFirst) {
+  // an entry circle whose world would not fit: refused, not a bad_alloc
+  expect_refused("run --square 5 --entry-radius 100000",
+                 "error: --entry-radius: an entry circle of radius 100000 needs");
+  // 400 points of a million-cell square share one copy of it
+  std::ofstream(dir_ / "big.toml") << "[target]\nsquare = 1000\n[grid]\nrobots = [" << [] {
+    std::string list;
+    for (int i = 1; i <= 400; ++i) list += (i > 1 ? ", " : "") + std::to_string(i);
+    return list;
+  }() << "]\n";
+  const std::string limit = kSanitized ? "" : "ulimit -v 1500000; ";
+  Result r = swarmbuild::testing::run_shell(
+      "cd '" + dir_.string() + "' && (" + limit + std::string(SWARMBUILD_BINARY) + " sweep big.toml --dry-run)", dir_);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("400 points x 1 runs = 400 runs"), std::string::npos);
+  // a million points times a million runs is never enumerated
+  std::ofstream(dir_ / "many.toml")
+      << "runs = 1000000\n[target]\nsquare = 5\n[grid]\nrobots = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n";
+  r = run("sweep many.toml --dry-run");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("is more than 10000000 runs"), std::string::npos) << r.err;
+  // a rectangles file of more rectangles than the largest shape has cells
+  {
+    std::ofstream rects(dir_ / "many.rects");
+    rects << "marker 0 0\n";
+    for (int i = 0; i <= 1'000'000; ++i) rects << "rect 0 0 1 1\n";
+  }
+  r = run("shape check many.rects");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("more than 1000000 rectangles, the limit"), std::string::npos) << r.err;
+}
+
 }  // namespace

@@ -49,10 +49,10 @@ TEST(SweepConfig, TheGridIsTheCartesianProductFirstKeySlowest) {
   EXPECT_EQ(cfg.points[0].values, (std::vector<std::string>{"1", "0"}));
   EXPECT_EQ(cfg.points[1].values, (std::vector<std::string>{"1", "1"}));
   EXPECT_EQ(cfg.points[5].values, (std::vector<std::string>{"2", "2"}));
-  EXPECT_EQ(cfg.points[5].scenario.params.robots, 2);
-  EXPECT_EQ(cfg.points[5].scenario.params.message_delay, 2);
-  EXPECT_EQ(cfg.points[5].scenario.params.algorithm, "inert");
-  EXPECT_EQ(cfg.points[5].scenario.target.size(), 121);
+  EXPECT_EQ(cfg.points[5].params.robots, 2);
+  EXPECT_EQ(cfg.points[5].params.message_delay, 2);
+  EXPECT_EQ(cfg.points[5].params.algorithm, "inert");
+  EXPECT_EQ(cfg.points[5].target->size(), 121);
   EXPECT_NE(cfg.points[0].canonical, cfg.points[1].canonical);
   // the resolved config lists every parameter with its default filled in
   EXPECT_EQ(cfg.resolved["points"][0]["parameters"]["stall_steps"], 12000);
@@ -62,7 +62,7 @@ TEST(SweepConfig, ATargetCanBeSweptToo) {
   const fs::path p = write_config("targets.toml", "[grid]\nsquare = [5, 7, 9]\n");
   const auto cfg = experiments::load_sweep_config(p.string(), no_shapes);
   ASSERT_EQ(cfg.points.size(), 3U);
-  EXPECT_EQ(cfg.points[2].scenario.target.size(), 81);
+  EXPECT_EQ(cfg.points[2].target->size(), 81);
   EXPECT_EQ(cfg.points[2].target_name, "square 9");
 }
 

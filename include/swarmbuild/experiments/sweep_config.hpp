@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -36,7 +37,13 @@ class ConfigError : public std::runtime_error {
 
 /// One point of the grid: its scenario (seed 0; each run sets its own) and its grid values.
 struct SweepPoint {
-  world::Scenario scenario;
+  /// The point's parameters (seed 0; each run sets its own) and target, which points that build
+  /// the same target share (a large shape is held once, not once a point).
+  world::Params params;
+  std::shared_ptr<const shape::Shape> target;
+  std::int64_t block_limit = 0;
+  /// The point's scenario (a copy of the target: build it for a run, not for every point).
+  [[nodiscard]] world::Scenario scenario() const;
   /// The grid's values at this point, in the grid's order, as CSV text.
   std::vector<std::string> values;
   /// Every parameter of the point, "key=value" joined by ';' in a fixed order (hashed for seeds).
