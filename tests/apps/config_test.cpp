@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/world/params.hpp"
@@ -23,27 +24,11 @@ namespace fs = std::filesystem;
 using Result = swarmbuild::testing::CommandResult;
 using swarmbuild::testing::read_file;
 
-class Config : public ::testing::Test {
+class Config : public swarmbuild::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("swarmbuild-config-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Result run(const std::string& args) {
-    return swarmbuild::testing::run_shell(
-        "cd '" + dir_.string() + "' && " + std::string(SWARMBUILD_BINARY) + " " + args, dir_);
-  }
-  fs::path write(const std::string& name, const std::string& content) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << content;
-    return p;
-  }
   static std::string example(const std::string& name) {
     return std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/" + name;
   }
-  fs::path dir_;
 };
 
 TEST_F(Config, ASummaryReRunsItsRunByteForByte) {

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -24,18 +25,8 @@ namespace fs = std::filesystem;
 using Result = swarmbuild::testing::CommandResult;
 using swarmbuild::testing::read_file;
 
-class Hardening : public ::testing::Test {
+class Hardening : public swarmbuild::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("swarmbuild-hard-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Result run(const std::string& args) {
-    return swarmbuild::testing::run_shell(
-        "cd '" + dir_.string() + "' && timeout 20 " + std::string(SWARMBUILD_BINARY) + " " + args, dir_);
-  }
   /// Exit 2, one line beginning with `starts`, within a few seconds, nothing written.
   void expect_refused(const std::string& args, const std::string& starts) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -47,7 +38,6 @@ class Hardening : public ::testing::Test {
     EXPECT_LT(seconds, 10.0) << args;
     EXPECT_FALSE(fs::exists(dir_ / "out.json")) << args;
   }
-  fs::path dir_;
 };
 
 TEST_F(Hardening, CachesAndRobotsThatCannotBePlacedAreRefusedAtOnce) {
