@@ -69,12 +69,11 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
     return false;
   }
   // an option given on the command line wins over the file
-  world::for_each_param(p, [&](const world::ParamInfo& info, auto& member) {
+  for (const world::ParamInfo& info : world::param_table()) {
     const auto it = o.param_options.find(std::string(info.name));
-    if (it != o.param_options.end() && it->second->count() > 0) return;
+    if (it != o.param_options.end() && it->second->count() > 0) continue;
     (void)world::set_param(p, info.name, world::get_param(c.params, info.name));
-    (void)member;
-  });
+  }
   if (target.given() == 0) target = c.target;
   return true;
 }
@@ -130,9 +129,9 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
         if (info.name == "algorithm")
           opt->check(CLI::Validator(
               [](std::string& name) {
-                return algorithms::find_algorithm(name)
-                           ? std::string()
-                           : "unknown algorithm '" + name + "' (known: " + algorithms::algorithm_names() + ")";
+                // the shared message, less its "algorithm: " (CLI11 names the option)
+                const std::string problem = algorithms::algorithm_problem(name);
+                return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
               },
               "NAME", "registered algorithm"));
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {

@@ -56,10 +56,14 @@ const Algorithm* find_algorithm(std::string_view name) {
   return nullptr;
 }
 
+std::string algorithm_problem(std::string_view name) {
+  if (find_algorithm(name) != nullptr) return {};
+  return "algorithm: unknown algorithm '" + std::string(name) + "' (known: " + algorithm_names() + ")";
+}
+
 const Algorithm& algorithm_named(std::string_view name) {
   if (const Algorithm* a = find_algorithm(name)) return *a;
-  throw std::invalid_argument("algorithm: unknown algorithm '" + std::string(name) + "' (known: " + algorithm_names() +
-                              ")");
+  throw std::invalid_argument(algorithm_problem(name));
 }
 
 std::vector<const Algorithm*> all_algorithms() {

@@ -44,30 +44,15 @@ std::string position(const std::string& path, const std::string& text, std::size
 }
 
 void set_target(const std::string& at, sim::TargetSpec& t, const std::string& key, const world::ParamValue& v) {
-  if (key == "shape") {
-    const auto* s = std::get_if<std::string>(&v);
-    if (s == nullptr || s->empty()) fail(at, "shape: expected a file name");
-    t.shape = *s;
-    return;
-  }
-  const auto* n = std::get_if<std::int64_t>(&v);
-  const auto* u = std::get_if<std::uint64_t>(&v);
-  const std::int64_t hi = key == "square" ? sim::TargetSpec::kMaxSquare : sim::TargetSpec::kMaxBlocks;
-  const std::int64_t value = n ? *n : (u && *u <= static_cast<std::uint64_t>(hi) ? static_cast<std::int64_t>(*u) : -1);
-  if (n == nullptr && u == nullptr) fail(at, key + ": expected an integer");
-  if (value < 1 || value > hi) fail(at, key + ": out of range 1.." + std::to_string(hi));
-  if (key == "square")
-    t.square = static_cast<int>(value);
-  else
-    t.blocks = value;
+  if (const std::string problem = sim::set_target_key(t, key, v); !problem.empty()) fail(at, problem);
 }
 
 void set_parameter(const std::string& at, RunConfig& c, const std::string& key, const world::ParamValue& v) {
   const std::string problem = world::set_param(c.params, key, v);
   if (!problem.empty()) fail(at, problem);
-  if (key == "algorithm" && algorithms::find_algorithm(c.params.algorithm) == nullptr)
-    fail(at,
-         "algorithm: unknown algorithm '" + c.params.algorithm + "' (known: " + algorithms::algorithm_names() + ")");
+  if (key == "algorithm")
+    if (const std::string unknown = algorithms::algorithm_problem(c.params.algorithm); !unknown.empty())
+      fail(at, unknown);
   c.given.push_back(key);
 }
 
@@ -134,7 +119,6 @@ RunConfig load_json(const std::string& path, const std::string& text) {
   if (!j.is_object()) fail(path, "expected a JSON object (a summary written by --json)");
   RunConfig c;
   for (const auto& [key, value] : j.items()) {
-    const std::string at = path + ": " + key;
     world::ParamValue v;
     if (value.is_boolean())
       v = value.get<bool>();
@@ -159,7 +143,6 @@ RunConfig load_json(const std::string& path, const std::string& text) {
       continue;
     }
     if (!is_summary_key(key)) fail(path, "unknown key '" + key + "' (not a parameter, a target or a summary key)");
-    (void)at;
   }
   if (c.target.given() > 1) fail(path, "give exactly one kind of target (square, blocks or shape)");
   return c;

@@ -63,27 +63,20 @@ Value read_value(const std::string& file, const Key& key, const toml::node& node
   Value v;
   v.where = at != nullptr ? *at : where(file, node.source());
   const std::optional<ParamValue> raw = detail::toml_value(node);
+  if (!raw) fail(v.where, key.name + ": expected a single value");
   if (key.target) {
-    if (key.name == "shape") {
-      if (!node.is_string()) fail(v.where, "shape: expected a string");
-      v.v = node.as_string()->get();
-      if (std::get<std::string>(v.v).empty()) fail(v.where, "shape: empty file name");
-      return v;
-    }
-    if (!node.is_integer()) fail(v.where, key.name + ": expected an integer");
-    const std::int64_t n = node.as_integer()->get();
-    const std::int64_t hi = key.name == "square" ? sim::TargetSpec::kMaxSquare : sim::TargetSpec::kMaxBlocks;
-    if (n < 1 || n > hi) fail(v.where, fmt::format("{}: {} is out of range 1..{}", key.name, n, hi));
-    v.v = n;
+    sim::TargetSpec scratch;
+    if (const std::string problem = sim::set_target_key(scratch, key.name, *raw); !problem.empty())
+      fail(v.where, problem);
+    v.v = *raw;
     return v;
   }
   world::Params scratch;
-  if (!raw) fail(v.where, key.name + ": expected a single value");
   const std::string problem = world::set_param(scratch, key.name, *raw);
   if (!problem.empty()) fail(v.where, problem);
-  if (key.name == "algorithm" && algorithms::find_algorithm(scratch.algorithm) == nullptr)
-    fail(v.where,
-         "algorithm: unknown algorithm '" + scratch.algorithm + "' (known: " + algorithms::algorithm_names() + ")");
+  if (key.name == "algorithm")
+    if (const std::string unknown = algorithms::algorithm_problem(scratch.algorithm); !unknown.empty())
+      fail(v.where, unknown);
   v.v = world::get_param(scratch, key.name);
   return v;
 }

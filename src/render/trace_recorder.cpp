@@ -55,7 +55,8 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   trace_.caches = w.caches;
   trace_.robot_count = static_cast<std::int32_t>(w.robots.size());
   trace_.goal_blocks = sc.goal_blocks();
-  trace_.has_sides = algorithms::algorithm_named(sc.params.algorithm).has_side_states();
+  alg_ = &algorithms::algorithm_named(sc.params.algorithm);
+  trace_.has_sides = alg_->has_side_states();
   trace_.info["params"] = params_json(sc);
   last_robots_.assign(w.robots.size(), RobotMark{});
   before_last_robots_ = last_robots_;
@@ -206,7 +207,7 @@ void TraceRecorder::record_sites(const world::Scenario& sc, const world::World& 
     return;
   }
   std::int32_t n = 0;
-  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
+  const algorithms::Algorithm& alg = *alg_;
   if (alg.sites_are_local()) {
     // a site is a property of its own cell (Algorithm 2: every adjacent block would grant it)
     for (const Cell site : frontier_) n += alg.is_site(sc, w, site) ? 1 : 0;

@@ -12,11 +12,36 @@ std::string TargetSpec::name() const {
   return shape;
 }
 
+std::string set_target_key(TargetSpec& t, std::string_view key, const world::ParamValue& v) {
+  const std::string name(key);
+  if (key == "shape") {
+    const auto* s = std::get_if<std::string>(&v);
+    if (s == nullptr) return "shape: expected a string";
+    if (s->empty()) return "shape: empty file name";
+    t.shape = *s;
+    return {};
+  }
+  if (key != "square" && key != "blocks") return "'" + name + "' is not a target (square, blocks or shape)";
+  const std::int64_t hi = key == "square" ? TargetSpec::kMaxSquare : TargetSpec::kMaxBlocks;
+  std::int64_t n = 0;
+  if (const auto* i = std::get_if<std::int64_t>(&v))
+    n = *i;
+  else if (const auto* u = std::get_if<std::uint64_t>(&v))
+    n = *u > static_cast<std::uint64_t>(hi) ? hi + 1 : static_cast<std::int64_t>(*u);
+  else
+    return name + ": expected an integer";
+  if (n < 1 || n > hi) return name + ": " + std::to_string(n) + " is out of range 1.." + std::to_string(hi);
+  if (key == "square")
+    t.square = static_cast<int>(n);
+  else
+    t.blocks = n;
+  return {};
+}
+
 std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   if (t.given() != 1) return "give exactly one target: square N, blocks N or a shape file";
   const algorithms::Algorithm* alg = algorithms::find_algorithm(p.algorithm);
-  if (alg == nullptr)
-    return "algorithm: unknown algorithm '" + p.algorithm + "' (known: " + algorithms::algorithm_names() + ")";
+  if (alg == nullptr) return algorithms::algorithm_problem(p.algorithm);
   if (t.blocks > 0 && p.caches > 0)
     return "caches: caches need a finite target (square or shape); unbounded growth (blocks) would engulf them";
   if (!t.shape.empty() && !alg->builds_shapes())

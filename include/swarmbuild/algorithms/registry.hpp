@@ -19,6 +19,9 @@ namespace swarmbuild::algorithms {
 /// The algorithm registered as `name`. Throws std::invalid_argument naming the known ones.
 [[nodiscard]] const Algorithm& algorithm_named(std::string_view name);
 
+/// "algorithm: unknown algorithm 'NAME' (known: ...)" when `name` is not registered, else empty.
+[[nodiscard]] std::string algorithm_problem(std::string_view name);
+
 /// Every registered algorithm: the built-in ones first, in their listed order.
 [[nodiscard]] std::vector<const Algorithm*> all_algorithms();
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/render/frame.hpp"
 #include "swarmbuild/render/trace.hpp"
 #include "swarmbuild/sim/observer.hpp"
@@ -26,6 +27,8 @@ class TraceRecorder final : public sim::Observer {
   [[nodiscard]] const Trace& trace() const { return trace_; }
 
  private:
+  /// The run's algorithm, looked up once in on_start.
+  const algorithms::Algorithm* alg_ = nullptr;
   void record_frame(const world::Scenario& sc, const world::World& w);
   void record_robots(const world::World& w);
   void record_blocks(const world::World& w);

@@ -4,6 +4,7 @@
 /// experiments all construct their runs through these functions.
 
 #include <string>
+#include <string_view>
 
 #include "swarmbuild/world/scenario.hpp"
 
@@ -22,6 +23,10 @@ struct TargetSpec {
   /// "square 21", "unbounded, 500 blocks", or the shape file's path.
   [[nodiscard]] std::string name() const;
 };
+
+/// Sets target key `key` (square, blocks or shape) of `t` to `v`, as configs and summaries give
+/// it; returns the problem ("square: 0 is out of range 1..4096") or the empty string.
+[[nodiscard]] std::string set_target_key(TargetSpec& t, std::string_view key, const world::ParamValue& v);
 
 /// What is wrong with building `t` with `p`, in one line, or the empty string: exactly one
 /// target, a registered algorithm, caches only with a finite target, a shape file only for an
