@@ -30,7 +30,7 @@ std::string set_target_key(TargetSpec& t, std::string_view key, const world::Par
     n = *u > static_cast<std::uint64_t>(hi) ? hi + 1 : static_cast<std::int64_t>(*u);
   else
     return name + ": expected an integer";
-  if (n < 1 || n > hi) return name + ": " + std::to_string(n) + " is out of range 1.." + std::to_string(hi);
+  if (n < 1 || n > hi) return name + ": " + world::value_text(v) + " is out of range 1.." + std::to_string(hi);
   if (key == "square")
     t.square = static_cast<int>(n);
   else
