@@ -93,7 +93,7 @@ TEST_F(Config, BadConfigsNameTheFileAndThePlace) {
   r = run("run --config huge.json");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: huge.json: square: 99999 is out of range 1..4096\n");
-    write("broken.json", "{\"square\": 9,\n \"robots\": }");
+  write("broken.json", "{\"square\": 9,\n \"robots\": }");
   r = run("run --config broken.json");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.rfind("error: broken.json:2:", 0), 0U) << r.err;
