@@ -82,13 +82,18 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
 bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& target, std::string& error) {
   world::Params p;
   if (!resolve_options(o, target, p, error)) return false;
+  if (o.disassemble && target.given() != 1) {
+    error = "disassemble: give exactly one of --shape FILE or --square N";
+    return false;
+  }
   if (target.given() != 1) {
     error = target.given() == 0 && !o.config.empty()
                 ? "run: " + o.config + " names no target; give one of --shape FILE, --square N or --blocks N"
                 : "run: give exactly one of --shape FILE, --square N or --blocks N";
     return false;
   }
-  if (std::string problem = sim::combination_problem(target, p); !problem.empty()) {
+  if (std::string problem = o.disassemble ? sim::disassembly_problem(target, p) : sim::combination_problem(target, p);
+      !problem.empty()) {
     error = as_option_message(problem);
     return false;
   }
@@ -111,6 +116,17 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
   }
   sc = sim::shape_scenario(std::move(t.shape), p);
   return true;
+}
+
+/// The one-line report of a run (not with --quiet or --json -).
+void print_report(const std::string& name, const experiments::Summary& s, double seconds) {
+  const char* outcome =
+      s.completed ? (s.disassembly ? "disassembled" : "completed") : (s.stuck ? "stuck" : "stopped at the step bound");
+  const std::string blocks = s.disassembly ? fmt::format("{} of {} blocks removed", s.removed_blocks, s.initial_blocks)
+                                           : fmt::format("{} of {} blocks", s.structure_blocks, s.target_blocks);
+  std::printf("%s: %s after %lld steps, %s, %d robots, %s blocks, %.2f s%s\n", name.c_str(), outcome,
+              static_cast<long long>(s.steps), blocks.c_str(), s.params.robots, s.params.algorithm.c_str(), seconds,
+              s.stuck ? (" (" + s.stuck_reason + ")").c_str() : "");
 }
 
 }  // namespace
@@ -146,18 +162,10 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
   });
 }
 
-void add_run_options(CLI::App& run, RunOptions& o) {
-  run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)")
-      ->check(non_empty());
-  run.add_option("--square", o.target.square,
-                 "An N x N square target, marker at its centre (fenced square for inert blocks)")
-      ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
-  run.add_option("--blocks", o.target.blocks, "Unbounded growth until N blocks (marker included) are placed")
-      ->check(CLI::Range(std::int64_t{1}, sim::TargetSpec::kMaxBlocks));
-  run.add_option("--config", o.config,
-                 "Read the target and parameters from FILE: a TOML run config or a JSON summary written by --json "
-                 "(options given here override it)")
-      ->check(non_empty());
+namespace {
+
+/// The options every run-like command shares, after its target options.
+void add_common_run_options(CLI::App& run, RunOptions& o) {
   add_param_options(run, o.params, o.param_options);
   run.add_option("--json", o.json_file, "Write the summary as JSON to FILE, or '-' for standard output")
       ->check(non_empty());
@@ -170,6 +178,32 @@ void add_run_options(CLI::App& run, RunOptions& o) {
       ->capture_default_str();
   run.add_flag("--quiet", o.quiet, "Print nothing but what --json asks for");
   add_render_options(run, o.render);
+}
+
+}  // namespace
+
+void add_run_options(CLI::App& run, RunOptions& o) {
+  run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)")
+      ->check(non_empty());
+  run.add_option("--square", o.target.square,
+                 "An N x N square target, marker at its centre (fenced square for inert blocks)")
+      ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
+  run.add_option("--blocks", o.target.blocks, "Unbounded growth until N blocks (marker included) are placed")
+      ->check(CLI::Range(std::int64_t{1}, sim::TargetSpec::kMaxBlocks));
+  run.add_option("--config", o.config,
+                 "Read the target and parameters from FILE: a TOML run config or a JSON summary written by --json "
+                 "(options given here override it)")
+      ->check(non_empty());
+  add_common_run_options(run, o);
+}
+
+void add_disassemble_options(CLI::App& cmd, RunOptions& o) {
+  o.disassemble = true;
+  cmd.add_option("--shape", o.target.shape, "The completed structure to take apart: a shape file (docs/shape-files.md)")
+      ->check(non_empty());
+  cmd.add_option("--square", o.target.square, "An N x N square structure, marker at its centre")
+      ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
+  add_common_run_options(cmd, o);
 }
 
 int command_run(const RunOptions& o) {
@@ -191,12 +225,13 @@ int command_run(const RunOptions& o) {
                             {"--snapshots", o.render.snapshots_dir},
                             {"--config", o.config},
                             {"--shape", target.shape}});
-    render::check_outputs(o.render, alg.has_side_states());
+    render::check_outputs(o.render, alg.has_side_states() && !o.disassemble);
     if (!o.json_file.empty()) output::check_writable(o.json_file);
     if (!o.final_file.empty()) output::check_writable(o.final_file);
   } catch (const output::OutputError& e) {
     return fail(e.what());
   }
+  sc.disassemble = o.disassemble;
   world::World w = sim::make_world(sc);
   // pictures of a finite target have their size before the run: refuse one too large now
   if (o.render.any() && sc.target.bounded()) {
@@ -222,20 +257,14 @@ int command_run(const RunOptions& o) {
   // all the outputs or none: what was written before a failing one is taken back
   output::Journal journal;
   try {
-    if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.block_cells()));
+    if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.structure_cells()));
     if (!o.json_file.empty()) output::write_file_atomic(o.json_file, j.dump(2) + "\n");
     if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
   } catch (const output::OutputError& e) {
     journal.rollback();
     return fail(e.what());
   }
-  if (!o.quiet && o.json_file != "-") {
-    std::printf("%s: %s after %lld steps, %lld of %lld blocks, %d robots, %s blocks, %.2f s%s\n", name.c_str(),
-                s.completed ? "completed" : (s.stuck ? "stuck" : "stopped at the step bound"),
-                static_cast<long long>(s.steps), static_cast<long long>(s.structure_blocks),
-                static_cast<long long>(s.target_blocks), s.params.robots, s.params.algorithm.c_str(), seconds,
-                s.stuck ? (" (" + s.stuck_reason + ")").c_str() : "");
-  }
+  if (!o.quiet && o.json_file != "-") print_report(name, s, seconds);
   return 0;
 }
 
@@ -260,7 +289,7 @@ int command_demo(const DemoOptions& o) {
   const std::string final_path = (std::filesystem::path(o.out) / "final.txt").string();
   const std::string json_path = (std::filesystem::path(o.out) / "summary.json").string();
   try {
-    output::write_file_atomic(final_path, io::to_text_grid(w.block_cells()));
+    output::write_file_atomic(final_path, io::to_text_grid(w.structure_cells()));
     output::write_file_atomic(json_path, j.dump(2) + "\n");
   } catch (const output::OutputError& e) {
     return fail(e.what());

@@ -26,6 +26,8 @@ struct RunOptions {
   double watch_fps = 30.0;
   bool quiet = false;
   render::RenderOptions render;
+  /// `swarmbuild disassemble`: start from the completed target and take it apart (§7.1).
+  bool disassemble = false;
 };
 
 struct DemoOptions {
@@ -37,6 +39,8 @@ struct DemoOptions {
 /// message_delay, with its range, default and help; booleans are flags.
 void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::string, CLI::Option*>& options);
 void add_run_options(CLI::App& run, RunOptions& o);
+/// The options of `swarmbuild disassemble`: those of run but --blocks and --config.
+void add_disassemble_options(CLI::App& cmd, RunOptions& o);
 int command_run(const RunOptions& o);
 int command_demo(const DemoOptions& o);
 int command_shape_check(const std::string& file);

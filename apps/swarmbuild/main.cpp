@@ -87,6 +87,11 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Simulate a swarm building one target");
   add_run_options(*run, run_opts);
 
+  RunOptions disassemble_opts;
+  CLI::App* disassemble = app.add_subcommand(
+      "disassemble", "Simulate a swarm taking a completed structure apart, block by block (paper §7.1)");
+  add_disassemble_options(*disassemble, disassemble_opts);
+
   DemoOptions demo_opts;
   CLI::App* demo =
       app.add_subcommand("demo", "Build the MIT logo of the paper's Fig. 7 with 30 robots (no arguments needed)");
@@ -129,6 +134,7 @@ int main(int argc, char** argv) {
   }
   const auto run_command = [&]() -> int {
     if (run->parsed()) return command_run(run_opts);
+    if (disassemble->parsed()) return command_run(disassemble_opts);
     if (demo->parsed()) return command_demo(demo_opts);
     if (check->parsed()) return command_shape_check(check_file);
     if (algorithms->parsed()) return command_algorithms();

@@ -42,6 +42,8 @@ const char* to_string(Action a) {
       return "wait";
     case Action::leave:
       return "leave";
+    case Action::remove:
+      return "remove";
   }
   return "?";
 }

@@ -39,19 +39,11 @@ bool segment_contiguous(const world::Scenario& sc, const world::World& w, Cell c
   return runs <= 1;
 }
 
-std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w) {
-  std::vector<std::string> out;
-  const auto& cells = w.block_cells();
-  if (cells.empty() || cells.front() != Cell{0, 0}) out.emplace_back("the marker block is missing");
-  // every block in the target, and every segment through it contiguous
-  for (const Cell c : cells) {
-    if (!sc.target.contains(c)) out.push_back(fmt::format("block at ({}, {}) lies outside the target", c.x, c.y));
-    for (const Axis a : {Axis::row, Axis::column})
-      if (!segment_contiguous(sc, w, c, a))
-        out.push_back(
-            fmt::format("the {} segment through ({}, {}) has a gap", a == Axis::row ? "row" : "column", c.x, c.y));
-  }
-  // the structure is one connected piece
+namespace {
+
+/// The blocks 4-connected to the marker's cell (none when the marker's block is gone).
+std::size_t reach_from_marker(const world::World& w) {
+  if (!w.has_block(Cell{0, 0})) return 0;
   std::unordered_set<Cell> seen{Cell{0, 0}};
   std::deque<Cell> queue{Cell{0, 0}};
   while (!queue.empty()) {
@@ -62,9 +54,53 @@ std::vector<std::string> check_invariants(const world::Scenario& sc, const world
       if (w.has_block(n) && seen.insert(n).second) queue.push_back(n);
     }
   }
-  if (seen.size() != cells.size())
+  return seen.size();
+}
+
+}  // namespace
+
+std::vector<std::string> check_connected(const world::World& w) {
+  std::vector<std::string> out;
+  if (w.block_count() == 0) return out;
+  if (!w.has_block(Cell{0, 0})) {
+    out.push_back(fmt::format("the marker's block was removed with {} blocks left", w.block_count()));
+    return out;
+  }
+  const std::size_t reached = reach_from_marker(w);
+  if (reached != w.block_count())
     out.push_back(
-        fmt::format("structure is not connected: {} of {} blocks reach the marker", seen.size(), cells.size()));
+        fmt::format("structure is not connected: {} of {} blocks reach the marker", reached, w.block_count()));
+  return out;
+}
+
+void ConnectivityChecker::on_remove(const world::Scenario& /*sc*/, const world::World& w, world::RobotId robot,
+                                    world::BlockId /*block*/, Cell c) {
+  for (std::string& v : check_connected(w))
+    if (violations_.size() < 50)
+      violations_.push_back(fmt::format("step {}: robot {} removed ({}, {}): {}", w.step, robot.value, c.x, c.y, v));
+}
+
+void ConnectivityChecker::on_step(const world::Scenario& /*sc*/, const world::World& w) {
+  for (std::string& v : check_connected(w))
+    if (violations_.size() < 50) violations_.push_back(fmt::format("after step {}: {}", w.step, v));
+}
+
+std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w) {
+  std::vector<std::string> out;
+  const std::vector<Cell> cells = w.structure_cells();
+  if (!w.has_block(Cell{0, 0})) out.emplace_back("the marker block is missing");
+  // every block in the target, and every segment through it contiguous
+  for (const Cell c : cells) {
+    if (!sc.target.contains(c)) out.push_back(fmt::format("block at ({}, {}) lies outside the target", c.x, c.y));
+    for (const Axis a : {Axis::row, Axis::column})
+      if (!segment_contiguous(sc, w, c, a))
+        out.push_back(
+            fmt::format("the {} segment through ({}, {}) has a gap", a == Axis::row ? "row" : "column", c.x, c.y));
+  }
+  // the structure is one connected piece
+  const std::size_t reached = reach_from_marker(w);
+  if (reached != cells.size())
+    out.push_back(fmt::format("structure is not connected: {} of {} blocks reach the marker", reached, cells.size()));
   // no refused attachment
   if (w.counters.refused_attachments > 0)
     out.push_back(fmt::format("{} attachments broke the rule of Fig. 2", w.counters.refused_attachments));

@@ -58,10 +58,12 @@ bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
   const std::int64_t idle = w.step - w.counters.last_attach_step;
   if (sc.params.stall_steps > 0 && w.counters.quiet_steps > sc.params.stall_steps) {
     if (reason)
-      *reason = "no block attached for " + std::to_string(sc.params.stall_steps) + " steps with no message in flight";
+      *reason = std::string(sc.disassemble ? "no block removed for " : "no block attached for ") +
+                std::to_string(sc.params.stall_steps) + " steps with no message in flight";
     return true;
   }
-  if (idle < 64 || sim::complete(sc, w)) return false;
+  // a disassembly has no sites to grant: only the stall clock can tell
+  if (sc.disassemble || idle < 64 || sim::complete(sc, w)) return false;
   if (!w.messages.empty() || !w.immediate.empty()) return false;
   for (const world::Robot& r : w.robots)
     if (r.phase == world::RobotPhase::attaching) return false;
@@ -75,6 +77,7 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
   const std::int64_t max_steps = sc.params.max_steps > 0 ? sc.params.max_steps : sim::default_max_steps(sc);
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   Summary s;
+  const auto blocks_at_start = static_cast<std::int64_t>(w.block_count());
   while (!sim::complete(sc, w) && w.step < max_steps) {
     sim::step(sc, alg, w, observers);
     // stop conditions are observers too
@@ -106,6 +109,11 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
                                                          : 0.0;
   s.params = sc.params;
   s.block_limit = sc.block_limit;
+  s.disassembly = sc.disassemble;
+  s.initial_blocks = blocks_at_start;
+  s.removed_blocks = w.counters.removals;
+  s.remaining_blocks = static_cast<std::int64_t>(w.block_count());
+  s.refused_removals = w.counters.refused_removals;
   for (sim::Observer* o : observers) o->on_finish(sc, w);
   return s;
 }

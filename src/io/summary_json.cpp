@@ -32,6 +32,13 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
       s, [&](const experiments::ResultInfo& info, const auto& v) { j[std::string(info.name)] = json_value(v); });
   if (s.stuck) j["stuck_reason"] = s.stuck_reason;
   if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
+  if (s.disassembly) {
+    j["task"] = "disassemble";
+    j["initial_blocks"] = s.initial_blocks;
+    j["removed_blocks"] = s.removed_blocks;
+    j["remaining_blocks"] = s.remaining_blocks;
+    j["refused_removals"] = s.refused_removals;
+  }
   params_to_json(s.params, j);
   if (spec) target_to_json(*spec, j);
   j["target"] = target;

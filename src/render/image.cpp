@@ -32,6 +32,11 @@ using lattice::Cell;
 
 namespace {
 
+/// A robot in the act of attaching or removing a block (drawn light grey).
+bool busy(const RobotMark& r) {
+  return r.phase == world::RobotPhase::attaching || r.phase == world::RobotPhase::removing;
+}
+
 // --- cairo handles that clean up after themselves
 
 struct SurfaceDeleter {
@@ -106,14 +111,14 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
   const double g = sides ? std::max(edge_px(st.cell_px), std::round(st.cell_px * 0.1)) : edge_px(st.cell_px);
   for (std::size_t b = 0; b < nblocks; ++b) {
     const Cell c = t.blocks[b].cell;
-    if (v.contains(c)) cairo_rectangle(cr, px(c), py(c), cs, cs);
+    if (v.contains(c) && t.shows(b, f.step)) cairo_rectangle(cr, px(c), py(c), cs, cs);
   }
   set_colour(cr, palette::kBlockEdge);
   cairo_fill(cr);
   if (!sides) {
     for (std::size_t b = 0; b < nblocks; ++b) {
       const Cell c = t.blocks[b].cell;
-      if (v.contains(c)) cairo_rectangle(cr, px(c) + g, py(c) + g, cs - 2 * g, cs - 2 * g);
+      if (v.contains(c) && t.shows(b, f.step)) cairo_rectangle(cr, px(c) + g, py(c) + g, cs - 2 * g, cs - 2 * g);
     }
     set_colour(cr, palette::kBlock);
     cairo_fill(cr);
@@ -122,7 +127,7 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
     for (int state = 0; state < 4; ++state) {
       for (std::size_t b = 0; b < nblocks; ++b) {
         const Cell c = t.blocks[b].cell;
-        if (!v.contains(c)) continue;
+        if (!v.contains(c) || !t.shows(b, f.step)) continue;
         const double x0 = px(c) + g, y0 = py(c) + g, x1 = px(c) + cs - g, y1 = py(c) + cs - g;
         const double cx = px(c) + cs / 2, cy = py(c) + cs / 2;
         for (const lattice::Dir d : lattice::kAllDirs) {
@@ -155,7 +160,7 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
     // the diagonals that part the four sides
     for (std::size_t b = 0; b < nblocks; ++b) {
       const Cell c = t.blocks[b].cell;
-      if (!v.contains(c)) continue;
+      if (!v.contains(c) || !t.shows(b, f.step)) continue;
       const double x0 = px(c) + g, y0 = py(c) + g, x1 = px(c) + cs - g, y1 = py(c) + cs - g;
       cairo_move_to(cr, x0, y0);
       cairo_line_to(cr, x1, y1);
@@ -167,7 +172,7 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
     cairo_stroke(cr);
   }
   // the marker: a small dark dot on the seed block (white-ringed over the side states)
-  if (nblocks > 0 && v.contains(Cell{0, 0})) {
+  if (nblocks > 0 && t.shows(0, f.step) && v.contains(Cell{0, 0})) {
     cairo_new_sub_path(cr);
     cairo_arc(cr, px(Cell{0, 0}) + cs / 2, py(Cell{0, 0}) + cs / 2, cs * 0.14, 0, 2 * M_PI);
     set_colour(cr, palette::kInk);
@@ -198,7 +203,7 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
   for (const bool attaching : {false, true}) {
     bool any_ring = false;
     for (const RobotMark& r : f.robots) {
-      if (!r.on_grid || !v.contains(r.pos) || (r.phase == world::RobotPhase::attaching) != attaching) continue;
+      if (!r.on_grid || !v.contains(r.pos) || busy(r) != attaching) continue;
       const double cx = px(r.pos) + cs / 2, cy = py(r.pos) + cs / 2;
       if (r.carrying || attaching) {
         cairo_new_sub_path(cr);
@@ -211,7 +216,7 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
     cairo_fill(cr);
     if (!any_ring) continue;
     for (const RobotMark& r : f.robots) {
-      if (!r.on_grid || !v.contains(r.pos) || r.carrying || r.phase == world::RobotPhase::attaching) continue;
+      if (!r.on_grid || !v.contains(r.pos) || r.carrying || busy(r)) continue;
       cairo_new_sub_path(cr);
       cairo_arc(cr, px(r.pos) + cs / 2, py(r.pos) + cs / 2, cs * 0.34, 0, 2 * M_PI);
     }
@@ -256,8 +261,8 @@ std::vector<KeyItem> key_items(const Trace& t, const ImageStyle& st) {
   }
   k.push_back({Key::marker, "marker"});
   k.push_back({Key::robot, "robot with a block"});
-  if (!t.caches.empty()) k.push_back({Key::empty, "robot without a block"});
-  k.push_back({Key::attaching, "robot attaching"});
+  if (!t.caches.empty() || t.has_removals) k.push_back({Key::empty, "robot without a block"});
+  k.push_back({Key::attaching, t.has_removals ? "robot attaching or removing" : "robot attaching"});
   if (t.target.bounded()) {
     k.push_back({Key::to_build, "still to build"});
     k.push_back({Key::never, "never built"});
@@ -410,8 +415,8 @@ double legend(cairo_t* cr, const Trace& t, const ImageStyle& st, const std::stri
 }
 
 std::string status_line(const Trace& t, const Frame& f) {
-  return fmt::format("step {}  \u00b7  {} of {} blocks  \u00b7  {} carrying  \u00b7  {} sites", f.step, f.blocks,
-                     t.goal_blocks, f.carrying(), f.available_sites);
+  return fmt::format("step {}  \u00b7  {} of {} blocks  \u00b7  {} carrying  \u00b7  {} sites", f.step,
+                     f.in_structure(), t.goal_blocks, f.carrying(), f.available_sites);
 }
 
 /// The widest status line any frame of `t` can have, so every snapshot of a run is one size.
@@ -541,7 +546,7 @@ std::string panel_image(const Trace& t, std::span<const Frame> frames, int colum
       // each tile's step and block count beneath it
       use_font(cr, style);
       set_colour(cr, palette::kInk);
-      const std::string label = fmt::format("step {}  \u00b7  {} blocks", frames[i].step, frames[i].blocks);
+      const std::string label = fmt::format("step {}  \u00b7  {} blocks", frames[i].step, frames[i].in_structure());
       cairo_move_to(cr, x, y + p.map_height + fs * 1.15);
       cairo_show_text(cr, label.c_str());
     }

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstring>
@@ -132,8 +133,12 @@ nlohmann::json target_runs(const shape::Shape& s) {
   return runs;
 }
 
-/// Walks one frame of robot codes from `pos`; returns false when the stream is malformed.
-bool skip_robot_frame(const std::vector<std::uint8_t>& s, std::size_t& pos, std::int32_t robots) {
+/// The last robot phase a trace may name.
+constexpr world::RobotPhase kLastPhase = world::RobotPhase::returning;
+
+/// Walks one frame of robot codes from `pos` (a trace of format `version`), rewriting version 1
+/// state bytes into version 2's layout; returns false when the stream is malformed.
+bool skip_robot_frame(std::vector<std::uint8_t>& s, std::size_t& pos, std::int32_t robots, std::uint32_t version) {
   const auto varint = [&]() {
     for (int k = 0; k < 10; ++k) {
       if (pos >= s.size()) return false;
@@ -149,8 +154,14 @@ bool skip_robot_frame(const std::vector<std::uint8_t>& s, std::size_t& pos, std:
     if (move == robot_code::kJump && (!varint() || !varint())) return false;
     if ((code & robot_code::kState) != 0) {
       if (pos >= s.size()) return false;
-      const std::uint8_t st = s[pos++];
-      if ((st & 7U) > static_cast<std::uint8_t>(world::RobotPhase::idle) || st >= 32) return false;
+      std::uint8_t& st = s[pos++];
+      if (version == 1) {
+        // version 1: phase | carrying << 3 | on_grid << 4; read into version 2's layout
+        if ((st & 7U) > static_cast<std::uint8_t>(world::RobotPhase::idle) || st >= 32) return false;
+        st = static_cast<std::uint8_t>((st & 7U) | ((st & 8U) != 0 ? robot_state::kCarrying : 0U) |
+                                       ((st & 16U) != 0 ? robot_state::kOnGrid : 0U));
+      }
+      if ((st & robot_state::kPhaseMask) > static_cast<std::uint8_t>(kLastPhase) || st >= 64) return false;
     }
   }
   return true;
@@ -180,6 +191,19 @@ std::string encode_trace(const Trace& t) {
     sides.push_back(static_cast<char>((lattice::index(e.dir) << 2) | static_cast<int>(e.state)));
     prev = e.frame;
   }
+  // removals, in frame order: frame delta, block
+  std::vector<std::pair<std::int64_t, std::size_t>> gone;
+  for (std::size_t b = 0; b < t.blocks.size(); ++b)
+    if (t.blocks[b].removed >= 0) gone.emplace_back(t.blocks[b].removed, b);
+  std::sort(gone.begin(), gone.end());
+  std::string removals;
+  put_varint(removals, gone.size());
+  prev = 0;
+  for (const auto& [frame, b] : gone) {
+    put_varint(removals, static_cast<std::uint64_t>(frame - prev));
+    put_varint(removals, b);
+    prev = frame;
+  }
   std::string sites;
   std::int64_t last = 0;
   for (const std::int32_t s : t.sites) {
@@ -200,9 +224,13 @@ std::string encode_trace(const Trace& t) {
   for (const Cell c : t.caches) caches.push_back({c.x, c.y});
   h["caches"] = caches;
   h["view"] = {t.view.min.x, t.view.min.y, t.view.max.x, t.view.max.y};
-  h["body"] = {{"robots", robots.size()}, {"blocks", blocks.size()}, {"sides", sides.size()}, {"sites", sites.size()}};
+  h["body"] = {{"robots", robots.size()},
+               {"blocks", blocks.size()},
+               {"sides", sides.size()},
+               {"sites", sites.size()},
+               {"removals", removals.size()}};
   const std::string header = h.dump();
-  const std::string body = robots + blocks + sides + sites;
+  const std::string body = robots + blocks + sides + sites + removals;
   // magic, version, header, inflated size, deflated body
   std::string out(kMagic);
   put_u32(out, static_cast<std::uint32_t>(kTraceVersion));
@@ -218,15 +246,15 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
   if (bytes.substr(0, kMagic.size()) != kMagic) r.fail("it does not start with SWBTRACE");
   (void)r.take(kMagic.size());
   const std::uint32_t version = r.u32();
-  if (version != kTraceVersion)
-    throw TraceError(where + ": trace format version " + std::to_string(version) + ", this swarmbuild reads version " +
-                     std::to_string(kTraceVersion));
+  if (version != 1 && version != kTraceVersion)
+    throw TraceError(where + ": trace format version " + std::to_string(version) +
+                     ", this swarmbuild reads versions 1 to " + std::to_string(kTraceVersion));
   const std::string_view header_text = r.take(r.u32());
   const std::uint32_t raw_size = r.u32();
   const std::string_view packed = bytes.substr(r.pos());
   Trace t;
   // header
-  std::size_t n_robots = 0, n_blocks = 0, n_sides = 0, n_sites = 0;
+  std::size_t n_robots = 0, n_blocks = 0, n_sides = 0, n_sites = 0, n_removals = 0;
   try {
     const nlohmann::json h = nlohmann::json::parse(header_text);
     if (h.at("format") != "swarmbuild-trace") r.fail("wrong format name");
@@ -267,10 +295,14 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
     n_blocks = b.at("blocks").get<std::size_t>();
     n_sides = b.at("sides").get<std::size_t>();
     n_sites = b.at("sites").get<std::size_t>();
+    if (version >= 2) n_removals = b.at("removals").get<std::size_t>();
   } catch (const nlohmann::json::exception& e) {
     r.fail(std::string("bad header: ") + e.what());
   }
-  if (n_robots + n_blocks + n_sides + n_sites != raw_size) r.fail("section sizes do not add up");
+  // each size at most the body, so the sum cannot wrap
+  for (const std::size_t n : {n_robots, n_blocks, n_sides, n_sites, n_removals})
+    if (n > raw_size) r.fail("section sizes do not add up");
+  if (n_robots + n_blocks + n_sides + n_sites + n_removals != raw_size) r.fail("section sizes do not add up");
   // body
   const std::string body = inflate_bytes(packed, raw_size, r);
   t.robot_stream.assign(body.begin(), body.begin() + static_cast<std::ptrdiff_t>(n_robots));
@@ -311,11 +343,26 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
     if (s < 0 || s > std::numeric_limits<std::int32_t>::max()) sites.fail("site count out of range");
     t.sites.push_back(static_cast<std::int32_t>(s));
   }
-  if (!blocks.done() || !sides.done() || !sites.done()) r.fail("trailing bytes in a section");
+  Reader removals(std::string_view(body).substr(n_robots + n_blocks + n_sides + n_sites, n_removals), where);
+  if (n_removals > 0) {
+    const std::uint64_t nr = removals.varint();
+    if (nr > n_removals) removals.fail("too many removals");
+    frame = 0;
+    for (std::uint64_t i = 0; i < nr; ++i) {
+      frame += static_cast<std::int64_t>(removals.varint());
+      const std::uint64_t block = removals.varint();
+      if (block >= t.blocks.size() || frame >= t.frames || frame <= t.blocks[block].frame ||
+          t.blocks[block].removed >= 0)
+        removals.fail("removal out of range");
+      t.blocks[block].removed = frame;
+      t.has_removals = true;
+    }
+  }
+  if (!blocks.done() || !sides.done() || !sites.done() || !removals.done()) r.fail("trailing bytes in a section");
   // the robot stream must hold exactly one code per robot per frame
   std::size_t pos = 0;
   for (std::int64_t f = 0; f < t.frames; ++f)
-    if (!skip_robot_frame(t.robot_stream, pos, t.robot_count))
+    if (!skip_robot_frame(t.robot_stream, pos, t.robot_count, version))
       r.fail("robot stream malformed at frame " + std::to_string(f));
   if (pos != t.robot_stream.size()) r.fail("robot stream has trailing bytes");
   return t;

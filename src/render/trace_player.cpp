@@ -63,13 +63,18 @@ void TracePlayer::advance() {
     if ((code & robot_code::kState) != 0) {
       if (offset_ >= s.size()) throw TraceError("trace: robot stream ends early");
       const std::uint8_t st = s[offset_++];
-      r.phase = static_cast<world::RobotPhase>(st & 7U);
-      r.carrying = (st & 8U) != 0;
-      r.on_grid = (st & 16U) != 0;
+      r.phase = static_cast<world::RobotPhase>(st & robot_state::kPhaseMask);
+      r.carrying = (st & robot_state::kCarrying) != 0;
+      r.on_grid = (st & robot_state::kOnGrid) != 0;
     }
   }
   // blocks placed by this frame, and their sides' new states
   while (frame_.blocks < t_.blocks.size() && t_.blocks[frame_.blocks].frame <= f) ++frame_.blocks;
+  if (t_.has_removals) {
+    frame_.removed = 0;
+    for (std::size_t b = 0; b < frame_.blocks; ++b)
+      if (!t_.shows(b, f)) ++frame_.removed;
+  }
   if (t_.has_sides) {
     frame_.sides.resize(frame_.blocks, {world::SideState::open, world::SideState::open, world::SideState::open,
                                         world::SideState::open});

@@ -25,7 +25,8 @@ void put_zigzag(std::vector<std::uint8_t>& out, std::int64_t v) {
 }
 
 std::uint8_t state_byte(const RobotMark& m) {
-  return static_cast<std::uint8_t>(static_cast<unsigned>(m.phase) | (m.carrying ? 8U : 0U) | (m.on_grid ? 16U : 0U));
+  return static_cast<std::uint8_t>(static_cast<unsigned>(m.phase) | (m.carrying ? robot_state::kCarrying : 0U) |
+                                   (m.on_grid ? robot_state::kOnGrid : 0U));
 }
 
 /// 1..4 for a unit move east, north, west, south; 0 for anything else.
@@ -56,11 +57,13 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   trace_.robot_count = static_cast<std::int32_t>(w.robots.size());
   trace_.goal_blocks = sc.goal_blocks();
   alg_ = &algorithms::algorithm_named(sc.params.algorithm);
-  trace_.has_sides = alg_->has_side_states();
+  // a structure taken apart has no side states to show (the blocks never built it)
+  trace_.has_sides = alg_->has_side_states() && !sc.disassemble;
   trace_.info["params"] = params_json(sc);
   last_robots_.assign(w.robots.size(), RobotMark{});
   before_last_robots_ = last_robots_;
   attach_robots_.clear();
+  removed_.clear();
   blocks_at_start_ = w.block_count();
   last_blocks_ = 0;
   last_sides_.clear();
@@ -78,6 +81,11 @@ void TraceRecorder::on_attach(const world::Scenario& /*sc*/, const world::World&
   attach_robots_.push_back(static_cast<std::int32_t>(robot.value));
 }
 
+void TraceRecorder::on_remove(const world::Scenario& /*sc*/, const world::World& /*w*/, world::RobotId /*robot*/,
+                              world::BlockId block, lattice::Cell /*cell*/) {
+  removed_.push_back(block.value);
+}
+
 void TraceRecorder::on_step(const world::Scenario& sc, const world::World& w) { record_frame(sc, w); }
 
 void TraceRecorder::on_finish(const world::Scenario& /*sc*/, const world::World& w) {
@@ -87,7 +95,7 @@ void TraceRecorder::on_finish(const world::Scenario& /*sc*/, const world::World&
   record_robots(w);
   // the default view: the target, or the structure grown, with the caches and a margin
   lattice::Box view = trace_.target.bounded() ? trace_.target.bounds() : w.structure_bounds();
-  for (const Cell c : w.block_cells()) view.include(c);
+  for (const Cell c : w.block_cells()) view.include(c);  // removed ones too: they were shown
   for (const Cell c : w.caches) view.include(c);
   trace_.view = view.grown(3);
 }
@@ -104,6 +112,12 @@ void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& 
   const std::size_t first_new = last_blocks_;
   record_robots(w);
   record_blocks(w);
+  // blocks removed this step leave the picture from this frame on (trace blocks are world ids)
+  for (const std::uint32_t b : removed_) {
+    trace_.blocks[b].removed = trace_.frames;
+    trace_.has_removals = true;
+  }
+  removed_.clear();
   if (trace_.has_sides) record_sides(sc, w, first_new, changed);
   record_sites(sc, w, changed);
   last_counters_ = w.counters;

@@ -51,6 +51,15 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   return {};
 }
 
+std::string disassembly_problem(const TargetSpec& t, const world::Params& p) {
+  if (t.given() != 1 || t.blocks > 0) return "give exactly one structure to take apart: square N or a shape file";
+  const algorithms::Algorithm* alg = algorithms::find_algorithm(p.algorithm);
+  if (alg == nullptr) return algorithms::algorithm_problem(p.algorithm);
+  if (!alg->disassembles())
+    return "algorithm " + p.algorithm + ": its robots cannot take a structure apart; use communicative or inert";
+  return {};
+}
+
 world::Scenario square_scenario(int n, world::Params params) { return shape_scenario(shape::Shape::square(n), params); }
 
 world::Scenario unbounded_scenario(std::int64_t blocks, world::Params params) {

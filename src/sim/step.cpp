@@ -115,12 +115,16 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
   // the marker is the seed block of the structure
   const world::BlockId marker = w.add_block(Cell{0, 0});
   alg.on_attached(sc, w, marker);
+  // a disassembly starts from the completed structure (§7.1)
+  if (sc.disassemble)
+    for (const Cell c : sc.target.cells())
+      if (c != Cell{0, 0}) w.add_block(c);
   w.robots.resize(static_cast<std::size_t>(std::max(0, sc.params.robots)));
   if (sc.params.caches <= 0) {
-    // L = 0: every robot holds a block and enters from the circle
+    // L = 0: every robot holds a block (empty-handed to take one away) and enters from the circle
     for (Robot& r : w.robots) {
       r.phase = RobotPhase::outside;
-      r.carrying = true;
+      r.carrying = !sc.disassemble;
     }
     return w;
   }
@@ -131,7 +135,7 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
   for (std::size_t i = 0; i < w.robots.size(); ++i) {
     const Cell c = random_workspace_cell(w, radius, keep_out.grown(-2));
     w.put_robot(RobotId{static_cast<std::uint32_t>(i)}, c);
-    w.robots[i].phase = RobotPhase::to_cache;
+    w.robots[i].phase = sc.disassemble ? RobotPhase::approach : RobotPhase::to_cache;
     w.robots[i].carrying = false;
     w.robots[i].cache = nearest_cache(w, c);
     w.robots[i].origin = c;
@@ -140,6 +144,7 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
 }
 
 bool complete(const Scenario& sc, const World& w) {
+  if (sc.disassemble) return w.block_count() == 0;
   return static_cast<std::int64_t>(w.block_count()) >= sc.goal_blocks();
 }
 

@@ -35,6 +35,16 @@ const char* to_string(MessageKind k) {
       return "close";
     case MessageKind::attached:
       return "attached";
+    case MessageKind::pin_ask:
+      return "pin_ask";
+    case MessageKind::pin_hold:
+      return "pin_hold";
+    case MessageKind::pin_back:
+      return "pin_back";
+    case MessageKind::pin_answer:
+      return "pin_answer";
+    case MessageKind::pin_none:
+      return "pin_none";
   }
   return "?";
 }
@@ -55,6 +65,12 @@ const char* to_string(RobotPhase p) {
       return "picking";
     case RobotPhase::idle:
       return "idle";
+    case RobotPhase::seek:
+      return "seek";
+    case RobotPhase::removing:
+      return "removing";
+    case RobotPhase::returning:
+      return "returning";
   }
   return "?";
 }
@@ -64,12 +80,33 @@ BlockId World::add_block(Cell c) {
   const BlockId id{static_cast<std::uint32_t>(block_cells_.size())};
   block_cells_.push_back(c);
   placed_steps_.push_back(step);
+  removed_steps_.push_back(-1);
+  ++block_count_;
   sides.emplace_back();
   const std::int64_t i = slot(c);
   block_grid_.at_index(i) = static_cast<std::int32_t>(id.value);
   occupancy_.at_index(i) |= kBlockFlag;
   structure_bounds_.include(c);
   return id;
+}
+
+void World::remove_block(BlockId b) {
+  assert(b.valid() && !removed(b));
+  const Cell c = block_cells_[b.value];
+  const std::int64_t i = occupancy_.index(c);
+  block_grid_.at_index(i) = -1;
+  occupancy_.at_index(i) &= static_cast<std::uint8_t>(~kBlockFlag);
+  removed_steps_[b.value] = step;
+  --block_count_;
+  // the box is kept: it bounds where blocks have been, which is all its users need
+}
+
+std::vector<Cell> World::structure_cells() const {
+  std::vector<Cell> out;
+  out.reserve(block_count_);
+  for (std::size_t i = 0; i < block_cells_.size(); ++i)
+    if (removed_steps_[i] < 0) out.push_back(block_cells_[i]);
+  return out;
 }
 
 std::int64_t World::grow_to_hold(Cell c) {
@@ -132,6 +169,14 @@ bool attachment_legal(const World& w, Cell c) {
     if (!here && !w.has_block(lattice::neighbour(c, lattice::left_of(d)))) two_free = true;
   }
   return touches && two_free;
+}
+
+bool removal_legal(const World& w, Cell c) {
+  if (!w.has_block(c)) return false;
+  // two adjacent sides free: as for an attachment, once the block itself is out of the way
+  for (const Dir d : lattice::kAllDirs)
+    if (!w.has_block(lattice::neighbour(c, d)) && !w.has_block(lattice::neighbour(c, lattice::left_of(d)))) return true;
+  return false;
 }
 
 }  // namespace swarmbuild::world

@@ -23,12 +23,13 @@ function swarmbuild(...args) {
   return execFileSync(BIN, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 }
 
-/// A run with a replay page, a trace file and its JSON summary.
-function record(name, ...args) {
+/// A run with a replay page, a trace file and its JSON summary (`command` run or disassemble).
+function recordCommand(command, name, ...args) {
   const files = { html: join(work, name + '.html'), trace: join(work, name + '.swbtrace'), json: join(work, name + '.json') };
-  swarmbuild('run', ...args, '--quiet', '--json', files.json, '--html', files.html, '--trace', files.trace);
+  swarmbuild(command, ...args, '--quiet', '--json', files.json, '--html', files.html, '--trace', files.trace);
   return { ...files, summary: JSON.parse(readFileSync(files.json, 'utf8')) };
 }
+const record = (name, ...args) => recordCommand('run', name, ...args);
 
 let context;
 before(async () => {
@@ -95,6 +96,29 @@ test('a replay plays to its end and the last frame holds the run summary', async
   await page.screenshot({ path: join(ARTIFACTS, 'replay-final.png') });
   assert.deepEqual(errors, []);
   assert.deepEqual(external, []);
+  await page.close();
+});
+
+test('a disassembly replays from the whole structure to nothing, the marker last', async () => {
+  const apart = recordCommand('disassemble', 'apart9', '--square', '9', '--robots', '12', '--seed', '2', '--attach-time', '2');
+  const { page, errors } = await open(apart.html);
+  const frames = await api(page, () => window.swarmbuild.frames);
+  assert.equal(frames, apart.summary.steps + 1);
+  // frame 0: all 81 blocks, white
+  assert.equal((await api(page, () => window.swarmbuild.counters())).blocks, 81);
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [255, 255, 255]);
+  // one frame before the end only the marker is left; at the end nothing, the cells dark grey again
+  await api(page, () => window.swarmbuild.seek(window.swarmbuild.frames - 2));
+  assert.equal((await api(page, () => window.swarmbuild.counters())).blocks, 1);
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [64, 64, 64]);
+  await api(page, () => window.swarmbuild.seek(window.swarmbuild.frames - 1));
+  assert.equal((await api(page, () => window.swarmbuild.counters())).blocks, 0);
+  assert.equal(await page.textContent('#c-blocks'), '0 / 81');
+  // scrubbing back brings the blocks back
+  await api(page, () => window.swarmbuild.seek(0));
+  assert.equal((await api(page, () => window.swarmbuild.counters())).blocks, 81);
+  await page.screenshot({ path: join(ARTIFACTS, 'replay-disassembly.png') });
+  assert.deepEqual(errors, []);
   await page.close();
 });
 

@@ -40,6 +40,9 @@ enum class Action : std::uint8_t {
            ///< cell is in the target (a refusal is counted, never done)
   wait,    ///< stay put this turn
   leave,   ///< leave the structure and come back later from the entry circle, block in hand
+  remove,  ///< (disassembly, §7.1) grip the block one step in RobotTurn::remove_dir and pull it
+           ///< out over A steps; the world refuses it unless it can slide out (a refusal is
+           ///< counted, never done)
 };
 [[nodiscard]] const char* to_string(Action a);
 
@@ -52,6 +55,11 @@ struct RobotTurn {
   /// The block the robot touches one step in direction `d`, to ask it (Algorithm 2, part B).
   /// Precondition: view.block(d).
   [[nodiscard]] BlockId touching(Dir d) const { return world.block_beside(robot, d); }
+  /// The eight cells around the block one step in direction `d` (an inert-block robot senses
+  /// them to judge a removal, §7.1), as a view centred on that block.
+  [[nodiscard]] LocalView around(Dir d) const { return look(scenario, world, lattice::neighbour(robot.pos, d), false); }
+  /// Out, for Action::remove: the side of the robot's cell holding the block to remove.
+  Dir remove_dir = Dir::east;
 };
 
 /// A construction algorithm: a robot rule and a block rule, plus what experiments ask of it.
@@ -84,6 +92,17 @@ class Algorithm {
   /// runs the engine through this interface; a `final` algorithm class may override it with
   /// `engine_step(*this, sc, w, observers)` to have its rules inlined (the built-in ones do).
   virtual void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const;
+
+  // --- disassembly (§7.1, docs/disassembly.md)
+  /// Its robots can take a structure apart (swarmbuild disassemble).
+  [[nodiscard]] virtual bool disassembles() const { return false; }
+  /// Decides the action of a robot without a block at a perimeter cell during a disassembly:
+  /// remove (setting turn.remove_dir), follow, wait or leave. Default: follow.
+  [[nodiscard]] virtual Action at_perimeter_empty(RobotTurn& /*turn*/) const { return Action::follow; }
+  /// The moment a robot that gripped block `b` A steps ago pulls it out: whether it still may
+  /// (inert: the robot senses the eight cells again; communicative: the block's grant holds).
+  /// The world has checked that it can slide out. Default: yes.
+  [[nodiscard]] virtual bool confirm_removal(const Scenario& /*sc*/, World& /*w*/, BlockId /*b*/) const { return true; }
 
   // --- blocks
   /// Block `b` has just joined the structure (the marker when the world is built).

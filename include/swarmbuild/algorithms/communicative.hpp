@@ -75,6 +75,23 @@ void deliver_due(const Scenario& sc, World& w);
 /// attachment is permissible"). Each site once, in no particular order.
 [[nodiscard]] std::vector<lattice::Cell> grantable_sites(const Scenario& sc, const World& w);
 
+/// Puts message `m` in flight to m.to, one hop (delivered at once with message_delay 0).
+void send(const Scenario& sc, World& w, world::Message m);
+/// Delivers the messages of delay 0 (World::immediate) until none is left.
+void drain_immediate(const Scenario& sc, World& w);
+
+// --- disassembly (§7.1, docs/disassembly.md): the blocks decide whether they may go
+/// Steps a pin lasts: long enough for the answer to travel back (two hops), a robot to notice
+/// the grant and pull the block out over A steps, with two steps to spare.
+[[nodiscard]] std::int64_t pin_lease(const Scenario& sc);
+/// Block `b`'s answer to a robot asking to remove it: yes (pull it out now), no, or wait (it has
+/// asked its diagonal block to stay, and the answer is on its way). May send messages.
+[[nodiscard]] Answer removal_answer(const Scenario& sc, World& w, BlockId b);
+/// At the moment a robot pulls `b` out: the block's grant still holds (or it needs none).
+[[nodiscard]] bool removal_granted(const Scenario& sc, World& w, BlockId b);
+/// Delivers one pin message (kinds pin_ask .. pin_answer) to its block.
+void handle_removal_message(const Scenario& sc, World& w, const world::Message& m);
+
 /// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
 enum class Decision : std::uint8_t { attach, wait, move };
 [[nodiscard]] Decision decide(bool any_no, bool any_wait, bool any_block);

@@ -28,6 +28,7 @@
 
 #include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/algorithms/removal.hpp"
 #include "swarmbuild/world/observer.hpp"
 #include "swarmbuild/world/physics.hpp"
 
@@ -39,6 +40,7 @@ using lattice::neighbour;
 using world::attachment_legal;
 using world::entry_radius;
 using world::Observer;
+using world::removal_legal;
 using world::RobotId;
 using world::RobotPhase;
 
@@ -81,6 +83,11 @@ inline bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has
 
 /// free_cell() for the neighbour in direction `d`, read from a view taken since nothing moved.
 inline bool free_in(const LocalView& v, Dir d) { return v.free(d); }
+
+inline void notify_remove(std::span<Observer* const> obs, const Scenario& sc, const World& w, RobotId id,
+                          world::BlockId b, Cell c) {
+  for (Observer* o : obs) o->on_remove(sc, w, id, b, c);
+}
 
 inline void notify_attach(std::span<Observer* const> obs, const Scenario& sc, const World& w, RobotId id, Cell c) {
   for (Observer* o : obs) o->on_attach(sc, w, id, c);
@@ -134,13 +141,17 @@ class StepRunner {
         if (--r.timer <= 0) finish_attach(id);
         return;
       case RobotPhase::picking:
-        if (--r.timer <= 0) {
-          r.carrying = true;
-          r.phase = RobotPhase::approach;
-        }
+        if (--r.timer <= 0) picked(r);
         return;
       case RobotPhase::to_cache:
+      case RobotPhase::returning:
         navigate_to_cache(id);
+        return;
+      case RobotPhase::seek:
+        seek(id);
+        return;
+      case RobotPhase::removing:
+        if (--r.timer <= 0) finish_remove(id);
         return;
       case RobotPhase::approach:
         approach(id);
@@ -164,10 +175,19 @@ class StepRunner {
     if (!free_cell(w_, c)) return;
     w_.put_robot(id, c);
     r.origin = c;
-    r.phase = r.carrying ? RobotPhase::approach : RobotPhase::to_cache;
+    // builders fetch a block first; in a disassembly robots come empty-handed (and one that
+    // gave up holding a removed block takes it to a cache)
+    const bool to_structure = sc_.disassemble ? !r.carrying : r.carrying;
+    r.phase = to_structure ? RobotPhase::approach : (sc_.disassemble ? RobotPhase::returning : RobotPhase::to_cache);
     r.stuck = 0;
     r.wall_mode = false;
-    if (!r.carrying) r.cache = nearest_cache(w_, c);
+    if (!to_structure) r.cache = nearest_cache(w_, c);
+  }
+
+  /// Done at a cache: a builder has picked a block up, a remover has put its block down.
+  void picked(Robot& r) {
+    r.carrying = !sc_.disassemble;
+    r.phase = RobotPhase::approach;
   }
 
   /// A robot that cannot move: count the steps, and maybe give up and leave (§4.1).
@@ -208,12 +228,15 @@ class StepRunner {
     const LocalView view = look(r);
     if (view.touches_structure()) {
       // reached the perimeter: start following it, and look at this very cell
-      r.phase = RobotPhase::follow;
+      r.phase = r.carrying ? RobotPhase::follow : RobotPhase::seek;
       r.heading = algorithms::arrival_heading(view);
       r.evaluated_here = false;
       r.passed_left_corner = false;
       r.perimeter_moves = 0;
-      follow(id);
+      if (r.carrying)
+        follow(id);
+      else
+        seek(id);
       return;
     }
     Dir moves[2];
@@ -243,8 +266,15 @@ class StepRunner {
         leave(id);
         return;
       case Action::follow:
+      case Action::remove:  // a builder holds a block: it cannot grip another
         break;
     }
+    along_perimeter(id, view);
+  }
+
+  /// One counter-clockwise move along the perimeter from a view taken since nothing moved.
+  void along_perimeter(RobotId id, const LocalView& view) {
+    Robot& r = w_.robots[id.value];
     // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
     if (!free_in(view, d)) {
@@ -257,6 +287,85 @@ class StepRunner {
     r.evaluated_here = false;
     ++r.perimeter_moves;
     moved(r);
+  }
+
+  /// Disassembly (§7.1): an empty-handed robot at the perimeter; the algorithm decides whether
+  /// to remove a block it touches.
+  [[gnu::noinline]] void seek(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    algorithms::RobotTurn turn{sc_, w_, r, look(r)};
+    const LocalView& view = turn.view;
+    if (!view.sees_block()) {
+      // the blocks beside it were taken away: head for the marker's signal again
+      r.phase = RobotPhase::approach;
+      r.origin = r.pos;
+      approach(id);
+      return;
+    }
+    switch (alg_.at_perimeter_empty(turn)) {
+      case Action::remove:
+        begin_remove(id, turn.remove_dir);
+        return;
+      case Action::wait:
+        return;
+      case Action::leave:
+        leave(id);
+        return;
+      case Action::follow:
+      case Action::attach:  // nothing to attach
+        break;
+    }
+    along_perimeter(id, view);
+  }
+
+  /// Grip the block beside the robot in direction `d`, if the world lets it.
+  void begin_remove(RobotId id, Dir d) {
+    Robot& r = w_.robots[id.value];
+    const Cell c = neighbour(r.pos, d);
+    const world::BlockId b = w_.block_at(c);
+    if (w_.removal.size() < w_.block_cells().size()) w_.removal.resize(w_.block_cells().size());
+    if (!b.valid() || w_.removal[b.value].gripped || !removal_legal(w_, c)) {
+      ++w_.counters.refused_removals;
+      along_perimeter(id, look(r));
+      return;
+    }
+    w_.removal[b.value].gripped = true;
+    r.grip = c;
+    r.phase = RobotPhase::removing;
+    r.timer = sc_.params.attach_time - 1;
+    if (r.timer <= 0) finish_remove(id);
+  }
+
+  [[gnu::noinline]] void finish_remove(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    const Cell c = r.grip;
+    const world::BlockId b = w_.block_at(c);
+    assert(b.valid());
+    w_.removal[b.value].gripped = false;
+    // the world: it must still slide out; the algorithm: it must still be safe to take
+    if (!removal_legal(w_, c) || !alg_.confirm_removal(sc_, w_, b)) {
+      r.phase = RobotPhase::seek;
+      r.evaluated_here = false;
+      return;
+    }
+    w_.remove_block(b);
+    ++w_.counters.removals;
+    w_.counters.last_remove_step = w_.step;
+    ++r.blocks_removed;
+    notify_remove(obs_, sc_, w_, id, b, c);
+    // carry it away: off the grid at once (L = 0), or to the nearest cache
+    r.stuck = 0;
+    r.wall_mode = false;
+    if (w_.caches.empty()) {
+      w_.lift_robot(id);
+      r.carrying = false;
+      r.phase = RobotPhase::outside;
+      return;
+    }
+    r.carrying = true;
+    r.phase = RobotPhase::returning;
+    r.origin = r.pos;
+    r.cache = nearest_cache(w_, r.pos);
   }
 
   /// Give up (§4.1): leave the structure's vicinity and come back later from the circle, with
@@ -340,10 +449,7 @@ class StepRunner {
       r.timer = sc_.params.pickup_time;
       r.wall_mode = false;
       r.origin = r.pos;
-      if (r.timer <= 0) {
-        r.carrying = true;
-        r.phase = RobotPhase::approach;
-      }
+      if (r.timer <= 0) picked(r);
       return;
     }
     const LocalView view = look(r);
@@ -414,15 +520,22 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
   StepRunner<A> runner(sc, alg, w, observers);
-  const std::int64_t goal = sc.goal_blocks();
-  for (const std::uint32_t i : order) {
-    if (static_cast<std::int64_t>(w.block_count()) >= goal) break;  // complete(sc, w)
-    runner.act(RobotId{i});
+  if (!sc.disassemble) {
+    const std::int64_t goal = sc.goal_blocks();
+    for (const std::uint32_t i : order) {
+      if (static_cast<std::int64_t>(w.block_count()) >= goal) break;  // complete(sc, w)
+      runner.act(RobotId{i});
+    }
+  } else {
+    for (const std::uint32_t i : order) {
+      if (w.block_count() == 0) break;  // complete(sc, w)
+      runner.act(RobotId{i});
+    }
   }
   // deliver the block-to-block messages due this step
   alg.deliver(sc, w);
   // the stall clock runs only while nothing is attached and nothing is in flight
-  if (w.counters.last_attach_step == w.step)
+  if (w.counters.last_attach_step == w.step || w.counters.last_remove_step == w.step)
     w.counters.quiet_steps = 0;
   else if (w.messages.empty() && w.immediate.empty())
     ++w.counters.quiet_steps;

@@ -51,6 +51,8 @@ class LocalView {
     return static_cast<unsigned>(((bits_ >> kEast) & 1U) | ((bits_ >> (kNorth - 1)) & 2U) |
                                  ((bits_ >> (kWest - 2)) & 4U) | ((bits_ << (3 - kSouth)) & 8U));
   }
+  /// A block anywhere in the 3x3 (a robot rounding a convex corner touches it only diagonally).
+  [[nodiscard]] bool sees_block() const { return (bits_ & kBlockBits) != 0; }
   /// The robot's own cell lies outside the fence (no attachment there).
   [[nodiscard]] bool here_fenced_out() const { return fenced_out(0, 0); }
   /// Touches the structure: a block on at least one of the four sides.
@@ -67,6 +69,8 @@ class LocalView {
   static constexpr int kWest = 3 * 3;   // cell(-1, 0)
   static constexpr int kSouth = 3 * 1;  // cell(0, -1)
   static constexpr int kFence = 32;
+  /// The block bit of each of the nine cells.
+  static constexpr std::uint64_t kBlockBits = 0b001001001'001001001'001001001;
   std::uint64_t bits_ = 0;
 };
 

@@ -31,6 +31,22 @@ class InvariantChecker final : public sim::Observer {
   std::vector<std::string> violations_;
 };
 
+/// The disassembly invariants (§7.1): while any block is left the marker's block is one of
+/// them, and the structure is one connected piece. Violations, one sentence each.
+[[nodiscard]] std::vector<std::string> check_connected(const world::World& w);
+
+/// An observer that checks check_connected() after every step (and every removal) of a run.
+class ConnectivityChecker final : public sim::Observer {
+ public:
+  void on_remove(const world::Scenario& sc, const world::World& w, world::RobotId robot, world::BlockId block,
+                 lattice::Cell c) override;
+  void on_step(const world::Scenario& sc, const world::World& w) override;
+  [[nodiscard]] const std::vector<std::string>& violations() const { return violations_; }
+
+ private:
+  std::vector<std::string> violations_;
+};
+
 /// The placed blocks of the segment through `c` along `axis` are contiguous.
 [[nodiscard]] bool segment_contiguous(const world::Scenario& sc, const world::World& w, lattice::Cell c,
                                       lattice::Axis axis);

@@ -43,6 +43,13 @@ struct Summary {
   std::string stop_reason;
   world::Params params;
   std::int64_t block_limit = 0;  ///< the scenario's, for an unbounded target
+  // a disassembly (§7.1, Scenario::disassemble): the blocks at the start, taken out, left
+  bool disassembly = false;
+  std::int64_t initial_blocks = 0;
+  std::int64_t removed_blocks = 0;
+  std::int64_t remaining_blocks = 0;
+  /// Removals the world refused (the block could not slide out, or another robot held it).
+  std::int64_t refused_removals = 0;
 };
 
 /// One result field, for tables and documentation.

@@ -29,6 +29,10 @@ struct Frame {
   std::int64_t step = 0;
   /// Blocks placed so far: the first `blocks` entries of the trace's placement list.
   std::size_t blocks = 0;
+  /// Of those, the ones taken out again (§7; Trace::shows tells which).
+  std::size_t removed = 0;
+  /// Blocks in the structure.
+  [[nodiscard]] std::size_t in_structure() const { return blocks - removed; }
   std::vector<RobotMark> robots;
   /// Side states of the placed blocks, indexed by block then lattice::Dir (empty for inert runs).
   std::vector<std::array<world::SideState, 4>> sides;

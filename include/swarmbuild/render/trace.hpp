@@ -20,14 +20,16 @@
 
 namespace swarmbuild::render {
 
-/// The trace format's version; decode_trace() refuses any other.
-inline constexpr int kTraceVersion = 1;
+/// The trace format's version written; decode_trace() reads it and version 1 (before removals:
+/// its robot state bytes are read into version 2's layout).
+inline constexpr int kTraceVersion = 2;
 
-/// A block attached during the run (the marker is block 0, frame 0, no robot).
+/// A block attached during the run (the marker is block 0, frame 0, no robot), by world id.
 struct BlockEvent {
   std::int64_t frame = 0;  ///< the first frame that shows it
   lattice::Cell cell{0, 0};
-  std::int32_t robot = -1;  ///< who attached it; -1 for the marker
+  std::int32_t robot = -1;    ///< who attached it; -1 for the marker and a disassembly's blocks
+  std::int64_t removed = -1;  ///< the first frame that no longer shows it (§7); -1: never removed
   friend bool operator==(const BlockEvent&, const BlockEvent&) = default;
 };
 
@@ -45,8 +47,16 @@ namespace robot_code {
 inline constexpr std::uint8_t kStay = 0;  ///< 1..4: one cell east, north, west, south
 inline constexpr std::uint8_t kJump = 5;  ///< followed by zigzag varints x, y (absolute)
 inline constexpr std::uint8_t kMoveMask = 7;
-inline constexpr std::uint8_t kState = 8;  ///< followed by phase | carrying << 3 | on_grid << 4
+inline constexpr std::uint8_t kState = 8;  ///< followed by a state byte (below)
 }  // namespace robot_code
+
+/// A robot's state byte: phase | carrying << 4 | on_grid << 5 (version 1: phase | carrying << 3
+/// | on_grid << 4, with phases up to idle).
+namespace robot_state {
+inline constexpr std::uint8_t kPhaseMask = 15;
+inline constexpr std::uint8_t kCarrying = 16;
+inline constexpr std::uint8_t kOnGrid = 32;
+}  // namespace robot_state
 
 /// A recorded run. Frame f is the world after f steps; there are `frames` of them.
 struct Trace {
@@ -71,8 +81,15 @@ struct Trace {
   /// Robot codes, frame after frame, robot after robot (see robot_code).
   std::vector<std::uint8_t> robot_stream;
 
+  /// Some block was removed during the run (§7).
+  bool has_removals = false;
+
   /// The step of the last frame (the run's step count).
   [[nodiscard]] std::int64_t last_step() const { return frames - 1; }
+  /// Block `b` is in the structure at frame `f`.
+  [[nodiscard]] bool shows(std::size_t b, std::int64_t f) const {
+    return blocks[b].frame <= f && (blocks[b].removed < 0 || f < blocks[b].removed);
+  }
 };
 
 /// Thrown by decode_trace() on bytes that are not a valid trace; what() says why.

@@ -17,6 +17,8 @@ class TraceRecorder final : public sim::Observer {
  public:
   void on_start(const world::Scenario& sc, const world::World& w) override;
   void on_attach(const world::Scenario& sc, const world::World& w, world::RobotId robot, lattice::Cell cell) override;
+  void on_remove(const world::Scenario& sc, const world::World& w, world::RobotId robot, world::BlockId block,
+                 lattice::Cell cell) override;
   void on_step(const world::Scenario& sc, const world::World& w) override;
   void on_finish(const world::Scenario& sc, const world::World& w) override;
 
@@ -47,6 +49,8 @@ class TraceRecorder final : public sim::Observer {
   /// Who attached each block placed since on_start, in placement order.
   std::vector<std::int32_t> attach_robots_;
   std::size_t blocks_at_start_ = 0;
+  /// Blocks removed since the last frame (world ids).
+  std::vector<std::uint32_t> removed_;
   std::size_t last_blocks_ = 0;
   /// Side states as last recorded (0xff: not yet recorded).
   std::vector<std::array<std::uint8_t, 4>> last_sides_;

@@ -33,6 +33,11 @@ struct TargetSpec {
 /// algorithm that builds shapes. Messages name parameters by their table names.
 [[nodiscard]] std::string combination_problem(const TargetSpec& t, const world::Params& p);
 
+/// What is wrong with taking `t` apart with `p` (§7.1), in one line, or the empty string: a
+/// square or a shape (not unbounded growth), and a registered algorithm whose robots can
+/// disassemble (Algorithm::disassembles).
+[[nodiscard]] std::string disassembly_problem(const TargetSpec& t, const world::Params& p);
+
 /// An n-by-n square target with the marker at its centre (§6.2 uses n = 21). For inert blocks
 /// the square is a fence: no attachment outside it.
 [[nodiscard]] world::Scenario square_scenario(int n, world::Params params);

@@ -25,7 +25,8 @@ namespace swarmbuild::sim {
 /// may take at most half of its free cells.
 [[nodiscard]] std::string workspace_problem(const Scenario& sc);
 
-/// Builds the initial world: the marker block, caches, robots off-grid (or, with caches,
+/// Builds the initial world: the marker block (in a disassembly, sc.disassemble, the whole
+/// target, robots empty-handed), caches, robots off-grid (or, with caches,
 /// deployed at random in the workspace). The algorithm is sc.params.algorithm, looked up in
 /// the registry. Throws std::invalid_argument for an unknown name, or for caches and robots
 /// that do not fit (workspace_problem).
@@ -44,7 +45,7 @@ void step(const Scenario& sc, World& w, std::span<Observer* const> observers = {
 /// algorithms/engine.hpp).
 void step(const Scenario& sc, const algorithms::Algorithm& alg, World& w, std::span<Observer* const> observers = {});
 
-/// True when the structure holds the goal number of blocks.
+/// True when the structure holds the goal number of blocks (in a disassembly: when none is left).
 [[nodiscard]] bool complete(const Scenario& sc, const World& w);
 
 }  // namespace swarmbuild::sim

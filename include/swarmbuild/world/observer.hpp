@@ -18,6 +18,9 @@ class Observer {
   /// A block was just attached at `cell` by robot `robot` (the block is in the world).
   virtual void on_attach(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/, lattice::Cell /*cell*/) {
   }
+  /// Block `block` was just taken out of `cell` by robot `robot` (§7; the block is gone).
+  virtual void on_remove(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/, world::BlockId /*block*/,
+                         lattice::Cell /*cell*/) {}
   /// An attachment at `cell` broke the rule of Fig. 2 (or the fence) and was refused.
   virtual void on_refused(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/,
                           lattice::Cell /*cell*/) {}

@@ -11,6 +11,10 @@ namespace swarmbuild::world {
 /// has two adjacent (perpendicular) sides free of blocks.
 [[nodiscard]] bool attachment_legal(const World& w, Cell c);
 
+/// The physical half of §7.1's first criterion for the block at `c`: it has at most two
+/// neighbours, on adjacent sides, so it can slide out the way it slid in (Fig. 2 reversed).
+[[nodiscard]] bool removal_legal(const World& w, Cell c);
+
 /// The radius of the entry circle for the world as it is now (§6.1): params.entry_radius, or
 /// entry_margin cells beyond the target's (or, unbounded, the structure's) extent.
 [[nodiscard]] double entry_radius(const Scenario& sc, const World& w);

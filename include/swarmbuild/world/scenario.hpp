@@ -17,6 +17,9 @@ struct Scenario {
   /// For the unbounded target: the run completes when this many blocks (counting the marker)
   /// are placed (§4.1, §6.1).
   std::int64_t block_limit = 0;
+  /// Take the structure apart instead (§7.1): the world starts as the complete target and the
+  /// run completes when no block is left (sim::make_disassembly_world).
+  bool disassemble = false;
   /// The number of blocks (marker included) a completed run holds.
   [[nodiscard]] std::int64_t goal_blocks() const { return target.bounded() ? target.size() : block_limit; }
 };

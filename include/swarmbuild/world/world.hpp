@@ -51,6 +51,14 @@ enum class MessageKind : std::uint8_t {
   deny,      ///< the segment is not empty, or a consultation with priority holds it.
   close,     ///< Algorithm 2's close(S): lock the row out, except next to its blocks.
   attached,  ///< Algorithm 2's attached(S): the facing cell now borders a block in its row.
+  // disassembly (§7.1, docs/disassembly.md): a block asking its diagonal block to stay put.
+  // The request goes from the asking block (at `site`) one hop in `travel` to a neighbour, then
+  // one hop in `side` to the diagonal block; the answer comes back the same way.
+  pin_ask,     ///< at the neighbour: pass it on to the diagonal block, or say there is none
+  pin_hold,    ///< at the diagonal block: promise to stay (nonempty = yes) and answer
+  pin_back,    ///< at the neighbour: pass the answer back to the asking block
+  pin_answer,  ///< at the asking block: the diagonal block's answer (nonempty = it stays)
+  pin_none,    ///< at the asking block, from the neighbour: there is no diagonal block
 };
 [[nodiscard]] const char* to_string(MessageKind k);
 
@@ -75,6 +83,10 @@ enum class RobotPhase : std::uint8_t {
   to_cache,   ///< empty-handed, navigating toward a cache's signal
   picking,    ///< picking a block up at a cache
   idle,       ///< the structure is complete
+  // disassembly (§7.1)
+  seek,       ///< empty-handed, following the perimeter for a block to remove
+  removing,   ///< in the act of removing a block (A steps)
+  returning,  ///< carrying a removed block to a cache's signal
 };
 [[nodiscard]] const char* to_string(RobotPhase p);
 
@@ -106,12 +118,44 @@ struct Robot {
   /// Cells moved along the perimeter since reaching it with the current block (D of §6.1).
   std::int64_t perimeter_moves = 0;
   std::int64_t blocks_attached = 0;
+  /// The cell of the block it is removing (phase removing).
+  Cell grip{0, 0};
+  std::int64_t blocks_removed = 0;
+};
+
+/// A block's part in a disassembly (§7.1, docs/disassembly.md).
+struct RemovalState {
+  /// What the block has answered a robot asking to remove it.
+  enum class Request : std::uint8_t {
+    none,     ///< nobody asked, or the last request was settled
+    pending,  ///< waiting for the diagonal block's answer
+    granted,  ///< a robot may pull it out until `deadline`
+    refused,  ///< the diagonal block is missing or will not stay
+  };
+  Request request = Request::none;
+  /// A robot is pulling it out (physics: one robot grips a block at a time).
+  bool gripped = false;
+  /// Request number, so a late answer to an abandoned request is ignored.
+  std::uint32_t epoch = 0;
+  /// The step the pending request was sent, on the block's own clock.
+  std::int64_t asked = 0;
+  /// For granted: the last step at which the grant holds (the pin's lease, as the block knows it).
+  std::int64_t deadline = 0;
+  /// It has promised to stay until this step (a pin from a block diagonal to it).
+  std::int64_t pinned_until = -1;
+  /// Its neighbours (bit index(d) for each side d) when it learnt that no block lies between
+  /// them diagonally: criterion 2 fails for as long as they stay the same. 0xff: not known.
+  std::uint8_t unsupported = 0xff;
 };
 
 /// Counters a run reports.
 struct Counters {
   std::int64_t attachments = 0;
   std::int64_t refused_attachments = 0;
+  /// Blocks taken out of the structure, and removals the world refused (§7.1's physics).
+  std::int64_t removals = 0;
+  std::int64_t refused_removals = 0;
+  std::int64_t last_remove_step = 0;
   std::int64_t messages_sent = 0;
   std::int64_t messages_delivered = 0;
   std::int64_t robot_moves = 0;
@@ -137,12 +181,27 @@ class World {
   // --- blocks
   [[nodiscard]] BlockId block_at(Cell c) const { return BlockId{static_cast<std::uint32_t>(block_grid_.get(c))}; }
   [[nodiscard]] bool has_block(Cell c) const { return (occupancy_.get(c) & kBlockFlag) != 0; }
-  [[nodiscard]] std::size_t block_count() const { return block_cells_.size(); }
+  /// Blocks in the structure now (removed ones not counted).
+  [[nodiscard]] std::size_t block_count() const { return block_count_; }
   [[nodiscard]] Cell block_cell(BlockId b) const { return block_cells_[b.value]; }
+  /// The cell of every block ever placed, by id (removed ones too: see removed()).
   [[nodiscard]] const std::vector<Cell>& block_cells() const { return block_cells_; }
+  /// The cells of the blocks in the structure now, in id order.
+  [[nodiscard]] std::vector<Cell> structure_cells() const;
   [[nodiscard]] std::int64_t placed_step(BlockId b) const { return placed_steps_[b.value]; }
+  /// Block `b` has been taken out of the structure (§7).
+  [[nodiscard]] bool removed(BlockId b) const { return removed_steps_[b.value] >= 0; }
+  /// The step at which block `b` was taken out, or -1.
+  [[nodiscard]] std::int64_t removed_step(BlockId b) const { return removed_steps_[b.value]; }
+  /// Blocks taken out so far.
+  [[nodiscard]] std::size_t removed_count() const { return block_cells_.size() - block_count_; }
   /// Puts a block at `c` (no rule is checked here; see sim::try_attach) and returns its id.
   BlockId add_block(Cell c);
+  /// Takes block `b` out of the structure (no rule is checked here; the engine checks §7.1's
+  /// physics). Its id stays taken: ids are never reused, so events and traces stay in order.
+  void remove_block(BlockId b);
+  /// Per-block state of a disassembly (§7.1), sized by the algorithm that needs it.
+  std::vector<RemovalState> removal;
   /// Side states of communicative blocks, indexed by block then Dir.
   std::vector<std::array<BlockSide, 4>> sides;
   /// The box holding every block.
@@ -250,6 +309,8 @@ class World {
   lattice::Grid<std::uint8_t> occupancy_{0};
   std::vector<Cell> block_cells_;
   std::vector<std::int64_t> placed_steps_;
+  std::vector<std::int64_t> removed_steps_;
+  std::size_t block_count_ = 0;
   Box structure_bounds_;
 };
 

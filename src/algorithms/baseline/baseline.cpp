@@ -16,7 +16,7 @@ bool attachable(const LocalView& view) {
 
 std::vector<Cell> open_sites(const Scenario& sc, const World& w) {
   std::vector<Cell> out;
-  for (const Cell c : w.block_cells())
+  for (const Cell c : w.structure_cells())
     for (const Dir d : lattice::kAllDirs) {
       const Cell site = lattice::neighbour(c, d);
       if (w.has_block(site) || !sc.target.contains(site)) continue;
@@ -54,7 +54,7 @@ class Baseline final : public Algorithm {
   }
   /// With no site left where Fig. 2 allows a block, nothing can ever be attached again.
   [[nodiscard]] bool may_progress(const Scenario& sc, const World& w) const override {
-    for (const Cell c : w.block_cells())
+    for (const Cell c : w.structure_cells())
       for (const Dir d : lattice::kAllDirs) {
         const Cell site = lattice::neighbour(c, d);
         if (!w.has_block(site) && sc.target.contains(site) && attachable(look(sc, w, site, false))) return true;

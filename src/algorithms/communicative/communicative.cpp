@@ -48,6 +48,8 @@ BlockId next_in_run(const Scenario& sc, const World& w, BlockId b, Dir side, Dir
   return nb;
 }
 
+}  // namespace
+
 void send(const Scenario& sc, World& w, Message m) {
   ++w.counters.messages_sent;
   if (sc.params.message_delay <= 0) {
@@ -58,6 +60,8 @@ void send(const Scenario& sc, World& w, Message m) {
     w.messages.push_back(m);
   }
 }
+
+namespace {
 
 /// Sends `m` to the neighbour of `from` one step in `m.travel`, if a block is there.
 void send_along(const Scenario& sc, World& w, BlockId from, Message m) {
@@ -163,6 +167,12 @@ void handle_reply(const Scenario& sc, World& w, const Message& m) {
 
 void handle(const Scenario& sc, World& w, const Message& m) {
   ++w.counters.messages_delivered;
+  // a block taken out of the structure (§7) hears nothing more
+  if (w.removed(m.to)) return;
+  if (m.kind >= MessageKind::pin_ask) {
+    handle_removal_message(sc, w, m);
+    return;
+  }
   BlockSide& s = w.sides[m.to.value][lattice::index(m.side)];
   switch (m.kind) {
     case MessageKind::consult:
@@ -186,8 +196,16 @@ void handle(const Scenario& sc, World& w, const Message& m) {
       // mark the newly formed corner, if the facing cell is part of the target
       if (in_scope(sc, site_of(w, m.to, m.side))) raise(s, SideState::corner);
       break;
+    case MessageKind::pin_ask:
+    case MessageKind::pin_hold:
+    case MessageKind::pin_back:
+    case MessageKind::pin_answer:
+    case MessageKind::pin_none:
+      break;  // handled above
   }
 }
+
+}  // namespace
 
 void drain_immediate(const Scenario& sc, World& w) {
   while (!w.immediate.empty()) {
@@ -196,6 +214,8 @@ void drain_immediate(const Scenario& sc, World& w) {
     handle(sc, w, m);
   }
 }
+
+namespace {
 
 Answer answer_from(const Scenario& sc, const World& w, BlockId b, Dir side) {
   if (!sc.target.contains(site_of(w, b, side))) return Answer::no;
@@ -274,7 +294,8 @@ namespace {
 /// block would answer yes or consult; stops early when `visit` returns false.
 template <typename Visit>
 void for_each_grantable_site(const Scenario& sc, const World& w, Visit visit) {
-  for (std::size_t i = 0; i < w.block_count(); ++i) {
+  for (std::size_t i = 0; i < w.block_cells().size(); ++i) {
+    if (w.removed(BlockId{static_cast<std::uint32_t>(i)})) continue;
     const Cell c = w.block_cells()[i];
     for (const Dir d : lattice::kAllDirs) {
       const Cell site = neighbour(c, d);
@@ -381,6 +402,32 @@ class Communicative final : public Algorithm {
         break;
     }
     return Action::follow;
+  }
+
+  [[nodiscard]] bool disassembles() const override { return true; }
+  /// Disassembly (§7.1): ask the blocks it touches, the one on its left first, whether they
+  /// may be removed; the first that does not refuse settles it.
+  [[nodiscard]] Action at_perimeter_empty(RobotTurn& turn) const override {
+    const LocalView& view = turn.view;
+    const Dir left = lattice::left_of(turn.robot.heading);
+    for (int k = 0; k < 4; ++k) {
+      const Dir d = lattice::dir_from_index(lattice::index(left) - k);
+      if (!view.block(d)) continue;
+      switch (removal_answer(turn.scenario, turn.world, turn.touching(d))) {
+        case Answer::yes:
+          turn.remove_dir = d;
+          return Action::remove;
+        case Answer::wait:
+          return Action::wait;
+        case Answer::no:
+        case Answer::consult:
+          break;
+      }
+    }
+    return Action::follow;
+  }
+  [[nodiscard]] bool confirm_removal(const Scenario& sc, World& w, BlockId b) const override {
+    return removal_granted(sc, w, b);
   }
 
   void on_attached(const Scenario& sc, World& w, BlockId b) const override { communicative::on_attached(sc, w, b); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "swarmbuild/algorithms/engine.hpp"
+#include "swarmbuild/algorithms/removal.hpp"
 
 namespace swarmbuild::algorithms::inert {
 
@@ -20,8 +21,9 @@ std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::Worl
   std::vector<Cell> out;
   if (w.block_count() == 0) return out;
   // start below the lowest, then leftmost, block, heading east with the structure on the left
-  Cell low = w.block_cells().front();
-  for (const Cell c : w.block_cells())
+  const std::vector<Cell> cells = w.structure_cells();
+  Cell low = cells.front();
+  for (const Cell c : cells)
     if (c.y < low.y || (c.y == low.y && c.x < low.x)) low = c;
   const Cell start = lattice::neighbour(low, Dir::south);
   // one counter-clockwise tour of the outer perimeter, noting each corner
@@ -97,6 +99,32 @@ class Inert final : public Algorithm {
 
   [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
     return permissible_sites(sc, w);
+  }
+
+  [[nodiscard]] bool disassembles() const override { return true; }
+  /// Disassembly (§7.1): sense the eight cells around each block it touches, the one on its
+  /// left first, and remove the first that meets the three criteria and has no other robot
+  /// beside it (that robot may be pulling it out).
+  [[nodiscard]] Action at_perimeter_empty(RobotTurn& turn) const override {
+    const Dir left = lattice::left_of(turn.robot.heading);
+    for (int k = 0; k < 4; ++k) {
+      const Dir d = lattice::dir_from_index(lattice::index(left) - k);
+      if (!turn.view.block(d)) continue;
+      const LocalView around = turn.around(d);
+      if (!removable(around, lattice::neighbour(turn.robot.pos, d) == Cell{0, 0})) continue;
+      bool other_robot = false;
+      for (const Dir e : lattice::kAllDirs) other_robot = other_robot || (e != lattice::opposite(d) && around.robot(e));
+      if (other_robot) continue;
+      turn.remove_dir = d;
+      return Action::remove;
+    }
+    return Action::follow;
+  }
+  /// Senses the eight cells again at the moment it pulls the block out: the second robot of a
+  /// Fig. 12 pair finds criterion 2 broken and lets go.
+  [[nodiscard]] bool confirm_removal(const Scenario& sc, World& w, world::BlockId b) const override {
+    const Cell c = w.block_cell(b);
+    return removable(look(sc, w, c, false), c == Cell{0, 0});
   }
 };
 
