@@ -215,6 +215,11 @@ void TraceRecorder::diff_side(const world::World& w, std::uint32_t b) {
 }
 
 void TraceRecorder::record_sites(const world::Scenario& sc, const world::World& w, bool changed) {
+  // a structure taken apart has no sites to attach at (§7.1)
+  if (sc.disassemble) {
+    trace_.sites.push_back(0);
+    return;
+  }
   // sites change only when blocks are attached or blocks talk; otherwise repeat the last count
   if (!changed && !trace_.sites.empty()) {
     trace_.sites.push_back(trace_.sites.back());

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
 #include <cstdio>
 
 #include "support/test_support.hpp"
@@ -32,6 +34,7 @@ class Truth final : public sim::Observer {
     f.step = w.step;
     f.blocks = w.block_count();
     f.robots = render::robot_marks(w);
+    if (sc.disassemble) return f;  // no side states or sites to show
     if (sc.params.algorithm == "communicative") {
       for (const auto& s : w.sides) f.sides.push_back({s[0].state, s[1].state, s[2].state, s[3].state});
       f.available_sites = static_cast<std::int32_t>(algorithms::communicative::grantable_sites(sc, w).size());
@@ -69,7 +72,7 @@ void expect_replays_exactly(const render::Trace& t, const std::vector<Frame>& tr
     const Frame& got = player.frame();
     const Frame& want = truth[i];
     ASSERT_EQ(got.step, want.step) << what;
-    ASSERT_EQ(got.blocks, want.blocks) << what << " frame " << i;
+    ASSERT_EQ(got.in_structure(), want.blocks) << what << " frame " << i;
     ASSERT_EQ(got.available_sites, want.available_sites) << what << " frame " << i;
     ASSERT_EQ(got.robots.size(), want.robots.size()) << what;
     for (std::size_t r = 0; r < want.robots.size(); ++r) {
@@ -189,6 +192,79 @@ TEST(Trace, RefusesBytesThatAreNotAValidTrace) {
   body[body.size() - 5] = static_cast<char>(body[body.size() - 5] ^ 0x5a);
   refused(body, "flipped body byte");
   EXPECT_NO_THROW((void)render::decode_trace(good));
+}
+
+TEST(Trace, ReplaysADisassemblyFrameByFrame) {
+  for (const char* alg : {"communicative", "inert"}) {
+    world::Scenario sc = sim::square_scenario(7, params(alg, 6, 2, 11));
+    sc.params.attach_time = 2;
+    sc.disassemble = true;
+    const Recorded r = record(sc);
+    ASSERT_TRUE(r.summary.completed);
+    EXPECT_TRUE(r.trace.has_removals);
+    expect_replays_exactly(r.trace, r.truth, std::string("disassembly ") + alg);
+    // and through the file format
+    expect_replays_exactly(render::decode_trace(render::encode_trace(r.trace)), r.truth, "decoded disassembly");
+  }
+}
+
+/// `t` in format version 1 (before removals): the state bytes in the old layout, four sections.
+std::string version_one_bytes(const render::Trace& t) {
+  const std::string v2 = render::encode_trace(t);
+  // the header and body of version 2, as written
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(v2[at + i])} << (8 * i);
+    return v;
+  };
+  const std::uint32_t header_len = u32(12);
+  nlohmann::json h = nlohmann::json::parse(v2.substr(16, header_len));
+  const std::uint32_t raw_len = u32(16 + header_len);
+  std::string body(raw_len, '\0');
+  uLongf size = raw_len;
+  EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(body.data()), &size,
+                       reinterpret_cast<const Bytef*>(v2.data() + 20 + header_len), v2.size() - 20 - header_len),
+            Z_OK);
+  // version 1 had no removals section, and phase | carrying << 3 | on_grid << 4
+  const std::size_t removals = h["body"]["removals"].get<std::size_t>();
+  body.resize(body.size() - removals);
+  h["body"].erase("removals");
+  h["version"] = 1;
+  std::size_t pos = 0;
+  for (std::int64_t f = 0; f < t.frames; ++f)
+    for (std::int32_t r = 0; r < t.robot_count; ++r) {
+      const auto code = static_cast<std::uint8_t>(body[pos++]);
+      if ((code & render::robot_code::kMoveMask) == render::robot_code::kJump)
+        for (int k = 0; k < 2; ++k)
+          while ((static_cast<std::uint8_t>(body[pos++]) & 0x80U) != 0) {
+          }
+      if ((code & render::robot_code::kState) == 0) continue;
+      const auto st = static_cast<std::uint8_t>(body[pos]);
+      body[pos++] = static_cast<char>((st & 7U) | ((st & render::robot_state::kCarrying) != 0 ? 8U : 0U) |
+                                      ((st & render::robot_state::kOnGrid) != 0 ? 16U : 0U));
+    }
+  const std::string header = h.dump();
+  uLongf packed_size = compressBound(static_cast<uLong>(body.size()));
+  std::string packed(packed_size, '\0');
+  EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size,
+                      reinterpret_cast<const Bytef*>(body.data()), body.size(), Z_DEFAULT_COMPRESSION),
+            Z_OK);
+  packed.resize(packed_size);
+  std::string out = "SWBTRACE";
+  for (const std::uint32_t v : {1U, static_cast<std::uint32_t>(header.size())})
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xffU));
+  out += header;
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((body.size() >> (8 * i)) & 0xffU));
+  return out + packed;
+}
+
+TEST(Trace, ReadsTracesOfFormatVersionOne) {
+  world::Scenario sc = sim::square_scenario(9, params("communicative", 12, 1, 5));
+  sc.params.caches = 2;  // robots with and without blocks, on and off the grid
+  const Recorded r = record(sc);
+  const render::Trace old = render::decode_trace(version_one_bytes(r.trace), "old.trace");
+  EXPECT_FALSE(old.has_removals);
+  expect_replays_exactly(old, r.truth, "version 1");
 }
 
 }  // namespace
