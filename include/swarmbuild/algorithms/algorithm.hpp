@@ -42,7 +42,7 @@ enum class Action : std::uint8_t {
   leave,   ///< leave the structure and come back later from the entry circle, block in hand
   remove,  ///< (disassembly, §7.1) grip the block one step in RobotTurn::remove_dir and pull it
            ///< out over A steps; the world refuses it unless it can slide out (a refusal is
-           ///< counted, never done)
+           ///< counted, never done); a block another robot holds is left to it
 };
 [[nodiscard]] const char* to_string(Action a);
 

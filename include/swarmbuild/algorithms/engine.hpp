@@ -324,8 +324,13 @@ class StepRunner {
     const Cell c = neighbour(r.pos, d);
     const world::BlockId b = w_.block_at(c);
     if (w_.removal.size() < w_.block_cells().size()) w_.removal.resize(w_.block_cells().size());
-    if (!b.valid() || w_.removal[b.value].gripped || !removal_legal(w_, c)) {
-      ++w_.counters.refused_removals;
+    if (!b.valid() || !removal_legal(w_, c)) {
+      ++w_.counters.refused_removals;  // the algorithm asked for what physics forbids
+      along_perimeter(id, look(r));
+      return;
+    }
+    // another robot holds it already: the robot feels that and moves on, as from a robot ahead
+    if (w_.removal[b.value].gripped) {
       along_perimeter(id, look(r));
       return;
     }

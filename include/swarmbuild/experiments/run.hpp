@@ -48,7 +48,7 @@ struct Summary {
   std::int64_t initial_blocks = 0;
   std::int64_t removed_blocks = 0;
   std::int64_t remaining_blocks = 0;
-  /// Removals the world refused (the block could not slide out, or another robot held it).
+  /// Removals the world refused (the block could not slide out).
   std::int64_t refused_removals = 0;
 };
 

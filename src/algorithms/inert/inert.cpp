@@ -103,18 +103,13 @@ class Inert final : public Algorithm {
 
   [[nodiscard]] bool disassembles() const override { return true; }
   /// Disassembly (§7.1): sense the eight cells around each block it touches, the one on its
-  /// left first, and remove the first that meets the three criteria and has no other robot
-  /// beside it (that robot may be pulling it out).
+  /// left first, and remove the first that meets the three criteria.
   [[nodiscard]] Action at_perimeter_empty(RobotTurn& turn) const override {
     const Dir left = lattice::left_of(turn.robot.heading);
     for (int k = 0; k < 4; ++k) {
       const Dir d = lattice::dir_from_index(lattice::index(left) - k);
       if (!turn.view.block(d)) continue;
-      const LocalView around = turn.around(d);
-      if (!removable(around, lattice::neighbour(turn.robot.pos, d) == Cell{0, 0})) continue;
-      bool other_robot = false;
-      for (const Dir e : lattice::kAllDirs) other_robot = other_robot || (e != lattice::opposite(d) && around.robot(e));
-      if (other_robot) continue;
+      if (!removable(turn.around(d), lattice::neighbour(turn.robot.pos, d) == Cell{0, 0})) continue;
       turn.remove_dir = d;
       return Action::remove;
     }
