@@ -22,6 +22,7 @@
 #include "swarmbuild/render/terminal.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
+#include "swarmbuild/world/faults.hpp"
 #include "validators.hpp"
 
 namespace swarmbuild::app {
@@ -134,6 +135,14 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
                 return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
               },
               "NAME", "registered algorithm"));
+        else
+          opt->check(CLI::Validator(
+              [name = std::string(info.name)](std::string& text) {
+                // the shared message, less its "name: " (CLI11 names the option)
+                const std::string problem = world::text_param_problem(name, text);
+                return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
+              },
+              std::string(info.unit), "text parameter"));
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {
         opt->check(decimal_u64());
       } else if constexpr (std::is_floating_point_v<T>) {

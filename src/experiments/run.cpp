@@ -55,6 +55,10 @@ std::string result_csv(const Summary& s) {
 }
 
 bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
+  if (!w.faults.fatal.empty() && !sim::complete(sc, w)) {
+    if (reason) *reason = w.faults.fatal;
+    return true;
+  }
   const std::int64_t idle = w.step - w.counters.last_attach_step;
   if (sc.params.stall_steps > 0 && w.counters.quiet_steps > sc.params.stall_steps) {
     if (reason)
@@ -84,6 +88,12 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
         break;
       }
     if (!s.stop_reason.empty()) break;
+    // faults that leave the run unfinishable end it at once
+    if (!w.faults.fatal.empty() && !sim::complete(sc, w)) {
+      s.stuck = true;
+      s.stuck_reason = w.faults.fatal;
+      break;
+    }
     // the exact check is cheap next to a step only when done now and then
     if ((w.step & 63) == 0 && detect_stuck(sc, w, &s.stuck_reason)) {
       s.stuck = true;
@@ -104,6 +114,10 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
   s.mean_perimeter_distance = w.counters.attachments > 0 ? static_cast<double>(w.counters.perimeter_moves_at_attach) /
                                                                static_cast<double>(w.counters.attachments)
                                                          : 0.0;
+  s.robots_failed = w.faults.robots_failed;
+  s.transmissions = w.faults.transmissions;
+  s.messages_lost = w.faults.messages_lost;
+  s.retransmissions = w.faults.retransmissions;
   s.params = sc.params;
   s.block_limit = sc.block_limit;
   for (sim::Observer* o : observers) o->on_finish(sc, w);

@@ -102,7 +102,7 @@ RunConfig load_toml(const std::string& path) {
 bool is_summary_key(const std::string& k) {
   for (const ResultInfo& r : result_table())
     if (r.name == k) return true;
-  for (const char* other : {"stuck_reason", "stop_reason", "target", "version", "git_commit", "wall_seconds"})
+  for (const char* other : {"stuck_reason", "stop_reason", "faults", "target", "version", "git_commit", "wall_seconds"})
     if (k == other) return true;
   return false;
 }

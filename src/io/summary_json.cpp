@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "swarmbuild/version.hpp"
+#include "swarmbuild/world/faults.hpp"
 
 namespace swarmbuild::io {
 
@@ -32,6 +33,11 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
       s, [&](const experiments::ResultInfo& info, const auto& v) { j[std::string(info.name)] = json_value(v); });
   if (s.stuck) j["stuck_reason"] = s.stuck_reason;
   if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
+  if (world::any_fault(s.params))
+    j["faults"] = {{"robots_failed", s.robots_failed},
+                   {"transmissions", s.transmissions},
+                   {"messages_lost", s.messages_lost},
+                   {"retransmissions", s.retransmissions}};
   params_to_json(s.params, j);
   if (spec) target_to_json(*spec, j);
   j["target"] = target;

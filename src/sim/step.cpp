@@ -109,6 +109,8 @@ World make_world(const Scenario& sc) { return make_world(sc, algorithms::algorit
 World make_world(const Scenario& sc, const Algorithm& alg) {
   World w;
   w.rng.reseed(sc.params.seed);
+  // faults (§8) have their own random streams; with none configured the world holds none
+  if (world::any_fault(sc.params)) world::init_faults(sc, w);
   const double radius = entry_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
   w.reserve(lattice::Box{{-reach, -reach}, {reach, reach}});

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "swarmbuild/world/faults.hpp"
+
 namespace swarmbuild::world {
 
 namespace {
@@ -70,6 +72,7 @@ std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
     out = std::get<bool>(v);
   } else if constexpr (std::is_same_v<T, std::string>) {
     if (!std::holds_alternative<std::string>(v)) return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    if (std::string problem = text_param_problem(info.name, std::get<std::string>(v)); !problem.empty()) return problem;
     out = std::get<std::string>(v);
   } else if constexpr (std::is_floating_point_v<T>) {
     double x = 0.0;

@@ -59,6 +59,18 @@ const char* to_string(RobotPhase p) {
   return "?";
 }
 
+const char* to_string(RobotHealth h) {
+  switch (h) {
+    case RobotHealth::working:
+      return "working";
+    case RobotHealth::lost:
+      return "lost";
+    case RobotHealth::frozen:
+      return "frozen";
+  }
+  return "?";
+}
+
 BlockId World::add_block(Cell c) {
   assert(!has_block(c));
   const BlockId id{static_cast<std::uint32_t>(block_cells_.size())};

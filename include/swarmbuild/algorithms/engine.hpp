@@ -28,6 +28,7 @@
 
 #include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/world/faults.hpp"
 #include "swarmbuild/world/observer.hpp"
 #include "swarmbuild/world/physics.hpp"
 
@@ -125,7 +126,7 @@ class StepRunner {
       return;
     }
     switch (r.phase) {
-      case RobotPhase::idle:
+      case RobotPhase::idle:  // complete, or the robot has failed (world/faults.hpp)
         return;
       case RobotPhase::outside:
         enter(id);
@@ -407,6 +408,8 @@ template <class A>
 void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Observer* const> observers) {
   using engine_detail::StepRunner;
   using world::RobotId;
+  // faults: robots due to leave, freeze or fail do so before anyone acts (their own stream)
+  if (w.faults.robots) world::apply_robot_faults(sc, w);
   // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
   const auto n = static_cast<std::uint32_t>(w.robots.size());
   thread_local std::vector<std::uint32_t> order;

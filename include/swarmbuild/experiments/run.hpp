@@ -41,6 +41,12 @@ struct Summary {
   std::string stuck_reason;
   /// Set when an observer ended the run (Observer::stop_reason).
   std::string stop_reason;
+  /// What faults did (§8, docs/faults.md), all 0 without them. Not in the results table (so a
+  /// sweep's results.csv keeps its columns); the JSON summary holds them as "faults".
+  std::int64_t robots_failed = 0;
+  std::int64_t transmissions = 0;  ///< link transmissions, data and acknowledgements
+  std::int64_t messages_lost = 0;  ///< transmissions lost
+  std::int64_t retransmissions = 0;
   world::Params params;
   std::int64_t block_limit = 0;  ///< the scenario's, for an unbounded target
 };
@@ -72,7 +78,9 @@ void for_each_result(S& s, F&& f) {
 /// stop (Observer::stop_reason, asked after every step).
 [[nodiscard]] Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers = {});
 
-/// Is the run stuck? No attachment for stall_steps steps in which no message was in flight
+/// Is the run stuck? Faults have made it unfinishable (w.faults.fatal: every robot has failed,
+/// or a frozen robot stands on a cell still to be built; run() checks this after every step);
+/// or no attachment for stall_steps steps in which no message was in flight
 /// (World's quiet_steps: steps spent waiting for messages do not count); or, when no attachment was made for
 /// 64 steps, nothing is in flight, no robot is attaching and the algorithm says it cannot
 /// progress (Algorithm::may_progress: for communicative blocks, no site can be granted).

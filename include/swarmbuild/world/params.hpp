@@ -43,7 +43,20 @@
     "Report the run stuck after this many steps without an attachment, not counting steps with a message in flight (§6.2 used 12000)")                            \
   X(bool, literal_rules, false, 0, 0, "",                                                                             \
     "Communicative blocks exactly as the paper states them: whole rows, across cells outside the target (fails on "  \
-    "many compound shapes; docs/decisions/0002)")
+    "many compound shapes; docs/decisions/0002)")                                                                    \
+  X(std::string, lose_robots, "", 0, 0, "F@T",                                                                        \
+    "At step T a fraction F of the robots leave for good, with any block they carry (§8; docs/faults.md); empty: "  \
+    "never")                                                                                                          \
+  X(std::string, freeze_robots, "", 0, 0, "F@T",                                                                      \
+    "At step T a fraction F of the robots stop where they are for good, as obstacles (§8); empty: never")           \
+  X(double, robot_failure_rate, 0.0, 0, 1, "per robot-step",                                                          \
+    "Each working robot fails for good with this probability a step, stopping where it is as an obstacle (§8)")     \
+  X(double, message_loss, 0.0, 0, 0.9, "",                                                                            \
+    "Each block-to-block transmission (message or acknowledgement) is lost with this probability; links "            \
+    "acknowledge and retransmit (docs/faults.md)")                                                                    \
+  X(int, message_jitter, 0, 0, 100'000, "steps",                                                                      \
+    "Each block-to-block transmission takes up to this many extra steps (uniform), so messages can overtake each "   \
+    "other; links deliver in order")
 // clang-format on
 
 namespace swarmbuild::world {

@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cstdint>
 #include <deque>
+#include <string>
 #include <vector>
 
 #include "swarmbuild/lattice/cell.hpp"
@@ -54,6 +55,16 @@ enum class MessageKind : std::uint8_t {
 };
 [[nodiscard]] const char* to_string(MessageKind k);
 
+/// What a message is to the reliable links that carry messages when transmissions can be
+/// lost or delayed (message_loss, message_jitter; docs/faults.md). With neither, every
+/// message is `plain` and delivered as it arrives.
+enum class LinkRole : std::uint8_t {
+  plain,       ///< no link layer: the message itself, delivered when due
+  data,        ///< one transmission of the message, numbered `seq` on its link
+  ack,         ///< the receiver's acknowledgement of data `seq` (travelling back to `to`)
+  retransmit,  ///< the sender's timer: when due, data `seq` is sent again unless acknowledged
+};
+
 /// A message travelling from block to block, one hop per `message_delay` steps.
 struct Message {
   MessageKind kind = MessageKind::close;
@@ -64,6 +75,10 @@ struct Message {
   BlockId to;
   Cell site{0, 0};       ///< the site a consultation concerns
   std::int64_t due = 0;  ///< the step at which it is delivered
+  // --- the reliable link (LinkRole other than plain only)
+  LinkRole link = LinkRole::plain;
+  std::uint32_t seq = 0;  ///< its number on the link from `from` in direction `travel`
+  BlockId from;           ///< the sending block of this hop
 };
 
 /// What a robot is doing (the phases of Algorithms 1 and 2, part B, plus delivery).
@@ -74,9 +89,17 @@ enum class RobotPhase : std::uint8_t {
   attaching,  ///< in the act of attaching (A steps)
   to_cache,   ///< empty-handed, navigating toward a cache's signal
   picking,    ///< picking a block up at a cache
-  idle,       ///< the structure is complete
+  idle,       ///< the structure is complete, or the robot has failed (Robot::health)
 };
 [[nodiscard]] const char* to_string(RobotPhase p);
+
+/// Whether a robot still works (faults, §8; docs/faults.md). A failed robot's phase is idle.
+enum class RobotHealth : std::uint8_t {
+  working,
+  lost,    ///< gone from the workspace for good, with any block it carried
+  frozen,  ///< stopped for good where it stood: an obstacle while on the grid
+};
+[[nodiscard]] const char* to_string(RobotHealth h);
 
 /// One robot's body and memory. Controllers read only the memory and a local view.
 struct Robot {
@@ -96,6 +119,7 @@ struct Robot {
   bool evaluated_here = false;
   /// Navigation: following a wall around the structure (Bug-style) and the distance at which it began.
   bool wall_mode = false;
+  RobotHealth health = RobotHealth::working;
   int wall_start_distance = 0;
   int wall_steps = 0;
   int cache = -1;
@@ -123,6 +147,41 @@ struct Counters {
   std::int64_t quiet_steps = 0;
   /// Sum over attachments of the perimeter cells the attaching robot travelled (D of §6.1).
   std::int64_t perimeter_moves_at_attach = 0;
+};
+
+/// One direction of a block-to-block link (a block and a side it sends through), as the
+/// reliable links of docs/faults.md keep it: the sender's numbering and unacknowledged
+/// messages, and the receiving end's next expected number and the messages that overtook it.
+struct LinkState {
+  std::uint32_t next_seq = 0;
+  std::vector<std::uint32_t> unacked;
+  std::uint32_t expected = 0;
+  std::vector<Message> early;
+};
+
+/// The faults of a run (§8; world/faults.hpp applies them) and what they did. Inactive, and
+/// never consulted, when every fault parameter is at its default.
+struct FaultState {
+  /// Some robot fault is configured (lose_robots, freeze_robots, robot_failure_rate).
+  bool robots = false;
+  /// Links may lose or delay transmissions (message_loss, message_jitter).
+  bool links = false;
+  /// Separate random streams, derived from the run's seed, so the main stream is untouched.
+  Rng robot_rng{0};
+  Rng link_rng{0};
+  double lose_fraction = 0.0;
+  std::int64_t lose_step = -1;  ///< -1: done or never
+  double freeze_fraction = 0.0;
+  std::int64_t freeze_step = -1;
+  /// Why the run can no longer finish, once faults have made it so (reported as stuck_reason).
+  std::string fatal;
+  std::int64_t robots_failed = 0;
+  std::int64_t transmissions = 0;  ///< data and acknowledgements put on the wire, lost or not
+  std::int64_t messages_lost = 0;  ///< transmissions lost
+  std::int64_t retransmissions = 0;
+  std::int64_t acks = 0;
+  /// Indexed by block * 4 + the sending direction.
+  std::vector<LinkState> link_states;
 };
 
 /// The mutable world. Construct through sim::make_world().
@@ -226,6 +285,8 @@ class World {
   [[nodiscard]] const lattice::Grid<std::uint8_t>& occupancy() const { return occupancy_; }
   /// Set when the run can no longer progress.
   bool stuck = false;
+  /// Faults (§8): their configuration, random streams and counts.
+  FaultState faults;
   /// Reserves grid storage for `box` up front (avoids growth on the hot path).
   void reserve(Box box);
 

@@ -1,0 +1,142 @@
+#include "swarmbuild/world/faults.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace swarmbuild::world {
+
+namespace {
+
+constexpr std::int64_t kMaxFaultStep = 1'000'000'000'000;
+
+/// Picks `count` of the working robots uniformly at random (a partial Fisher-Yates shuffle
+/// drawn from the robot fault stream) and fails them as `how`.
+void fail_fraction(const Scenario& sc, World& w, double fraction, RobotHealth how) {
+  std::vector<std::uint32_t> working;
+  for (std::size_t i = 0; i < w.robots.size(); ++i)
+    if (w.robots[i].health == RobotHealth::working) working.push_back(static_cast<std::uint32_t>(i));
+  // a fraction of all the robots, rounded to the nearest whole robot
+  const auto wanted = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(w.robots.size())));
+  const std::size_t count = std::min(wanted, working.size());
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t j = k + w.faults.robot_rng.below(static_cast<std::uint32_t>(working.size() - k));
+    std::swap(working[k], working[j]);
+    fail_robot(sc, w, working[k], how);
+  }
+}
+
+}  // namespace
+
+std::string parse_fault_at(std::string_view text, FaultAt* out) {
+  if (text.empty()) return {};
+  const auto shown = [&] {
+    return fmt::format("expected F@T, a fraction of the robots in 0..1 and a step, like 0.5@1000, not '{}'", text);
+  };
+  const std::size_t at = text.find('@');
+  if (at == std::string_view::npos || at == 0 || at + 1 == text.size()) return shown();
+  // the fraction: a plain number, no spaces, finite, in 0..1
+  const std::string f(text.substr(0, at));
+  if (f.find_first_of(" \t\n\r\f\v") != std::string::npos) return shown();
+  char* end = nullptr;
+  const double fraction = std::strtod(f.c_str(), &end);
+  if (end != f.c_str() + f.size()) return shown();
+  if (!std::isfinite(fraction)) return fmt::format("the fraction of '{}' is not a finite number", text);
+  if (fraction < 0.0 || fraction > 1.0) return fmt::format("the fraction {} of '{}' is out of range 0..1", f, text);
+  // the step: decimal digits only
+  const std::string_view t = text.substr(at + 1);
+  for (const char c : t)
+    if (c < '0' || c > '9') return shown();
+  std::int64_t step = 0;
+  const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), step);
+  if (ec != std::errc() || p != t.data() + t.size() || step > kMaxFaultStep)
+    return fmt::format("the step {} of '{}' is out of range 0..{}", t, text, kMaxFaultStep);
+  if (out != nullptr) *out = FaultAt{fraction, step};
+  return {};
+}
+
+std::string text_param_problem(std::string_view name, std::string_view value) {
+  if (name != "lose_robots" && name != "freeze_robots") return {};
+  const std::string problem = parse_fault_at(value);
+  return problem.empty() ? problem : fmt::format("{}: {}", name, problem);
+}
+
+bool any_fault(const Params& p) {
+  return !p.lose_robots.empty() || !p.freeze_robots.empty() || p.robot_failure_rate > 0.0 || p.message_loss > 0.0 ||
+         p.message_jitter > 0;
+}
+
+std::uint64_t fault_seed(std::uint64_t seed, std::uint64_t stream) {
+  // a constant of its own, so the fault streams share nothing with the main one
+  return mix_seed(seed ^ 0x6661756c74730000ULL, stream + 1);
+}
+
+void init_faults(const Scenario& sc, World& w) {
+  const Params& p = sc.params;
+  FaultState& f = w.faults;
+  f = FaultState{};
+  FaultAt lose;
+  FaultAt freeze;
+  // the parameters were checked when set; text that does not parse means no fault
+  const bool has_lose = !p.lose_robots.empty() && parse_fault_at(p.lose_robots, &lose).empty();
+  const bool has_freeze = !p.freeze_robots.empty() && parse_fault_at(p.freeze_robots, &freeze).empty();
+  if (has_lose) {
+    f.lose_fraction = lose.fraction;
+    f.lose_step = lose.step;
+  }
+  if (has_freeze) {
+    f.freeze_fraction = freeze.fraction;
+    f.freeze_step = freeze.step;
+  }
+  f.robots = has_lose || has_freeze || p.robot_failure_rate > 0.0;
+  f.links = p.message_loss > 0.0 || p.message_jitter > 0;
+  f.robot_rng.reseed(fault_seed(p.seed, 0));
+  f.link_rng.reseed(fault_seed(p.seed, 1));
+}
+
+void fail_robot(const Scenario& sc, World& w, std::size_t i, RobotHealth how) {
+  Robot& r = w.robots[i];
+  if (r.health != RobotHealth::working) return;
+  const RobotId id{static_cast<std::uint32_t>(i)};
+  r.health = how;
+  r.phase = RobotPhase::idle;
+  r.timer = 0;
+  ++w.faults.robots_failed;
+  if (how == RobotHealth::lost) {
+    // gone for good, with the block it carried
+    if (r.on_grid) w.lift_robot(id);
+    r.carrying = false;
+    return;
+  }
+  // frozen: it stays where it stands; on a cell the target still needs, nothing can be built
+  if (r.on_grid && w.faults.fatal.empty() && sc.target.contains(r.pos) && !w.has_block(r.pos))
+    w.faults.fatal = fmt::format("a frozen robot at ({}, {}) stands on a cell still to be built", r.pos.x, r.pos.y);
+}
+
+void apply_robot_faults(const Scenario& sc, World& w) {
+  FaultState& f = w.faults;
+  if (f.lose_step >= 0 && w.step >= f.lose_step) {
+    f.lose_step = -1;
+    fail_fraction(sc, w, f.lose_fraction, RobotHealth::lost);
+  }
+  if (f.freeze_step >= 0 && w.step >= f.freeze_step) {
+    f.freeze_step = -1;
+    fail_fraction(sc, w, f.freeze_fraction, RobotHealth::frozen);
+  }
+  const double rate = sc.params.robot_failure_rate;
+  bool any_working = false;
+  for (std::size_t i = 0; i < w.robots.size(); ++i) {
+    if (w.robots[i].health != RobotHealth::working) continue;
+    if (rate > 0.0 && f.robot_rng.uniform() < rate) {
+      fail_robot(sc, w, i, RobotHealth::frozen);
+      continue;
+    }
+    any_working = true;
+  }
+  if (!any_working && f.fatal.empty()) f.fatal = "every robot has failed";
+}
+
+}  // namespace swarmbuild::world
