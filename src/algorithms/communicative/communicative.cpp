@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "links.hpp"
 #include "swarmbuild/algorithms/engine.hpp"
 
 namespace swarmbuild::algorithms::communicative {
@@ -50,6 +51,11 @@ BlockId next_in_run(const Scenario& sc, const World& w, BlockId b, Dir side, Dir
 
 void send(const Scenario& sc, World& w, Message m) {
   ++w.counters.messages_sent;
+  // over links that may lose or delay it: acknowledged, retransmitted, delivered in order
+  if (w.faults.links) {
+    link_send(sc, w, m);
+    return;
+  }
   if (sc.params.message_delay <= 0) {
     m.due = w.step;
     w.immediate.push_back(m);
@@ -189,11 +195,22 @@ void handle(const Scenario& sc, World& w, const Message& m) {
   }
 }
 
+/// A message taken from a queue: handled, or first through its link (faults, docs/faults.md).
+void arrive(const Scenario& sc, World& w, const Message& m) {
+  if (m.link == world::LinkRole::plain) {
+    handle(sc, w, m);
+    return;
+  }
+  std::vector<Message> up;
+  link_receive(sc, w, m, up);
+  for (const Message& u : up) handle(sc, w, u);
+}
+
 void drain_immediate(const Scenario& sc, World& w) {
   while (!w.immediate.empty()) {
     const Message m = w.immediate.front();
     w.immediate.pop_front();
-    handle(sc, w, m);
+    arrive(sc, w, m);
   }
 }
 
@@ -264,7 +281,7 @@ void deliver_due(const Scenario& sc, World& w) {
   while (!w.messages.empty() && w.messages.front().due <= w.step) {
     const Message m = w.messages.front();
     w.messages.pop_front();
-    handle(sc, w, m);
+    arrive(sc, w, m);
   }
 }
 
