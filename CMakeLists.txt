@@ -47,7 +47,7 @@ install(TARGETS swarmbuild_core swarmbuild_experiments swarmbuild_io swarmbuild_
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS swarmbuild RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/swarmbuild DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(PROGRAMS scripts/plot_reproduce.py DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmbuild/scripts)
+install(PROGRAMS scripts/plot_reproduce.py scripts/plot_faults.py DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmbuild/scripts)
 install(EXPORT swarmbuildTargets NAMESPACE swarmbuild:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/swarmbuildConfig.cmake.in ${PROJECT_BINARY_DIR}/swarmbuildConfig.cmake

@@ -153,6 +153,65 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
       ->capture_default_str();
 }
 
+void add_faults_options(CLI::App& cmd, FaultsCliOptions& o) {
+  cmd.add_option("--out", o.run.out, "Folder for faults.csv, the figures, summary.json and REPORT.md")
+      ->required()
+      ->check(non_empty());
+  cmd.add_option("--runs", o.run.runs, "Runs per fault, rate and target")
+      ->check(CLI::Range(1, 100'000))
+      ->capture_default_str();
+  cmd.add_option("--threads", o.run.threads, "Worker threads (0: every core); results do not depend on it")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  cmd.add_flag("--resume", o.run.resume, "Keep the runs already recorded in --out and run only the missing ones");
+  cmd.add_flag("--quiet", o.quiet, "No progress bar and no closing lines");
+  cmd.add_flag("--no-plots", o.no_plots, "Write the data and the report but do not draw the figures");
+  cmd.add_option("--seed", o.run.seed, "Base seed; each run's seed is a hash of it, the target and the run")
+      ->check(decimal_u64())
+      ->capture_default_str();
+}
+
+int command_faults(const FaultsCliOptions& c) {
+  experiments::FaultSweepOptions o = c.run;
+  o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
+  o.version = std::string(swarmbuild::version());
+  std::string error;
+  if (!make_out_dir(o.out, error)) return fail(error);
+  experiments::FaultSweepResult r;
+  try {
+    r = experiments::run_fault_sweep(o);
+  } catch (const experiments::SweepError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(std::string("faults: ") + e.what());
+  }
+  int status = 0;
+  if (!c.no_plots) {
+    const std::string script = find_script("plot_faults.py");
+    if (script.empty()) {
+      std::fprintf(stderr, "warning: scripts/plot_faults.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
+      status = 1;
+    } else if (!run_python(script, {o.out}, error)) {
+      std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
+      status = 1;
+    }
+  }
+  if (!c.quiet) {
+    const auto& s = r.summary;
+    for (auto it = s["curves"]["lose_robots"].begin(); it != s["curves"]["lose_robots"].end(); ++it) {
+      const auto& loss = s["curves"]["message_loss"][it.key()];
+      std::printf(
+          "%s: every run finished with up to %s of the robots lost; completion time doubles at message loss %s\n",
+          it.key().c_str(), it.value()["largest_rate_all_completed"].dump().c_str(),
+          loss["rate_time_doubles"].is_null() ? "(never, up to 0.9)" : loss["rate_time_doubles"].dump().c_str());
+    }
+    std::printf("wrote %s (REPORT.md, faults.csv, summary.json%s) in %.1f s; %lld invariant violations\n",
+                o.out.c_str(), status == 0 && !c.no_plots ? ", figures" : "", s["wall_seconds"].get<double>(),
+                static_cast<long long>(s["violations"].get<std::int64_t>()));
+  }
+  return status;
+}
+
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
   cmd.add_option("CONFIG", o.config, "Sweep config (TOML; docs/reproduce.md, examples/sweeps/)")->required();
   cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json")->check(non_empty());

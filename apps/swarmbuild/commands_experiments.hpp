@@ -1,13 +1,14 @@
 #pragma once
-// The experiment commands: `reproduce` (every figure and table of §6) and `sweep` (a
-// researcher's own grid from a TOML file). Each returns the exit status: 0 done, 1 the data
-// were written but a figure could not be drawn, 2 bad input.
+// The experiment commands: `reproduce` (every figure and table of §6), `faults` (§8's
+// robustness, docs/faults.md) and `sweep` (a researcher's own grid from a TOML file). Each returns the exit status: 0
+// done, 1 the data were written but a figure could not be drawn, 2 bad input.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "swarmbuild/experiments/fault_sweep.hpp"
 #include "swarmbuild/experiments/perimeter_distance.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
 
@@ -33,7 +34,16 @@ struct SweepCliOptions {
   bool force = false;
 };
 
+/// `faults`' options: the sweep's own, plus what only the command line has.
+struct FaultsCliOptions {
+  experiments::FaultSweepOptions run;
+  bool quiet = false;
+  bool no_plots = false;
+};
+
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o);
+void add_faults_options(CLI::App& cmd, FaultsCliOptions& o);
+int command_faults(const FaultsCliOptions& o);
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o);
 int command_reproduce(const ReproduceCliOptions& o);
 int command_sweep(const SweepCliOptions& o);

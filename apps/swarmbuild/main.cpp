@@ -111,6 +111,10 @@ int main(int argc, char** argv) {
   CLI::App* reproduce =
       app.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
   add_reproduce_options(*reproduce, reproduce_opts);
+  FaultsCliOptions faults_opts;
+  CLI::App* faults = app.add_subcommand(
+      "faults", "Sweep each fault (lost, frozen, failing robots; lost, delayed messages) over its rate (§8)");
+  add_faults_options(*faults, faults_opts);
   SweepCliOptions sweep_opts;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a grid of parameters (a TOML file) times R runs into one CSV");
   add_sweep_options(*sweep, sweep_opts);
@@ -134,6 +138,7 @@ int main(int argc, char** argv) {
     if (algorithms->parsed()) return command_algorithms();
     if (params->parsed()) return command_params(params_markdown, params_results);
     if (reproduce->parsed()) return command_reproduce(reproduce_opts);
+    if (faults->parsed()) return command_faults(faults_opts);
     if (sweep->parsed()) return command_sweep(sweep_opts);
     if (render_commands->parsed()) return render_commands->run();
     // no command: the usage, on stderr, and the status of bad input

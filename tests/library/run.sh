@@ -11,7 +11,7 @@ mkdir -p "$scratch"
 cmake --install "$build" --prefix "$scratch/prefix" > "$scratch/install.log"
 # the installed tree has the umbrella header, the package, the CLI and the plotting script
 for f in include/swarmbuild/swarmbuild.hpp lib/cmake/swarmbuild/swarmbuildConfig.cmake bin/swarmbuild \
-         share/swarmbuild/scripts/plot_reproduce.py; do
+         share/swarmbuild/scripts/plot_reproduce.py share/swarmbuild/scripts/plot_faults.py; do
   [[ -e "$scratch/prefix/$f" ]] || { echo "not installed: $f" >&2; exit 1; }
 done
 cmake -S "$here/examples/library" -B "$scratch/app" -G Ninja -DCMAKE_BUILD_TYPE=Release \
