@@ -409,7 +409,8 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   using engine_detail::StepRunner;
   using world::RobotId;
   // faults: robots due to leave, freeze or fail do so before anyone acts (their own stream)
-  if (w.faults.robots) world::apply_robot_faults(sc, w);
+  if (w.faults.robots) [[unlikely]]
+    world::apply_robot_faults(sc, w);
   // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
   const auto n = static_cast<std::uint32_t>(w.robots.size());
   thread_local std::vector<std::uint32_t> order;

@@ -73,13 +73,17 @@ struct Message {
   bool nonempty = false;    ///< for deny: the segment already holds a block
   std::uint32_t epoch = 0;  ///< for confirm/deny: the initiator's consultation number
   BlockId to;
-  Cell site{0, 0};       ///< the site a consultation concerns
+  Cell site{0, 0};  ///< the site a consultation concerns
+  // the reliable link, in what was padding (the sender of a hop is the block one step back
+  // along `travel` from `to`, so it need not be stored)
+  std::uint32_t seq : 24 = 0;  ///< its number on its link, modulo 2^24 (LinkRole other than plain)
+  LinkRole link : 8 = LinkRole::plain;
   std::int64_t due = 0;  ///< the step at which it is delivered
-  // --- the reliable link (LinkRole other than plain only)
-  LinkRole link = LinkRole::plain;
-  std::uint32_t seq = 0;  ///< its number on the link from `from` in direction `travel`
-  BlockId from;           ///< the sending block of this hop
 };
+static_assert(sizeof(Message) == 32, "the link fields must fit in the padding of a message");
+
+/// Sequence numbers on a link count modulo 2^24 (Message::seq).
+inline constexpr std::uint32_t kLinkSeqMask = (1U << 24) - 1;
 
 /// What a robot is doing (the phases of Algorithms 1 and 2, part B, plus delivery).
 enum class RobotPhase : std::uint8_t {
@@ -151,7 +155,8 @@ struct Counters {
 
 /// One direction of a block-to-block link (a block and a side it sends through), as the
 /// reliable links of docs/faults.md keep it: the sender's numbering and unacknowledged
-/// messages, and the receiving end's next expected number and the messages that overtook it.
+/// messages, and the receiving end's next expected number and the messages that overtook it
+/// (numbers modulo 2^24, kLinkSeqMask).
 struct LinkState {
   std::uint32_t next_seq = 0;
   std::vector<std::uint32_t> unacked;

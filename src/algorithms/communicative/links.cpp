@@ -14,6 +14,11 @@ using world::World;
 
 namespace {
 
+/// The block that sent `m` over this hop: one step back along its travel from its receiver.
+BlockId sender(const World& w, const Message& m) {
+  return w.block_at(neighbour(w.block_cell(m.to), opposite(m.travel)));
+}
+
 /// The state of the link from block `from` in direction `d`.
 LinkState& link_of(World& w, BlockId from, lattice::Dir d) {
   const std::size_t i = std::size_t{from.value} * 4 + lattice::index(d);
@@ -63,10 +68,10 @@ void arm(const world::Scenario& sc, World& w, Message d) {
 }  // namespace
 
 void link_send(const world::Scenario& sc, World& w, Message m) {
-  m.from = w.block_at(neighbour(w.block_cell(m.to), opposite(m.travel)));
-  LinkState& l = link_of(w, m.from, m.travel);
+  LinkState& l = link_of(w, sender(w, m), m.travel);
   m.link = LinkRole::data;
-  m.seq = l.next_seq++;
+  m.seq = l.next_seq & world::kLinkSeqMask;
+  l.next_seq = (l.next_seq + 1) & world::kLinkSeqMask;
   l.unacked.push_back(m.seq);
   transmit(sc, w, m);
   arm(sc, w, m);
@@ -79,16 +84,18 @@ void link_receive(const world::Scenario& sc, World& w, const Message& t, std::ve
       return;
     case LinkRole::data: {
       // acknowledge every copy: the acknowledgement of an earlier one may have been lost
+      const BlockId from = sender(w, t);
       Message ack = t;
       ack.link = LinkRole::ack;
-      ack.to = t.from;
-      ack.from = t.to;
+      ack.to = from;
       ack.travel = opposite(t.travel);
       ++w.faults.acks;
       transmit(sc, w, ack);
-      LinkState& in = link_of(w, t.from, t.travel);
-      if (t.seq < in.expected) return;  // a duplicate of one delivered
-      if (t.seq > in.expected) {
+      LinkState& in = link_of(w, from, t.travel);
+      // how far ahead of the next expected number it is, modulo 2^24 (far ahead: behind)
+      const std::uint32_t ahead = (static_cast<std::uint32_t>(t.seq) - in.expected) & world::kLinkSeqMask;
+      if (ahead > world::kLinkSeqMask / 2) return;  // a duplicate of one delivered
+      if (ahead > 0) {
         // it overtook an earlier message: hold it until the gap is filled
         const bool held =
             std::any_of(in.early.begin(), in.early.end(), [&](const Message& e) { return e.seq == t.seq; });
@@ -96,7 +103,7 @@ void link_receive(const world::Scenario& sc, World& w, const Message& t, std::ve
         return;
       }
       up.push_back(t);
-      ++in.expected;
+      in.expected = (in.expected + 1) & world::kLinkSeqMask;
       // and whatever it held back, in order
       for (auto it = in.early.begin(); it != in.early.end();) {
         if (it->seq != in.expected) {
@@ -104,7 +111,7 @@ void link_receive(const world::Scenario& sc, World& w, const Message& t, std::ve
           continue;
         }
         up.push_back(*it);
-        ++in.expected;
+        in.expected = (in.expected + 1) & world::kLinkSeqMask;
         in.early.erase(it);
         it = in.early.begin();
       }
@@ -118,7 +125,7 @@ void link_receive(const world::Scenario& sc, World& w, const Message& t, std::ve
       return;
     }
     case LinkRole::retransmit: {
-      LinkState& out = link_of(w, t.from, t.travel);
+      LinkState& out = link_of(w, sender(w, t), t.travel);
       if (std::find(out.unacked.begin(), out.unacked.end(), t.seq) == out.unacked.end()) return;  // acknowledged
       ++w.faults.retransmissions;
       Message again = t;
