@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "swarmbuild/version.hpp"
+#include "swarmbuild/world/faults.hpp"
 
 namespace swarmbuild::io {
 
@@ -39,6 +40,11 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
     j["remaining_blocks"] = s.remaining_blocks;
     j["refused_removals"] = s.refused_removals;
   }
+  if (world::any_fault(s.params))
+    j["faults"] = {{"robots_failed", s.robots_failed},
+                   {"transmissions", s.transmissions},
+                   {"messages_lost", s.messages_lost},
+                   {"retransmissions", s.retransmissions}};
   params_to_json(s.params, j);
   if (spec) target_to_json(*spec, j);
   j["target"] = target;

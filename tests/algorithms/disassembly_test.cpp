@@ -78,8 +78,12 @@ TEST(Disassembly, RandomValidShapesComeApartConnectedAfterEveryStep) {
   world::Rng rng(20261216);
   struct Case {
     int robots, delay, attach, caches;
+    double loss = 0.0;
+    int jitter = 0;
   };
-  const Case cases[] = {{1, 1, 1, 0}, {5, 0, 2, 0}, {20, 3, 3, 0}, {40, 1, 1, 2}, {8, 10, 4, 0}};
+  // the last two: messages lost and overtaking each other (docs/faults.md's reliable links)
+  const Case cases[] = {{1, 1, 1, 0},  {5, 0, 2, 0},          {20, 3, 3, 0},        {40, 1, 1, 2},
+                        {8, 10, 4, 0}, {10, 2, 2, 0, 0.3, 0}, {10, 1, 3, 0, 0.1, 6}};
   for (int i = 0; i < shapes; ++i) {
     const shape::Shape target = sim::random_shape(rng, 10 + static_cast<int>(rng.below(200)));
     for (const char* alg : {"communicative", "inert"})
@@ -90,11 +94,14 @@ TEST(Disassembly, RandomValidShapesComeApartConnectedAfterEveryStep) {
         p.message_delay = c.delay;
         p.attach_time = c.attach;
         p.caches = c.caches;
+        p.message_loss = c.loss;
+        p.message_jitter = c.jitter;
         p.seed = rng.next();
         const world::Scenario sc = sim::shape_scenario(target, p);
         const Outcome o = disassemble(sc);
         SCOPED_TRACE(std::string(alg) + " robots=" + std::to_string(c.robots) + " delay=" + std::to_string(c.delay) +
                      " attach=" + std::to_string(c.attach) + " caches=" + std::to_string(c.caches) +
+                     " loss=" + std::to_string(c.loss) + " jitter=" + std::to_string(c.jitter) +
                      " seed=" + std::to_string(p.seed) + testing::describe(sc));
         ASSERT_TRUE(o.violations.empty()) << o.violations.front();
         ASSERT_TRUE(o.summary.completed) << o.summary.stuck_reason;

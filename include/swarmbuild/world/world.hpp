@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cstdint>
 #include <deque>
+#include <string>
 #include <vector>
 
 #include "swarmbuild/lattice/cell.hpp"
@@ -52,8 +53,9 @@ enum class MessageKind : std::uint8_t {
   close,     ///< Algorithm 2's close(S): lock the row out, except next to its blocks.
   attached,  ///< Algorithm 2's attached(S): the facing cell now borders a block in its row.
   // disassembly (§7.1, docs/disassembly.md): a block asking its diagonal block to stay put.
-  // The request goes from the asking block (at `site`) one hop in `travel` to a neighbour, then
-  // one hop in `side` to the diagonal block; the answer comes back the same way.
+  // The request goes from the asking block (at `site`) one hop to a neighbour, then one hop to
+  // the diagonal block, and the answer comes back the same way; `travel` is always the hop's
+  // direction and `side` the direction of the other hop of the way.
   pin_ask,     ///< at the neighbour: pass it on to the diagonal block, or say there is none
   pin_hold,    ///< at the diagonal block: promise to stay (nonempty = yes) and answer
   pin_back,    ///< at the neighbour: pass the answer back to the asking block
@@ -61,6 +63,16 @@ enum class MessageKind : std::uint8_t {
   pin_none,    ///< at the asking block, from the neighbour: there is no diagonal block
 };
 [[nodiscard]] const char* to_string(MessageKind k);
+
+/// What a message is to the reliable links that carry messages when transmissions can be
+/// lost or delayed (message_loss, message_jitter; docs/faults.md). With neither, every
+/// message is `plain` and delivered as it arrives.
+enum class LinkRole : std::uint8_t {
+  plain,       ///< no link layer: the message itself, delivered when due
+  data,        ///< one transmission of the message, numbered `seq` on its link
+  ack,         ///< the receiver's acknowledgement of data `seq` (travelling back to `to`)
+  retransmit,  ///< the sender's timer: when due, data `seq` is sent again unless acknowledged
+};
 
 /// A message travelling from block to block, one hop per `message_delay` steps.
 struct Message {
@@ -70,9 +82,17 @@ struct Message {
   bool nonempty = false;    ///< for deny: the segment already holds a block
   std::uint32_t epoch = 0;  ///< for confirm/deny: the initiator's consultation number
   BlockId to;
-  Cell site{0, 0};       ///< the site a consultation concerns
+  Cell site{0, 0};  ///< the site a consultation concerns
+  // the reliable link, in what was padding (the sender of a hop is the block one step back
+  // along `travel` from `to`, so it need not be stored)
+  std::uint32_t seq : 24 = 0;  ///< its number on its link, modulo 2^24 (LinkRole other than plain)
+  LinkRole link : 8 = LinkRole::plain;
   std::int64_t due = 0;  ///< the step at which it is delivered
 };
+static_assert(sizeof(Message) == 32, "the link fields must fit in the padding of a message");
+
+/// Sequence numbers on a link count modulo 2^24 (Message::seq).
+inline constexpr std::uint32_t kLinkSeqMask = (1U << 24) - 1;
 
 /// What a robot is doing (the phases of Algorithms 1 and 2, part B, plus delivery).
 enum class RobotPhase : std::uint8_t {
@@ -82,13 +102,21 @@ enum class RobotPhase : std::uint8_t {
   attaching,  ///< in the act of attaching (A steps)
   to_cache,   ///< empty-handed, navigating toward a cache's signal
   picking,    ///< picking a block up at a cache
-  idle,       ///< the structure is complete
+  idle,       ///< the structure is complete, or the robot has failed (Robot::health)
   // disassembly (§7.1)
   seek,       ///< empty-handed, following the perimeter for a block to remove
   removing,   ///< in the act of removing a block (A steps)
   returning,  ///< carrying a removed block to a cache's signal
 };
 [[nodiscard]] const char* to_string(RobotPhase p);
+
+/// Whether a robot still works (faults, §8; docs/faults.md). A failed robot's phase is idle.
+enum class RobotHealth : std::uint8_t {
+  working,
+  lost,    ///< gone from the workspace for good, with any block it carried
+  frozen,  ///< stopped for good where it stood: an obstacle while on the grid
+};
+[[nodiscard]] const char* to_string(RobotHealth h);
 
 /// One robot's body and memory. Controllers read only the memory and a local view.
 struct Robot {
@@ -108,6 +136,7 @@ struct Robot {
   bool evaluated_here = false;
   /// Navigation: following a wall around the structure (Bug-style) and the distance at which it began.
   bool wall_mode = false;
+  RobotHealth health = RobotHealth::working;
   int wall_start_distance = 0;
   int wall_steps = 0;
   int cache = -1;
@@ -167,6 +196,42 @@ struct Counters {
   std::int64_t quiet_steps = 0;
   /// Sum over attachments of the perimeter cells the attaching robot travelled (D of §6.1).
   std::int64_t perimeter_moves_at_attach = 0;
+};
+
+/// One direction of a block-to-block link (a block and a side it sends through), as the
+/// reliable links of docs/faults.md keep it: the sender's numbering and unacknowledged
+/// messages, and the receiving end's next expected number and the messages that overtook it
+/// (numbers modulo 2^24, kLinkSeqMask).
+struct LinkState {
+  std::uint32_t next_seq = 0;
+  std::vector<std::uint32_t> unacked;
+  std::uint32_t expected = 0;
+  std::vector<Message> early;
+};
+
+/// The faults of a run (§8; world/faults.hpp applies them) and what they did. Inactive, and
+/// never consulted, when every fault parameter is at its default.
+struct FaultState {
+  /// Some robot fault is configured (lose_robots, freeze_robots, robot_failure_rate).
+  bool robots = false;
+  /// Links may lose or delay transmissions (message_loss, message_jitter).
+  bool links = false;
+  /// Separate random streams, derived from the run's seed, so the main stream is untouched.
+  Rng robot_rng{0};
+  Rng link_rng{0};
+  double lose_fraction = 0.0;
+  std::int64_t lose_step = -1;  ///< -1: done or never
+  double freeze_fraction = 0.0;
+  std::int64_t freeze_step = -1;
+  /// Why the run can no longer finish, once faults have made it so (reported as stuck_reason).
+  std::string fatal;
+  std::int64_t robots_failed = 0;
+  std::int64_t transmissions = 0;  ///< data and acknowledgements put on the wire, lost or not
+  std::int64_t messages_lost = 0;  ///< transmissions lost
+  std::int64_t retransmissions = 0;
+  std::int64_t acks = 0;
+  /// Indexed by block * 4 + the sending direction.
+  std::vector<LinkState> link_states;
 };
 
 /// The mutable world. Construct through sim::make_world().
@@ -285,6 +350,8 @@ class World {
   [[nodiscard]] const lattice::Grid<std::uint8_t>& occupancy() const { return occupancy_; }
   /// Set when the run can no longer progress.
   bool stuck = false;
+  /// Faults (§8): their configuration, random streams and counts.
+  FaultState faults;
   /// Reserves grid storage for `box` up front (avoids growth on the hot path).
   void reserve(Box box);
 

@@ -58,10 +58,12 @@ void hold(const Scenario& sc, World& w, const Message& m) {
       s.request = Request::refused;
   }
   if (stays) s.pinned_until = std::max(s.pinned_until, w.step + pin_lease(sc));
+  // back the way it came; `side` still names the first hop's direction
   Message back = m;
   back.kind = MessageKind::pin_back;
   back.nonempty = stays;
-  send_to(sc, w, neighbour(here, opposite(m.side)), back);
+  back.travel = opposite(m.travel);
+  send_to(sc, w, neighbour(here, back.travel), back);
 }
 
 }  // namespace
@@ -95,7 +97,9 @@ Answer removal_answer(const Scenario& sc, World& w, BlockId b) {
     case Request::none:
       break;
   }
-  // ask the diagonal block, through the neighbour on side a, to stay
+  // ask the diagonal block, through the neighbour on side a, to stay. Every hop's `travel` is
+  // the way it goes (the links of docs/faults.md find a hop's sender from it); `side` is the
+  // other turn of the way, so each block on it knows the next hop
   s.request = Request::pending;
   s.asked = w.step;
   ++s.epoch;
@@ -133,15 +137,16 @@ void handle_removal_message(const Scenario& sc, World& w, const Message& m) {
   switch (m.kind) {
     case MessageKind::pin_ask: {
       // the neighbour: on to the diagonal block, or answer that there is none (criterion 2)
-      const Cell diagonal = neighbour(here, m.side);
       Message next = m;
-      if (w.has_block(diagonal)) {
+      if (w.has_block(neighbour(here, m.side))) {
         next.kind = MessageKind::pin_hold;
-        send_to(sc, w, diagonal, next);
+        next.travel = m.side;
+        next.side = m.travel;
       } else {
         next.kind = MessageKind::pin_none;
-        send_to(sc, w, m.site, next);
+        next.travel = opposite(m.travel);
       }
+      send_to(sc, w, neighbour(here, next.travel), next);
       return;
     }
     case MessageKind::pin_hold:
@@ -150,7 +155,8 @@ void handle_removal_message(const Scenario& sc, World& w, const Message& m) {
     case MessageKind::pin_back: {
       Message next = m;
       next.kind = MessageKind::pin_answer;
-      send_to(sc, w, m.site, next);
+      next.travel = opposite(m.side);
+      send_to(sc, w, neighbour(here, next.travel), next);
       return;
     }
     case MessageKind::pin_answer: {
