@@ -106,7 +106,8 @@ TEST_F(Disassemble, RefusesWhatItCannotTakeApart) {
   expect_error(run("disassemble --square 5 --robots 0"), "--robots");
   expect_error(run("disassemble --square 5 --message-delay -1"), "--message-delay");
   expect_error(run("disassemble --shape nowhere.txt"), "nowhere.txt");
-  expect_error(run("disassemble --square 5 --freeze-robots 0.5@10"), "--freeze-robots: robot faults during a disassembly");
+  expect_error(run("disassemble --square 5 --freeze-robots 0.5@10"),
+               "--freeze-robots: robot faults during a disassembly");
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 

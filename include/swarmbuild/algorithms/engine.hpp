@@ -274,7 +274,7 @@ class StepRunner {
   }
 
   /// One counter-clockwise move along the perimeter from a view taken since nothing moved.
-  void along_perimeter(RobotId id, const LocalView& view) {
+  [[gnu::always_inline]] void along_perimeter(RobotId id, const LocalView& view) {
     Robot& r = w_.robots[id.value];
     // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
@@ -297,10 +297,11 @@ class StepRunner {
     algorithms::RobotTurn turn{sc_, w_, r, look(r)};
     const LocalView& view = turn.view;
     if (!view.sees_block()) {
-      // the blocks beside it were taken away: head for the marker's signal again
+      // the blocks beside it were taken away: it heads for the marker's signal again from its
+      // next turn (calling approach() here would make the two recursive, and approach() is the
+      // hottest call of a construction run, which must stay inlined into the step)
       r.phase = RobotPhase::approach;
       r.origin = r.pos;
-      approach(id);
       return;
     }
     switch (alg_.at_perimeter_empty(turn)) {
@@ -336,7 +337,7 @@ class StepRunner {
       return;
     }
     w_.removal[b.value].gripped = true;
-    r.grip = c;
+    r.origin = c;  // no leg is under way while it removes
     r.phase = RobotPhase::removing;
     r.timer = sc_.params.attach_time - 1;
     if (r.timer <= 0) finish_remove(id);
@@ -344,7 +345,7 @@ class StepRunner {
 
   [[gnu::noinline]] void finish_remove(RobotId id) {
     Robot& r = w_.robots[id.value];
-    const Cell c = r.grip;
+    const Cell c = r.origin;
     const world::BlockId b = w_.block_at(c);
     assert(b.valid());
     w_.removal[b.value].gripped = false;
@@ -357,7 +358,6 @@ class StepRunner {
     w_.remove_block(b);
     ++w_.counters.removals;
     w_.counters.last_remove_step = w_.step;
-    ++r.blocks_removed;
     notify_remove(obs_, sc_, w_, id, b, c);
     // carry it away: off the grid at once (L = 0), or to the nearest cache
     r.stuck = 0;

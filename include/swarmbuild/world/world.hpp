@@ -123,7 +123,8 @@ struct Robot {
   Cell pos{0, 0};
   /// The storage index of `pos` in the world's layers while on the grid (World keeps it).
   std::int64_t slot = -1;
-  /// Where the current straight-line leg began (entry point, cache, or wall leave point).
+  /// Where the current straight-line leg began (entry point, cache, or wall leave point); while
+  /// removing a block (phase removing), that block's cell.
   Cell origin{0, 0};
   Dir heading = Dir::east;
   RobotPhase phase = RobotPhase::outside;
@@ -147,9 +148,6 @@ struct Robot {
   /// Cells moved along the perimeter since reaching it with the current block (D of §6.1).
   std::int64_t perimeter_moves = 0;
   std::int64_t blocks_attached = 0;
-  /// The cell of the block it is removing (phase removing).
-  Cell grip{0, 0};
-  std::int64_t blocks_removed = 0;
 };
 
 /// A block's part in a disassembly (§7.1, docs/disassembly.md).

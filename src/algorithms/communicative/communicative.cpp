@@ -173,10 +173,9 @@ void handle_reply(const Scenario& sc, World& w, const Message& m) {
 
 void handle(const Scenario& sc, World& w, const Message& m) {
   ++w.counters.messages_delivered;
-  // a block taken out of the structure (§7) hears nothing more
-  if (w.removed(m.to)) return;
   if (m.kind >= MessageKind::pin_ask) {
-    handle_removal_message(sc, w, m);
+    // a block taken out of the structure (§7) hears nothing more
+    if (!w.removed(m.to)) handle_removal_message(sc, w, m);
     return;
   }
   BlockSide& s = w.sides[m.to.value][lattice::index(m.side)];
