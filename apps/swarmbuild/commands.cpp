@@ -78,20 +78,22 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
   return true;
 }
 
+/// What is wrong with the resolved target and parameters without reading the shape: not exactly
+/// one target, or a combination `run` refuses; "" when nothing is.
+std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, const world::Params& p) {
+  if (target.given() != 1)
+    return target.given() == 0 && !o.config.empty()
+               ? "run: " + o.config + " names no target; give one of --shape FILE, --square N or --blocks N"
+               : "run: give exactly one of --shape FILE, --square N or --blocks N";
+  if (std::string problem = sim::combination_problem(target, p); !problem.empty()) return as_option_message(problem);
+  return {};
+}
+
 /// The scenario the options describe, or a message saying what is wrong with them.
 bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& target, std::string& error) {
   world::Params p;
   if (!resolve_options(o, target, p, error)) return false;
-  if (target.given() != 1) {
-    error = target.given() == 0 && !o.config.empty()
-                ? "run: " + o.config + " names no target; give one of --shape FILE, --square N or --blocks N"
-                : "run: give exactly one of --shape FILE, --square N or --blocks N";
-    return false;
-  }
-  if (std::string problem = sim::combination_problem(target, p); !problem.empty()) {
-    error = as_option_message(problem);
-    return false;
-  }
+  if (error = target_problem(o, target, p); !error.empty()) return false;
   if (target.blocks > 0) {
     sc = sim::unbounded_scenario(target.blocks, p);
     return true;
@@ -237,6 +239,33 @@ int command_run(const RunOptions& o) {
                 s.stuck ? (" (" + s.stuck_reason + ")").c_str() : "");
   }
   return 0;
+}
+
+std::string run_problem_without_files(const RunOptions& o) {
+  // a config file would have to be read first: only the command line's own checks apply
+  if (!o.config.empty()) return {};
+  if (std::string problem = target_problem(o, o.target, o.params); !problem.empty()) return problem;
+  // the scenarios that cost little to build (no file, no 16-million-cell square)
+  if (o.target.blocks > 0 || (o.target.square > 0 && o.target.square <= 256)) {
+    const world::Scenario sc = o.target.blocks > 0 ? sim::unbounded_scenario(o.target.blocks, o.params)
+                                                   : sim::square_scenario(o.target.square, o.params);
+    if (const std::string problem = sim::workspace_problem(sc); !problem.empty()) return as_option_message(problem);
+  }
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(o.params.algorithm);
+  try {
+    output::check_distinct({{"--json", o.json_file},
+                            {"--final", o.final_file},
+                            {"--html", o.render.html_file},
+                            {"--trace", o.render.trace_file},
+                            {"--panel", o.render.panel_file},
+                            {"--video", o.render.video_file},
+                            {"--snapshots", o.render.snapshots_dir},
+                            {"--shape", o.target.shape}});
+    render::check_outputs(o.render, alg.has_side_states());
+  } catch (const output::OutputError& e) {
+    return e.what();
+  }
+  return {};
 }
 
 int command_demo(const DemoOptions& o) {

@@ -38,6 +38,10 @@ struct DemoOptions {
 void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::string, CLI::Option*>& options);
 void add_run_options(CLI::App& run, RunOptions& o);
 int command_run(const RunOptions& o);
+/// The checks `run` makes of its options that read and write no file (every one, when no
+/// --config is given, but the shape file's and the outputs' writability): the first problem's
+/// message, or "" (fuzz/cli_fuzz.cpp).
+[[nodiscard]] std::string run_problem_without_files(const RunOptions& o);
 int command_demo(const DemoOptions& o);
 int command_shape_check(const std::string& file);
 /// `swarmbuild algorithms`: name and description of every registered algorithm.

@@ -171,10 +171,17 @@ void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
   cmd.add_flag("--quiet", o.quiet, "No progress bar");
 }
 
+std::string reproduce_problem(const ReproduceCliOptions& c) {
+  experiments::Approach approach{};
+  if (!experiments::parse_approach(c.dn_approach, approach))
+    return "--dn-approach: must be 'line' or 'axis_first', not '" + c.dn_approach + "'";
+  return {};
+}
+
 int command_reproduce(const ReproduceCliOptions& c) {
   experiments::ReproduceOptions o = c.run;
-  if (!experiments::parse_approach(c.dn_approach, o.dn_approach))
-    return fail("--dn-approach: must be 'line' or 'axis_first', not '" + c.dn_approach + "'");
+  if (const std::string problem = reproduce_problem(c); !problem.empty()) return fail(problem);
+  (void)experiments::parse_approach(c.dn_approach, o.dn_approach);
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   o.version = std::string(swarmbuild::version());
   std::string error;

@@ -35,6 +35,8 @@ struct SweepCliOptions {
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o);
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o);
+/// What `reproduce` refuses in its options before it starts (an unknown --dn-approach), or "".
+[[nodiscard]] std::string reproduce_problem(const ReproduceCliOptions& o);
 int command_reproduce(const ReproduceCliOptions& o);
 int command_sweep(const SweepCliOptions& o);
 

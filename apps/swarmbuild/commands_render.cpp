@@ -70,6 +70,17 @@ int RenderCommands::run() const {
   return 0;
 }
 
+std::string RenderCommands::problem_without_files() const {
+  if (!options_.any()) return "replay: give at least one of --html, --snapshots, --panel or --video";
+  try {
+    // whether the trace holds side states is known once it is read: allow them here
+    render::check_outputs(options_, true);
+  } catch (const output::OutputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
 std::unique_ptr<RenderCommands> register_render_commands(CLI::App& app) {
   return std::make_unique<RenderCommands>(app);
 }

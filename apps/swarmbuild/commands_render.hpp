@@ -23,6 +23,9 @@ class RenderCommands {
   [[nodiscard]] bool parsed() const { return replay_->parsed(); }
   /// Runs it; returns the exit status (0 done, 2 bad input).
   [[nodiscard]] int run() const;
+  /// What `replay` refuses in its options before it reads the trace (no output asked for, an
+  /// output option without its output, two outputs in one file), or "" (fuzz/cli_fuzz.cpp).
+  [[nodiscard]] std::string problem_without_files() const;
 
  private:
   CLI::App* replay_;

@@ -1,0 +1,144 @@
+#include "cli.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "swarmbuild/version.hpp"
+#include "validators.hpp"
+
+namespace swarmbuild::app {
+
+namespace {
+
+/// Edit distance between two option names (for "did you mean").
+std::size_t distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0U : 1U)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The parse error as one line in the house style; an unknown option gets the nearest known one.
+std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::string line = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) return line;
+  // the deepest subcommand named on the command line, and the first argument it did not expect
+  const CLI::App* cmd = &app;
+  std::string unknown;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    bool descended = false;
+    for (const CLI::App* sub : cmd->get_subcommands({}))
+      if (sub->get_name() == arg) {
+        cmd = sub;
+        descended = true;
+      }
+    if (descended) continue;
+    if (arg.rfind("--", 0) == 0 && unknown.empty()) {
+      const std::string name = arg.substr(0, arg.find('='));
+      bool known = false;
+      for (const CLI::Option* opt : cmd->get_options())
+        for (const std::string& n : opt->get_lnames()) known = known || "--" + n == name;
+      if (!known) unknown = name;
+    }
+  }
+  if (unknown.empty()) return line;
+  std::string best;
+  std::size_t best_d = 4;  // suggest only what is close
+  for (const CLI::Option* opt : cmd->get_options())
+    for (const std::string& n : opt->get_lnames()) {
+      const std::size_t d = distance(unknown, "--" + n);
+      if (d < best_d) {
+        best_d = d;
+        best = "--" + n;
+      }
+    }
+  line = unknown + ": unknown option" + (cmd != &app ? " of " + cmd->get_name() : std::string());
+  if (!best.empty()) line += "; did you mean " + best + "?";
+  return line;
+}
+
+}  // namespace
+
+Cli::Cli() : app_{"swarmbuild: robot swarms building structures out of blocks (Werfel, Bar-Yam & Nagpal 2005)"} {
+  app_.require_subcommand(0, 1);
+  app_.set_version_flag("--version",
+                        std::string(swarmbuild::version()) + " (" + std::string(swarmbuild::git_commit()) + ")");
+
+  run_ = app_.add_subcommand("run", "Simulate a swarm building one target");
+  add_run_options(*run_, run_opts_);
+
+  demo_ = app_.add_subcommand("demo", "Build the MIT logo of the paper's Fig. 7 with 30 robots (no arguments needed)");
+  demo_->add_option("--out", demo_opts_.out, "Folder for the demo's outputs")
+      ->check(non_empty())
+      ->capture_default_str();
+  demo_->add_option("--seed", demo_opts_.seed, "Random seed")->check(decimal_u64())->capture_default_str();
+
+  CLI::App* shape = app_.add_subcommand("shape", "Work with shape files");
+  shape->require_subcommand(1);
+  check_ = shape->add_subcommand("check", "Validate a shape file: prints 'valid' and the cell count, or each problem");
+  check_->add_option("FILE", check_file_, "Shape file (text grid, rectangles, or PNG)")->required();
+
+  algorithms_ = app_.add_subcommand("algorithms", "List the registered construction algorithms, one line each");
+  params_ = app_.add_subcommand("params", "List every run parameter: option, default, range, unit and help");
+  params_->add_flag("--markdown", params_markdown_, "As the Markdown table of docs/cli.md");
+  params_->add_flag("--results", params_results_, "The results a summary and a sweep's results.csv hold, instead");
+
+  reproduce_ = app_.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
+  add_reproduce_options(*reproduce_, reproduce_opts_);
+  sweep_ = app_.add_subcommand("sweep", "Run a grid of parameters (a TOML file) times R runs into one CSV");
+  add_sweep_options(*sweep_, sweep_opts_);
+  render_commands_ = register_render_commands(app_);
+}
+
+std::optional<int> Cli::parse(int argc, char** argv) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app_.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app_.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app_.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(error_line(e, argc, argv));
+  }
+  return std::nullopt;
+}
+
+std::string Cli::error_line(const CLI::ParseError& e, int argc, char** argv) const {
+  return parse_error_line(app_, e, argc, argv);
+}
+
+int Cli::run() {
+  if (run_->parsed()) return command_run(run_opts_);
+  if (demo_->parsed()) return command_demo(demo_opts_);
+  if (check_->parsed()) return command_shape_check(check_file_);
+  if (algorithms_->parsed()) return command_algorithms();
+  if (params_->parsed()) return command_params(params_markdown_, params_results_);
+  if (reproduce_->parsed()) return command_reproduce(reproduce_opts_);
+  if (sweep_->parsed()) return command_sweep(sweep_opts_);
+  if (render_commands_->parsed()) return render_commands_->run();
+  // no command: the usage, on stderr, and the status of bad input
+  std::fputs(app_.help().c_str(), stderr);
+  return 2;
+}
+
+std::string Cli::check_without_files() const {
+  if (run_->parsed()) return run_problem_without_files(run_opts_);
+  if (reproduce_->parsed()) return reproduce_problem(reproduce_opts_);
+  if (render_commands_->parsed()) return render_commands_->problem_without_files();
+  return {};
+}
+
+}  // namespace swarmbuild::app

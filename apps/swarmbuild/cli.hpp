@@ -1,0 +1,61 @@
+#pragma once
+// The whole command line: every command and its options, bound to the values they fill, the
+// parse error in the house style, and the dispatch to the command chosen. main.cpp runs it;
+// fuzz/cli_fuzz.cpp parses and checks arbitrary command lines with it, in the process.
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "commands_experiments.hpp"
+#include "commands_render.hpp"
+
+namespace swarmbuild::app {
+
+class Cli {
+ public:
+  /// Registers every command and option (nothing is read or written).
+  Cli();
+  Cli(const Cli&) = delete;
+  Cli& operator=(const Cli&) = delete;
+
+  /// Parses `argv`. Returns the exit status when the process is done without a command: --help
+  /// and --version print to standard output (0), a parse error is one line on stderr (2).
+  /// Returns nothing when a command is to run.
+  [[nodiscard]] std::optional<int> parse(int argc, char** argv);
+
+  /// Runs the command parsed; returns its exit status (the usage and 2 when none was named).
+  [[nodiscard]] int run();
+
+  /// The parse error `e` of `argv` as one line: CLI11's message, or for an unknown option its
+  /// name, the command it is not an option of, and the nearest known option.
+  [[nodiscard]] std::string error_line(const CLI::ParseError& e, int argc, char** argv) const;
+
+  /// The checks the command parsed makes of its options before it reads or writes any file
+  /// (the target, the combinations, the outputs' names); the first problem, or "" for none.
+  [[nodiscard]] std::string check_without_files() const;
+
+  [[nodiscard]] CLI::App& app() { return app_; }
+
+ private:
+  CLI::App app_;
+  RunOptions run_opts_;
+  DemoOptions demo_opts_;
+  std::string check_file_;
+  bool params_markdown_ = false;
+  bool params_results_ = false;
+  ReproduceCliOptions reproduce_opts_;
+  SweepCliOptions sweep_opts_;
+  CLI::App* run_ = nullptr;
+  CLI::App* demo_ = nullptr;
+  CLI::App* check_ = nullptr;
+  CLI::App* algorithms_ = nullptr;
+  CLI::App* params_ = nullptr;
+  CLI::App* reproduce_ = nullptr;
+  CLI::App* sweep_ = nullptr;
+  std::unique_ptr<RenderCommands> render_commands_;
+};
+
+}  // namespace swarmbuild::app
