@@ -14,6 +14,7 @@ option(SWARMBUILD_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVE
 option(SWARMBUILD_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(SWARMBUILD_WERROR "Treat warnings as errors" OFF)
 option(SWARMBUILD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SWARMBUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only), the libraries instrumented for them" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
@@ -28,6 +29,18 @@ if(PROJECT_IS_TOP_LEVEL)
   endif()
   if(SWARMBUILD_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
+  # libFuzzer: every library gets the fuzzer's coverage hooks and the sanitizers; only the fuzz
+  # targets link the fuzzer's main (fuzz/CMakeLists.txt)
+  if(SWARMBUILD_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "SWARMBUILD_FUZZ=ON needs clang (libFuzzer is part of clang), but the C++ compiler is "
+                          "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a new build folder with "
+                          "-DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()
@@ -56,6 +69,9 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/swarmbuildConfigVersion.c
 install(FILES ${PROJECT_BINARY_DIR}/swarmbuildConfig.cmake ${PROJECT_BINARY_DIR}/swarmbuildConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
 
+if(SWARMBUILD_FUZZ AND PROJECT_IS_TOP_LEVEL)
+  add_subdirectory(fuzz)
+endif()
 if(SWARMBUILD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

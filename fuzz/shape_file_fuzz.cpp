@@ -1,10 +1,8 @@
 // libFuzzer entry point for the shape-file loaders (docs/shape-files.md). Every input must either
 // load or throw io::ShapeFileError; anything else (a crash, a sanitizer report, another exception)
-// is a bug. Build and run:
-//   clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude src/lattice/cell.cpp \
-//     src/shape/shape.cpp src/shape/validate.cpp src/io/shape_file.cpp fuzz/shape_file_fuzz.cpp \
-//     -lpng -lfmt -o /tmp/shape_file_fuzz
-//   mkdir -p /tmp/corpus && /tmp/shape_file_fuzz -max_total_time=60 -max_len=65536 /tmp/corpus examples/shapes
+// is a bug. Built by CMake with -DSWARMBUILD_FUZZ=ON (clang); run as docs/testing.md says:
+//   build-fuzz/bin/shape_file_fuzz -max_total_time=60 -rss_limit_mb=4096 -malloc_limit_mb=4096 \
+//     build-fuzz/corpus/shape examples/shapes
 
 #include <unistd.h>
 
