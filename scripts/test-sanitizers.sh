@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds into build-asan/ with AddressSanitizer, UBSan and asserts on, and runs every test there.
+# Builds into build-asan/ with AddressSanitizer, UBSan and asserts on, and runs every test there;
+# then builds the libFuzzer targets into build-fuzz/ and runs each briefly (docs/testing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -10,15 +11,22 @@ cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results"
 
-# fuzz the shape-file parsers for a short while (libFuzzer needs clang)
-if command -v clang++ >/dev/null; then
-  mkdir -p build-asan/fuzz build-asan/fuzz-corpus
-  clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude \
-    src/lattice/cell.cpp src/shape/shape.cpp src/shape/validate.cpp src/io/shape_file.cpp fuzz/shape_file_fuzz.cpp \
-    -lpng -lfmt -o build-asan/fuzz/shape_file_fuzz
-  build-asan/fuzz/shape_file_fuzz -max_total_time="${SWARMBUILD_FUZZ_SECONDS:-30}" -max_len=65536 -rss_limit_mb=4096 \
-    build-asan/fuzz-corpus examples/shapes
-else
-  echo "clang++ not found: the parser fuzz run needs it" >&2
+# fuzz each parser for a short while (libFuzzer needs clang; docs/testing.md has the hour-long runs):
+# the libraries built with the fuzzer's coverage hooks and the sanitizers into build-fuzz/, then
+# each target from its seeds, its corpus kept in build-fuzz/corpus/
+if ! command -v clang++ >/dev/null; then
+  echo "clang++ not found: the fuzz runs need it" >&2
   exit 1
 fi
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DSWARMBUILD_FUZZ=ON -DSWARMBUILD_WERROR=ON \
+  -DSWARMBUILD_BUILD_TESTS=OFF -DSWARMBUILD_BUILD_BENCH=OFF
+cmake --build build-fuzz --target fuzzers
+seconds="${SWARMBUILD_FUZZ_SECONDS:-20}"
+for target in shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli; do
+  name="${target%%:*}"
+  mkdir -p "build-fuzz/corpus/$name"
+  echo "fuzzing ${name}_fuzz for $seconds s"
+  build-fuzz/bin/"${name}_fuzz" -max_total_time="$seconds" -rss_limit_mb=4096 -malloc_limit_mb=4096 \
+    -artifact_prefix="build-fuzz/${name}-" -print_final_stats=1 "build-fuzz/corpus/$name" "${target#*:}"
+done
