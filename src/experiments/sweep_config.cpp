@@ -15,6 +15,9 @@ namespace swarmbuild::experiments {
 
 namespace {
 
+/// The most points a grid may have.
+constexpr std::size_t kMaxGridPoints = 100'000;
+
 using world::ParamValue;
 
 /// The target keys, then every parameter of the table but the seed (a sweep's base seed is its
@@ -249,11 +252,13 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
   if (target_kinds == 0) fail(path, "no target: give one of square = N, blocks = N or shape = \"FILE\" under [target]");
   if (target_kinds > 1) fail(target_at, "give exactly one kind of target (square, blocks or shape)");
 
-  // the grid's points: the Cartesian product, the first key varying slowest
+  // the grid's points: the Cartesian product, the first key varying slowest; each point costs a
+  // few kilobytes before any run starts (a million took gigabytes and minutes from a 1 KB file)
   std::size_t count = 1;
   for (const auto& [name, values] : grid) {
     count *= values.size();
-    if (count > 1'000'000) fail(values.front().where, "the grid has more than a million points");
+    if (count > kMaxGridPoints)
+      fail(values.front().where, fmt::format("the grid has more than {} points", kMaxGridPoints));
   }
   // a run count the engine can hold (each run is a job)
   if (static_cast<double>(count) * cfg.runs > 10'000'000.0)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -128,6 +129,25 @@ TEST(SweepConfig, TheExamplesAreValid) {
         << name;
   }
   EXPECT_GE(seen, 4);
+}
+
+// found while bounding fuzz/sweep_config_fuzz.cpp's inputs to 4 GB: 1152 bytes asking for a
+// million points (the old limit) took minutes and more than 4 GB to load, before any run
+TEST(SweepConfig, AGridOfMoreThanAHundredThousandPointsIsRefusedBeforeAnyIsBuilt) {
+  const auto list = [](int from, int to) {
+    std::string s = "[";
+    for (int i = from; i <= to; ++i) {
+      if (i > from) s += ',';
+      s += std::to_string(i);
+    }
+    return s + "]";
+  };
+  const std::string head =
+      "[target]\nsquare = 5\n[grid]\nrobots = " + list(1, 100) + "\nattach_time = " + list(1, 100) + "\nstall_steps = ";
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string e = error_of(head + list(1000, 1099) + "\n");
+  EXPECT_NE(e.find("bad.toml:6:16: the grid has more than 100000 points"), std::string::npos) << e;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
 }  // namespace
