@@ -270,7 +270,16 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
   } catch (const nlohmann::json::exception& e) {
     r.fail(std::string("bad header: ") + e.what());
   }
-  if (n_robots + n_blocks + n_sides + n_sites != raw_size) r.fail("section sizes do not add up");
+  // each section lies within the body (so that their sum cannot wrap round to the body's size),
+  // and together they fill it
+  if (n_robots > raw_size || n_blocks > raw_size || n_sides > raw_size || n_sites > raw_size ||
+      n_robots + n_blocks + n_sides + n_sites != raw_size)
+    r.fail("section sizes do not add up");
+  // a frame takes a byte of site count and a byte a robot at least: no more frames and robots
+  // than the body has room for (the decoded trace and its playback are allocated from them)
+  if (static_cast<std::uint64_t>(t.frames) > n_sites) r.fail("more frames than the sites section holds");
+  if (t.robot_count > 0 && static_cast<std::uint64_t>(t.frames) > n_robots / static_cast<std::uint64_t>(t.robot_count))
+    r.fail("more robots and frames than the robot stream holds");
   // body
   const std::string body = inflate_bytes(packed, raw_size, r);
   t.robot_stream.assign(body.begin(), body.begin() + static_cast<std::ptrdiff_t>(n_robots));

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -264,6 +265,34 @@ std::string join_trace(const TraceParts& t) {
   std::string out = t.head;
   for (int i = 0; i < 4; ++i) out += static_cast<char>((h.size() >> (8 * i)) & 0xffU);
   return out + h + t.rest;
+}
+
+// found while writing fuzz/trace_fuzz.cpp: section sizes near 2^64 whose sum wraps round to the
+// body's size passed the check and aborted `replay` (std::length_error); and a header claiming a
+// billion frames or robots over a few bytes of body was believed until the sections ran out
+TEST_F(Hardening, TraceHeadersClaimingMoreThanTheBodyHoldsAreRefused) {
+  ASSERT_EQ(run("run --square 5 --robots 2 --trace t.bin --quiet").status, 0);
+  const TraceParts t = split_trace(read_file(dir_ / "t.bin"));
+  const auto refused = [&](const TraceParts& bad, const std::string& name, const std::string& why) {
+    std::ofstream(dir_ / name, std::ios::binary) << join_trace(bad);
+    const Result r = run("replay " + name + " --html x.html");
+    EXPECT_EQ(r.status, 2) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << name << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  // robots 2^64 - 1 (that is, -1) and blocks larger by the robot stream's size and 1: the same sum
+  TraceParts wrap = t;
+  wrap.header["body"]["robots"] = std::numeric_limits<std::uint64_t>::max();
+  wrap.header["body"]["blocks"] =
+      t.header["body"]["blocks"].get<std::uint64_t>() + t.header["body"]["robots"].get<std::uint64_t>() + 1;
+  refused(wrap, "wrap.bin", "section sizes do not add up");
+  TraceParts frames = t;
+  frames.header["frames"] = 1'000'000'000;
+  refused(frames, "frames.bin", "more frames than the sites section holds");
+  TraceParts robots = t;
+  robots.header["robots"] = 1'000'000'000;
+  refused(robots, "robots.bin", "more robots and frames than the robot stream holds");
+  EXPECT_FALSE(fs::exists(dir_ / "x.html"));
 }
 
 TEST_F(Hardening, HostileTracesAreRefusedWithoutEatingMemory) {
