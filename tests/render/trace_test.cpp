@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "support/test_support.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
@@ -189,6 +190,21 @@ TEST(Trace, RefusesBytesThatAreNotAValidTrace) {
   body[body.size() - 5] = static_cast<char>(body[body.size() - 5] ^ 0x5a);
   refused(body, "flipped body byte");
   EXPECT_NO_THROW((void)render::decode_trace(good));
+}
+
+// the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the
+// header checks; after a change of the format, record them again with `swarmbuild run --trace`
+TEST(Trace, TheFuzzersSeedTracesDecodeAndPlay) {
+  int seen = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(SWARMBUILD_SOURCE_DIR) + "/fuzz/corpus/trace")) {
+    ++seen;
+    const render::Trace t = render::read_trace_file(entry.path().string());
+    render::TracePlayer player(t);
+    EXPECT_NO_THROW(player.seek(t.last_step())) << entry.path();
+    EXPECT_LT(std::filesystem::file_size(entry.path()), 8192U) << entry.path();
+  }
+  EXPECT_GE(seen, 3);
 }
 
 }  // namespace
