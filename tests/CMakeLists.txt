@@ -21,6 +21,10 @@ function(swarmbuild_test file)
     SWARMBUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARMBUILD_BINARY="$<TARGET_FILE:swarmbuild>")
   add_dependencies(${target} swarmbuild)
+  # the command line's tests may also parse in-process, with the program's own Cli
+  if(dir STREQUAL "apps")
+    target_link_libraries(${target} PRIVATE swarmbuild_cli)
+  endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
