@@ -23,16 +23,22 @@ namespace {
 
 namespace ex = swarmbuild::experiments;
 
-/// One temporary file per fuzzing process, rewritten for every input.
-const std::string& temp_path() {
-  static const std::string path = [] {
-    std::string p = "/tmp/swarmbuild_sweep_config_fuzz_XXXXXX";
-    const int fd = ::mkstemp(p.data());
+/// One temporary file per fuzzing process, rewritten for every input, removed when it exits.
+struct TempFile {
+  std::string path = "/tmp/swarmbuild_sweep_config_fuzz_XXXXXX";
+  TempFile() {
+    const int fd = ::mkstemp(path.data());
     if (fd < 0) std::abort();
     ::close(fd);
-    return p;
-  }();
-  return path;
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() { ::unlink(path.c_str()); }
+};
+
+const std::string& temp_path() {
+  static const TempFile file;
+  return file.path;
 }
 
 bool load_shape(const std::string& path, swarmbuild::shape::Shape& out, std::string& error) {
