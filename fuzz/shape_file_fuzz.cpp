@@ -1,10 +1,8 @@
 // libFuzzer entry point for the shape-file loaders (docs/shape-files.md). Every input must either
 // load or throw io::ShapeFileError; anything else (a crash, a sanitizer report, another exception)
-// is a bug. Build and run:
-//   clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude src/lattice/cell.cpp \
-//     src/shape/shape.cpp src/shape/validate.cpp src/io/shape_file.cpp fuzz/shape_file_fuzz.cpp \
-//     -lpng -lfmt -o /tmp/shape_file_fuzz
-//   mkdir -p /tmp/corpus && /tmp/shape_file_fuzz -max_total_time=60 -max_len=65536 /tmp/corpus examples/shapes
+// is a bug. Built by CMake with -DSWARMBUILD_FUZZ=ON (clang); run as docs/testing.md says:
+//   build-fuzz/bin/shape_file_fuzz -max_total_time=60 -rss_limit_mb=4096 -malloc_limit_mb=4096 \
+//     build-fuzz/corpus/shape examples/shapes
 
 #include <unistd.h>
 
@@ -19,16 +17,22 @@
 
 namespace {
 
-/// One temporary file per fuzzing process, rewritten for every input.
-const std::string& temp_path() {
-  static const std::string path = [] {
-    std::string p = "/tmp/swarmbuild_shape_file_fuzz_XXXXXX";
-    const int fd = ::mkstemp(p.data());
+/// One temporary file per fuzzing process, rewritten for every input, removed when it exits.
+struct TempFile {
+  std::string path = "/tmp/swarmbuild_shape_file_fuzz_XXXXXX";
+  TempFile() {
+    const int fd = ::mkstemp(path.data());
     if (fd < 0) std::abort();
     ::close(fd);
-    return p;
-  }();
-  return path;
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() { ::unlink(path.c_str()); }
+};
+
+const std::string& temp_path() {
+  static const TempFile file;
+  return file.path;
 }
 
 void check(const swarmbuild::io::LoadedShape& s) {

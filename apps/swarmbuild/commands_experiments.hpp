@@ -45,6 +45,8 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o);
 void add_faults_options(CLI::App& cmd, FaultsCliOptions& o);
 int command_faults(const FaultsCliOptions& o);
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o);
+/// What `reproduce` refuses in its options before it starts (an unknown --dn-approach), or "".
+[[nodiscard]] std::string reproduce_problem(const ReproduceCliOptions& o);
 int command_reproduce(const ReproduceCliOptions& o);
 int command_sweep(const SweepCliOptions& o);
 
