@@ -121,6 +121,22 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
   return true;
 }
 
+/// Every output of a run distinct from the others and from its inputs, and the pictures' options
+/// sound (throws output::OutputError).
+void check_run_outputs(const RunOptions& o, const std::string& shape, const algorithms::Algorithm& alg) {
+  output::check_distinct({{"--json", o.json_file},
+                          {"--final", o.final_file},
+                          {"--html", o.render.html_file},
+                          {"--trace", o.render.trace_file},
+                          {"--panel", o.render.panel_file},
+                          {"--video", o.render.video_file},
+                          {"--snapshots", o.render.snapshots_dir},
+                          {"--config", o.config},
+                          {"--shape", shape}});
+  // a structure taken apart shows no side states
+  render::check_outputs(o.render, alg.has_side_states() && !o.disassemble);
+}
+
 /// The one-line report of a run (not with --quiet or --json -).
 void print_report(const std::string& name, const experiments::Summary& s, double seconds) {
   const char* outcome =
@@ -227,16 +243,7 @@ int command_run(const RunOptions& o) {
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {
-    output::check_distinct({{"--json", o.json_file},
-                            {"--final", o.final_file},
-                            {"--html", o.render.html_file},
-                            {"--trace", o.render.trace_file},
-                            {"--panel", o.render.panel_file},
-                            {"--video", o.render.video_file},
-                            {"--snapshots", o.render.snapshots_dir},
-                            {"--config", o.config},
-                            {"--shape", target.shape}});
-    render::check_outputs(o.render, alg.has_side_states() && !o.disassemble);
+    check_run_outputs(o, target.shape, alg);
     if (!o.json_file.empty()) output::check_writable(o.json_file);
     if (!o.final_file.empty()) output::check_writable(o.final_file);
   } catch (const output::OutputError& e) {
@@ -291,15 +298,7 @@ std::string run_problem_without_files(const RunOptions& o) {
   }
   const algorithms::Algorithm& alg = algorithms::algorithm_named(o.params.algorithm);
   try {
-    output::check_distinct({{"--json", o.json_file},
-                            {"--final", o.final_file},
-                            {"--html", o.render.html_file},
-                            {"--trace", o.render.trace_file},
-                            {"--panel", o.render.panel_file},
-                            {"--video", o.render.video_file},
-                            {"--snapshots", o.render.snapshots_dir},
-                            {"--shape", o.target.shape}});
-    render::check_outputs(o.render, alg.has_side_states());
+    check_run_outputs(o, o.target.shape, alg);
   } catch (const output::OutputError& e) {
     return e.what();
   }
