@@ -81,8 +81,9 @@ void send(const Scenario& sc, World& w, world::Message m);
 void drain_immediate(const Scenario& sc, World& w);
 
 // --- disassembly (§7.1, docs/disassembly.md): the blocks decide whether they may go
-/// Steps a pin lasts: long enough for the answer to travel back (two hops), a robot to notice
-/// the grant and pull the block out over A steps, with two steps to spare.
+/// Steps a pin lasts: long enough for the answer to travel back (two hops of at most
+/// message_delay + message_jitter steps), a robot to notice the grant and pull the block out over
+/// A steps, with two steps to spare.
 [[nodiscard]] std::int64_t pin_lease(const Scenario& sc);
 /// Block `b`'s answer to a robot asking to remove it: yes (pull it out now), no, or wait (it has
 /// asked its diagonal block to stay, and the answer is on its way). May send messages.

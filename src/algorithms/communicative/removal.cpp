@@ -69,7 +69,9 @@ void hold(const Scenario& sc, World& w, const Message& m) {
 }  // namespace
 
 std::int64_t pin_lease(const Scenario& sc) {
-  return 4 * std::int64_t{sc.params.message_delay} + sc.params.attach_time + 2;
+  // four hops at most message_delay + message_jitter steps each (docs/faults.md): a lost and
+  // retransmitted one may still miss it, and is then refused and asked again
+  return 4 * (std::int64_t{sc.params.message_delay} + sc.params.message_jitter) + sc.params.attach_time + 2;
 }
 
 Answer removal_answer(const Scenario& sc, World& w, BlockId b) {
