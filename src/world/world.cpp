@@ -45,6 +45,16 @@ const char* to_string(MessageKind k) {
       return "pin_answer";
     case MessageKind::pin_none:
       return "pin_none";
+    case MessageKind::survey_arm:
+      return "survey_arm";
+    case MessageKind::survey_arm_back:
+      return "survey_arm_back";
+    case MessageKind::survey_explore:
+      return "survey_explore";
+    case MessageKind::survey_echo:
+      return "survey_echo";
+    case MessageKind::survey_decide:
+      return "survey_decide";
   }
   return "?";
 }

@@ -87,6 +87,12 @@ class Algorithm {
   /// A robot is about to attach (and again once its block is in place): Algorithm 1's signal
   /// to the robots following it (§4.1). Default: nothing.
   virtual void signal_attach(const Scenario& /*sc*/, World& /*w*/, const Robot& /*robot*/) const {}
+  /// As a block of attach_time > 1 steps comes to rest at `c`: whether the blocks it would touch
+  /// still take it (communicative blocks stop taking blocks while they survey their quadrants,
+  /// §7.2); if not, the robot pulls it back and follows on. Default: yes.
+  [[nodiscard]] virtual bool still_accepts(const Scenario& /*sc*/, const World& /*w*/, lattice::Cell /*c*/) const {
+    return true;
+  }
 
   /// One step of the whole simulation with this algorithm (algorithms/engine.hpp). The default
   /// runs the engine through this interface; a `final` algorithm class may override it with

@@ -33,11 +33,20 @@ enum class Answer : std::uint8_t {
 /// neighbour it is attached beside. f(done) = corner, f(open) = open, f(anything else) = closed.
 [[nodiscard]] world::SideState f(world::SideState s);
 
+/// Whether block `b` refuses attachment because of error correction's survey
+/// (§7.2: it has been reached and the choice has not, or it lies in the chosen quadrant; a cheap test when none runs).
+[[nodiscard]] inline bool survey_holds(const World& w, BlockId b) {
+  if (w.survey.stage == world::Survey::Stage::idle) return false;
+  const auto it = w.survey.nodes.find(b.value);
+  return it != w.survey.nodes.end() && (!it->second.decided || it->second.in_quadrant);
+}
+
 /// What block `b` would answer about the site beyond its side `side`, without acting on it.
 [[nodiscard]] Answer peek(const Scenario& sc, const World& w, BlockId b, Dir side);
 /// peek() for a site already known to lie in the target (a robot asking all the blocks round
 /// its cell checks that once). Inline: robots ask at every perimeter cell.
 [[nodiscard]] inline Answer peek_in_target(const World& w, BlockId b, Dir side) {
+  if (survey_holds(w, b)) return Answer::no;
   const world::BlockSide& s = w.sides[b.value][lattice::index(side)];
   switch (s.state) {
     case world::SideState::done:
@@ -92,6 +101,15 @@ void drain_immediate(const Scenario& sc, World& w);
 [[nodiscard]] bool removal_granted(const Scenario& sc, World& w, BlockId b);
 /// Delivers one pin message (kinds pin_ask .. pin_answer) to its block.
 void handle_removal_message(const Scenario& sc, World& w, const world::Message& m);
+
+// --- error correction (§7.2, docs/repair.md): the blocks find the quadrants themselves
+/// Block `faulty` starts the survey of its quadrants: arms, then two floods per sector, then the
+/// choice, sent to every block. Every block the survey reaches refuses attachment until the
+/// choice reaches it; the blocks of the chosen quadrant go on refusing. False (and nothing
+/// sent) if a survey is already under way.
+bool start_survey(const Scenario& sc, World& w, BlockId faulty);
+/// Delivers one survey message (kinds survey_arm .. survey_decide) to its block.
+void handle_survey_message(const Scenario& sc, World& w, const world::Message& m);
 
 /// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
 enum class Decision : std::uint8_t { attach, wait, move };

@@ -405,6 +405,11 @@ class StepRunner {
       r.evaluated_here = true;
       return;
     }
+    if (sc_.params.attach_time > 1 && !alg_.still_accepts(sc_, w_, c)) {
+      r.phase = RobotPhase::follow;
+      r.evaluated_here = true;
+      return;
+    }
     alg_.signal_attach(sc_, w_, r);
     w_.lift_robot(id);
     const world::BlockId b = w_.add_block(c);

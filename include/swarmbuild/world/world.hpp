@@ -16,6 +16,7 @@
 #include "swarmbuild/world/ids.hpp"
 #include "swarmbuild/world/rng.hpp"
 #include "swarmbuild/world/scenario.hpp"
+#include "swarmbuild/world/survey.hpp"
 
 namespace swarmbuild::world {
 
@@ -61,6 +62,14 @@ enum class MessageKind : std::uint8_t {
   pin_back,    ///< at the neighbour: pass the answer back to the asking block
   pin_answer,  ///< at the asking block: the diagonal block's answer (nonempty = it stays)
   pin_none,    ///< at the asking block, from the neighbour: there is no diagonal block
+  // error correction (§7.2, docs/repair.md): the faulty block's survey of its quadrants, each
+  // message one hop with `travel` its direction; `epoch` holds the flood and the flags, `site`
+  // the counts (survey_payload() reads them)
+  survey_arm,       ///< outward along an arm: you lie on the arm `travel` points along
+  survey_arm_back,  ///< back along an arm to the faulty block: its length, its marker
+  survey_explore,   ///< a flood's wave into a sector
+  survey_echo,      ///< a flood's echo, back toward the faulty block, with what it gathered
+  survey_decide,    ///< the chosen quadrant, to every block
 };
 [[nodiscard]] const char* to_string(MessageKind k);
 
@@ -265,6 +274,8 @@ class World {
   void remove_block(BlockId b);
   /// Per-block state of a disassembly (§7.1), sized by the algorithm that needs it.
   std::vector<RemovalState> removal;
+  /// Error correction's survey of the quadrants around a faulty block (§7.2).
+  Survey survey;
   /// Side states of communicative blocks, indexed by block then Dir.
   std::vector<std::array<BlockSide, 4>> sides;
   /// The box holding every block.

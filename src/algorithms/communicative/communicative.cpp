@@ -175,7 +175,11 @@ void handle(const Scenario& sc, World& w, const Message& m) {
   ++w.counters.messages_delivered;
   if (m.kind >= MessageKind::pin_ask) {
     // a block taken out of the structure (§7) hears nothing more
-    if (!w.removed(m.to)) handle_removal_message(sc, w, m);
+    if (w.removed(m.to)) return;
+    if (m.kind >= MessageKind::survey_arm)
+      handle_survey_message(sc, w, m);
+    else
+      handle_removal_message(sc, w, m);
     return;
   }
   BlockSide& s = w.sides[m.to.value][lattice::index(m.side)];
@@ -206,6 +210,11 @@ void handle(const Scenario& sc, World& w, const Message& m) {
     case MessageKind::pin_back:
     case MessageKind::pin_answer:
     case MessageKind::pin_none:
+    case MessageKind::survey_arm:
+    case MessageKind::survey_arm_back:
+    case MessageKind::survey_explore:
+    case MessageKind::survey_echo:
+    case MessageKind::survey_decide:
       break;  // handled above
   }
 }
@@ -446,6 +455,14 @@ class Communicative final : public Algorithm {
     return removal_granted(sc, w, b);
   }
 
+  [[nodiscard]] bool still_accepts(const Scenario& /*sc*/, const World& w, Cell c) const override {
+    if (w.survey.stage == world::Survey::Stage::idle) return true;
+    for (const Dir d : lattice::kAllDirs) {
+      const BlockId b = w.block_at(neighbour(c, d));
+      if (b.valid() && survey_holds(w, b)) return false;
+    }
+    return true;
+  }
   void on_attached(const Scenario& sc, World& w, BlockId b) const override { communicative::on_attached(sc, w, b); }
   void deliver(const Scenario& sc, World& w) const override { deliver_due(sc, w); }
 
