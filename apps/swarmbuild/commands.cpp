@@ -177,6 +177,8 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
                 return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
               },
               std::string(info.unit), "text parameter"));
+        // replacements (§7.2) come one an option: repeat it, they are joined with ';'
+        if (info.name == "replace") opt->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(';');
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {
         opt->check(decimal_u64());
       } else if constexpr (std::is_floating_point_v<T>) {

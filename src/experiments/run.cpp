@@ -128,6 +128,8 @@ Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observ
   s.removed_blocks = w.counters.removals;
   s.remaining_blocks = static_cast<std::int64_t>(w.block_count());
   s.refused_removals = w.counters.refused_removals;
+  s.replaced_blocks = w.repairs.replaced;
+  s.rebuilt_blocks = w.repairs.rebuilt;
   for (sim::Observer* o : observers) o->on_finish(sc, w);
   return s;
 }

@@ -315,7 +315,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       }
       point.target = shared;
     }
-    if (p.caches > 0 || p.entry_radius > 0.0)
+    if (p.caches > 0 || p.entry_radius > 0.0 || !p.replace.empty())
       if (const std::string problem = sim::workspace_problem(point.scenario()); !problem.empty()) {
         const std::string named = problem.substr(0, problem.find(':'));
         fail(at.count(named) ? at[named].where : path, problem);

@@ -40,6 +40,11 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
     j["remaining_blocks"] = s.remaining_blocks;
     j["refused_removals"] = s.refused_removals;
   }
+  if (!s.params.replace.empty()) {
+    j["replaced_blocks"] = s.replaced_blocks;
+    j["removed_blocks"] = s.removed_blocks;
+    j["rebuilt_blocks"] = s.rebuilt_blocks;
+  }
   if (world::any_fault(s.params))
     j["faults"] = {{"robots_failed", s.robots_failed},
                    {"transmissions", s.transmissions},

@@ -44,6 +44,14 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   if (alg == nullptr) return algorithms::algorithm_problem(p.algorithm);
   if (t.blocks > 0 && p.caches > 0)
     return "caches: caches need a finite target (square or shape); unbounded growth (blocks) would engulf them";
+  if (!p.replace.empty()) {
+    if (!alg->repairs())
+      return "replace: algorithm " + p.algorithm +
+             " cannot replace a block; error correction needs communicative blocks (§7.2: with inert blocks there is "
+             "no straightforward way)";
+    if (t.blocks > 0) return "replace: error correction needs a finite target (square or shape), not blocks N";
+    if (p.literal_rules) return "replace: error correction keeps the segment-scoped rules; drop literal_rules";
+  }
   if (!t.shape.empty() && !alg->builds_shapes())
     return "algorithm " + p.algorithm + ": " + std::string(alg->name()) +
            " blocks cannot build a user-specified shape (paper §4.1); use blocks N for an unbounded sheet or square N "
@@ -59,6 +67,7 @@ std::string disassembly_problem(const TargetSpec& t, const world::Params& p) {
     return "algorithm " + p.algorithm + ": its robots cannot take a structure apart; use communicative or inert";
   // a robot frozen while it holds a block would pin it for good: not modelled yet (messages may
   // be lost or late: the pins of docs/disassembly.md stay safe)
+  if (!p.replace.empty()) return "replace: a disassembly takes every block away; replace is for run";
   for (const char* fault : {"lose_robots", "freeze_robots", "robot_failure_rate"})
     if (world::get_param(p, fault) != world::get_param(world::Params{}, fault))
       return std::string(fault) + ": robot faults during a disassembly are not modelled yet (docs/disassembly.md)";

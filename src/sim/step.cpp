@@ -81,6 +81,15 @@ lattice::Box cache_keep_out(const Scenario& sc) {
 }  // namespace
 
 std::string workspace_problem(const Scenario& sc) {
+  // a replacement (§7.2) waits for a block at its cell: one outside the target would wait for ever
+  if (!sc.params.replace.empty() && sc.target.bounded()) {
+    std::vector<world::Replacement> list;
+    if (world::parse_replacements(sc.params.replace, &list).empty())
+      for (const world::Replacement& r : list)
+        if (!sc.target.contains(r.cell))
+          return fmt::format("replace: ({}, {}) is not a cell of the target, so no block there can be replaced",
+                             r.cell.x, r.cell.y);
+  }
   const double radius = world::entry_radius(sc, World{});
   // the world's layers cover the entry circle (robots walk in from it): bound what that takes
   const double side = 2.0 * (std::ceil(radius) + 3.0) + 1.0;
@@ -111,6 +120,8 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
   w.rng.reseed(sc.params.seed);
   // faults (§8) have their own random streams; with none configured the world holds none
   if (world::any_fault(sc.params)) world::init_faults(sc, w);
+  // replacements (§7.2), checked when the parameter was set
+  if (!sc.params.replace.empty()) (void)world::parse_replacements(sc.params.replace, &w.repairs.pending);
   const double radius = entry_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
   w.reserve(lattice::Box{{-reach, -reach}, {reach, reach}});
@@ -147,7 +158,7 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
 
 bool complete(const Scenario& sc, const World& w) {
   if (sc.disassemble) return w.block_count() == 0;
-  return static_cast<std::int64_t>(w.block_count()) >= sc.goal_blocks();
+  return static_cast<std::int64_t>(w.block_count()) >= sc.goal_blocks() && !w.repairing();
 }
 
 void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {

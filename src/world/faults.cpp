@@ -1,8 +1,10 @@
 #include "swarmbuild/world/faults.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -58,7 +60,56 @@ std::string parse_fault_at(std::string_view text, FaultAt* out) {
   return {};
 }
 
+namespace {
+
+/// A whole number in lo..hi, written in decimal (a leading '-' for a negative one).
+bool parse_int(std::string_view t, std::int64_t lo, std::int64_t hi, std::int64_t& out) {
+  if (t.empty()) return false;
+  const std::size_t digits = t.front() == '-' ? 1 : 0;
+  if (digits == t.size()) return false;
+  for (std::size_t i = digits; i < t.size(); ++i)
+    if (t[i] < '0' || t[i] > '9') return false;
+  const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+  return ec == std::errc() && p == t.data() + t.size() && out >= lo && out <= hi;
+}
+
+}  // namespace
+
+std::string parse_replacements(std::string_view text, std::vector<Replacement>* out) {
+  constexpr std::int64_t kMaxCoordinate = 1'000'000'000;
+  constexpr std::size_t kMaxReplacements = 10'000;
+  std::vector<Replacement> list;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    const std::string_view one = text.substr(start, end - start);
+    const auto shown = [&] {
+      return fmt::format("expected X,Y@T, a lattice cell (marker at 0,0) and a step, like 3,-2@500, not '{}'", one);
+    };
+    const std::size_t comma = one.find(',');
+    const std::size_t at = one.find('@');
+    if (comma == std::string_view::npos || at == std::string_view::npos || comma > at) return shown();
+    std::int64_t x = 0, y = 0, step = 0;
+    if (!parse_int(one.substr(0, comma), -kMaxCoordinate, kMaxCoordinate, x) ||
+        !parse_int(one.substr(comma + 1, at - comma - 1), -kMaxCoordinate, kMaxCoordinate, y))
+      return shown();
+    if (!parse_int(one.substr(at + 1), 0, kMaxFaultStep, step) || one[at + 1] == '-')
+      return fmt::format("the step of '{}' is not a whole number in 0..{}", one, kMaxFaultStep);
+    if (x == 0 && y == 0)
+      return fmt::format("'{}': the marker's block at 0,0 stays in place (§7.1) and cannot be replaced", one);
+    if (list.size() == kMaxReplacements) return fmt::format("more than {} replacements", kMaxReplacements);
+    list.push_back(Replacement{Cell{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)}, step});
+    start = end + 1;
+  }
+  if (out != nullptr) *out = std::move(list);
+  return {};
+}
+
 std::string text_param_problem(std::string_view name, std::string_view value) {
+  if (name == "replace") {
+    const std::string problem = parse_replacements(value);
+    return problem.empty() ? problem : fmt::format("{}: {}", name, problem);
+  }
   if (name != "lose_robots" && name != "freeze_robots") return {};
   const std::string problem = parse_fault_at(value);
   return problem.empty() ? problem : fmt::format("{}: {}", name, problem);

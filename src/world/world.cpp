@@ -55,6 +55,10 @@ const char* to_string(MessageKind k) {
       return "survey_echo";
     case MessageKind::survey_decide:
       return "survey_decide";
+    case MessageKind::survey_member:
+      return "survey_member";
+    case MessageKind::survey_near:
+      return "survey_near";
   }
   return "?";
 }

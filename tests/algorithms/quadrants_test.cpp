@@ -308,6 +308,7 @@ TEST(Quadrants, SurveyCountsTheStructureAsItStandsWhileRobotsGoOnBuilding) {
       p.message_delay = c.delay;
       p.attach_time = c.attach;
       p.seed = rng.next();
+      p.repair_removers = 0.0;  // nobody takes the quadrant away: the survey's result stays to be read
       const shape::Shape target = sim::random_shape(rng, 20 + static_cast<int>(rng.below(200)));
       const world::Scenario sc = sim::shape_scenario(target, p);
       world::World w = sim::make_world(sc);
@@ -328,10 +329,12 @@ TEST(Quadrants, SurveyCountsTheStructureAsItStandsWhileRobotsGoOnBuilding) {
                            [](const auto& n) { return n.second.decided; });
       };
       for (int s = 0; s < 200000 && !all_told(); ++s) sim::step(sc, w);
-      ASSERT_TRUE(all_told());
-      CellSet cells;  // the structure the choice was made on
-      for (std::uint32_t b = 0; b < w.survey.placed_at_choice; ++b)
-        if (!w.removed(world::BlockId{b})) cells.insert(key(w.block_cells()[b]));
+      ASSERT_TRUE(all_told()) << "stage " << static_cast<int>(w.survey.stage) << " faulty removed "
+                              << w.removed(w.survey.faulty) << " nodes " << w.survey.nodes.size() << " undecided "
+                              << std::count_if(w.survey.nodes.begin(), w.survey.nodes.end(),
+                                               [](const auto& n) { return !n.second.decided; });
+      CellSet cells;  // the structure the choice was made on (robots may have begun taking the quadrant away since)
+      for (std::uint32_t b = 0; b < w.survey.placed_at_choice; ++b) cells.insert(key(w.block_cells()[b]));
       const Oracle want = oracle(cells, faulty);
       const world::QuadrantChoice& choice = w.survey.choice;
       for (int k = 0; k < 4; ++k) EXPECT_EQ(choice.quadrants[k].blocks, want.quadrants[k].cells.size()) << k;
@@ -340,11 +343,19 @@ TEST(Quadrants, SurveyCountsTheStructureAsItStandsWhileRobotsGoOnBuilding) {
       for (const auto& [b, n] : w.survey.nodes)
         if (n.in_quadrant) q.insert(key(w.block_cells()[b]));
       ASSERT_EQ(q, want.quadrants[want.chosen].cells);
+      // while the repair goes on, no block joins the quadrant's blocks still standing
       const std::size_t before = w.block_cells().size();
-      for (int s = 0; s < 300; ++s) sim::step(sc, w);
-      for (std::size_t b = before; b < w.block_cells().size(); ++b)
-        for (const Dir d : lattice::kAllDirs)
-          EXPECT_FALSE(q.count(key(lattice::neighbour(w.block_cells()[b], d)))) << "attached next to the quadrant";
+      for (int s = 0; s < 300 && w.survey.stage == world::Survey::Stage::decided; ++s) {
+        sim::step(sc, w);
+        if (w.survey.stage != world::Survey::Stage::decided) break;
+        for (std::size_t b = before; b < w.block_cells().size(); ++b)
+          for (const Dir d : lattice::kAllDirs) {
+            const Cell n = lattice::neighbour(w.block_cells()[b], d);
+            if (w.has_block(n) && w.block_at(n).value < before) {
+              ASSERT_FALSE(q.count(key(n))) << "attached next to the quadrant";
+            }
+          }
+      }
     }
 }
 

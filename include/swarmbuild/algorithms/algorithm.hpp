@@ -99,6 +99,15 @@ class Algorithm {
   /// `engine_step(*this, sc, w, observers)` to have its rules inlined (the built-in ones do).
   virtual void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const;
 
+  // --- error correction (§7.2, docs/repair.md)
+  /// Its blocks can replace a faulty block while the structure is being built (run --replace).
+  [[nodiscard]] virtual bool repairs() const { return false; }
+  /// A repair wants robots setting out for the structure to come empty-handed and take blocks
+  /// away (at_perimeter_empty then says which). Default: never.
+  [[nodiscard]] virtual bool wants_removers(const World& /*w*/) const { return false; }
+  /// Block `b` has just been taken out of the structure (a disassembly's or a repair's).
+  virtual void on_removed(const Scenario& /*sc*/, World& /*w*/, BlockId /*b*/) const {}
+
   // --- disassembly (§7.1, docs/disassembly.md)
   /// Its robots can take a structure apart (swarmbuild disassemble).
   [[nodiscard]] virtual bool disassembles() const { return false; }

@@ -38,7 +38,7 @@ enum class Answer : std::uint8_t {
 [[nodiscard]] inline bool survey_holds(const World& w, BlockId b) {
   if (w.survey.stage == world::Survey::Stage::idle) return false;
   const auto it = w.survey.nodes.find(b.value);
-  return it != w.survey.nodes.end() && (!it->second.decided || it->second.in_quadrant);
+  return it != w.survey.nodes.end() && !it->second.released;
 }
 
 /// What block `b` would answer about the site beyond its side `side`, without acting on it.
@@ -108,8 +108,21 @@ void handle_removal_message(const Scenario& sc, World& w, const world::Message& 
 /// choice reaches it; the blocks of the chosen quadrant go on refusing. False (and nothing
 /// sent) if a survey is already under way.
 bool start_survey(const Scenario& sc, World& w, BlockId faulty);
-/// Delivers one survey message (kinds survey_arm .. survey_decide) to its block.
+/// Delivers one survey message (kinds survey_arm .. survey_near) to its block.
 void handle_survey_message(const Scenario& sc, World& w, const world::Message& m);
+/// Starts the run's next replacement (Params::replace) if its step has come, a block stands at
+/// its cell and no repair is under way (the delivery phase calls it every step).
+void start_due_repair(const Scenario& sc, World& w);
+/// During a repair: block `b` belongs to the chosen quadrant, the faulty block is still in, and
+/// `b` has told its neighbours: a robot may take it away (§7.1's criteria still apply).
+[[nodiscard]] bool repair_wants_removed(const World& w, BlockId b);
+/// During a repair, robots setting out for the structure may come to take blocks away.
+[[nodiscard]] bool repair_wants_removers(const World& w);
+/// A repair's block `b` has been taken out: once it is the faulty block, the repair ends: the
+/// blocks beside the emptied cells learn their rows afresh and every block answers again.
+void on_repair_removal(const Scenario& sc, World& w, BlockId b);
+/// A block has been attached at `c`: counted as rebuilt if a repair had emptied `c`.
+void on_repair_attachment(World& w, Cell c);
 
 /// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
 enum class Decision : std::uint8_t { attach, wait, move };

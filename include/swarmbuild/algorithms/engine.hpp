@@ -178,8 +178,24 @@ class StepRunner {
     r.origin = c;
     // builders fetch a block first; in a disassembly robots come empty-handed (and one that
     // gave up holding a removed block takes it to a cache)
-    const bool to_structure = sc_.disassemble ? !r.carrying : r.carrying;
-    r.phase = to_structure ? RobotPhase::approach : (sc_.disassemble ? RobotPhase::returning : RobotPhase::to_cache);
+    // in a repair (§7.2) some come empty-handed to take the quadrant away; with L = 0 the others
+    // take a block at the circle
+    bool remover = false;
+    if (sc_.disassemble || !alg_.wants_removers(w_)) {
+      r.switching = false;
+    } else if (w_.caches.empty()) {
+      // one that left a repair to switch roles comes back to remove; others may
+      remover = r.switching || w_.rng.uniform() < sc_.params.repair_removers;
+      r.switching = false;
+    } else if (!r.carrying) {
+      remover = w_.rng.uniform() < sc_.params.repair_removers;
+    }
+    // (with L = 0 a builder takes a block at the circle, a remover leaves it there)
+    if (!sc_.disassemble && w_.caches.empty()) r.carrying = !remover;
+    // with caches, one switching roles takes its block to a cache first
+    const bool put_down = sc_.disassemble || r.switching;
+    const bool to_structure = sc_.disassemble ? !r.carrying : r.switching ? false : r.carrying || remover;
+    r.phase = to_structure ? RobotPhase::approach : (put_down ? RobotPhase::returning : RobotPhase::to_cache);
     r.stuck = 0;
     r.wall_mode = false;
     if (!to_structure) r.cache = nearest_cache(w_, c);
@@ -187,7 +203,14 @@ class StepRunner {
 
   /// Done at a cache: a builder has picked a block up, a remover has put its block down.
   void picked(Robot& r) {
-    r.carrying = !sc_.disassemble;
+    if (r.carrying) {
+      // put down: a removed block, or a builder's that switched to removing (§7.2)
+      r.carrying = false;
+      r.switching = false;
+    } else {
+      // picked up, unless a repair wants it to come empty-handed
+      r.carrying = !sc_.disassemble && !(alg_.wants_removers(w_) && w_.rng.uniform() < sc_.params.repair_removers);
+    }
     r.phase = RobotPhase::approach;
   }
 
@@ -358,6 +381,7 @@ class StepRunner {
     w_.remove_block(b);
     ++w_.counters.removals;
     w_.counters.last_remove_step = w_.step;
+    alg_.on_removed(sc_, w_, b);
     notify_remove(obs_, sc_, w_, id, b, c);
     // carry it away: off the grid at once (L = 0), or to the nearest cache
     r.stuck = 0;
@@ -537,7 +561,7 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   if (!sc.disassemble) {
     const std::int64_t goal = sc.goal_blocks();
     for (const std::uint32_t i : order) {
-      if (static_cast<std::int64_t>(w.block_count()) >= goal) break;  // complete(sc, w)
+      if (static_cast<std::int64_t>(w.block_count()) >= goal && !w.repairing()) break;  // complete(sc, w)
       runner.act(RobotId{i});
     }
   } else {
@@ -551,7 +575,8 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // the stall clock runs only while nothing is attached and nothing is in flight
   if (w.counters.last_attach_step == w.step || w.counters.last_remove_step == w.step)
     w.counters.quiet_steps = 0;
-  else if (w.messages.empty() && w.immediate.empty())
+  else if (w.messages.empty() && w.immediate.empty() &&
+           (w.repairs.pending.empty() || w.repairs.pending.front().step <= w.step))  // not waiting for a repair's step
     ++w.counters.quiet_steps;
   // record
   ++w.step;

@@ -56,6 +56,10 @@ struct Summary {
   std::int64_t remaining_blocks = 0;
   /// Removals the world refused (the block could not slide out).
   std::int64_t refused_removals = 0;
+  // error correction (§7.2, Params::replace): faulty blocks replaced, and the blocks put back
+  // where repairs had taken blocks out (removed_blocks counts those taken out)
+  std::int64_t replaced_blocks = 0;
+  std::int64_t rebuilt_blocks = 0;
 };
 
 /// One result field, for tables and documentation.

@@ -22,7 +22,7 @@ namespace swarmbuild::sim {
 /// What keeps `sc`'s world from being built, or the empty string: the world's layers cover the
 /// entry circle and may take at most 4 GiB (entry_radius up to about 14,600), and caches and
 /// robots placed at random in the workspace (the disc of the entry circle outside the target)
-/// may take at most half of its free cells.
+/// may take at most half of its free cells; every cell to be replaced (replace) lies in the target.
 [[nodiscard]] std::string workspace_problem(const Scenario& sc);
 
 /// Builds the initial world: the marker block (in a disassembly, sc.disassemble, the whole

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "swarmbuild/world/scenario.hpp"
 #include "swarmbuild/world/world.hpp"
@@ -27,8 +28,13 @@ struct FaultAt {
 /// F@T, a fraction of the robots and a step, like 0.5@1000, not 'x'").
 [[nodiscard]] std::string parse_fault_at(std::string_view text, FaultAt* out = nullptr);
 
+/// Reads "X,Y@T", several joined with ';', into `out` (in the order given); the empty text means
+/// none. Returns "" or what is wrong. The marker's cell (0, 0) is refused: §7.1's criterion 3
+/// keeps the marker's block in place.
+[[nodiscard]] std::string parse_replacements(std::string_view text, std::vector<Replacement>* out = nullptr);
+
 /// The problem with text parameter `name` holding `value` ("" when fine): lose_robots and
-/// freeze_robots must be empty or F@T. Other text parameters are checked elsewhere (the
+/// freeze_robots must be empty or F@T, replace empty or X,Y@T;.... Other text parameters are checked elsewhere (the
 /// algorithm by the registry).
 [[nodiscard]] std::string text_param_problem(std::string_view name, std::string_view value);
 

@@ -56,7 +56,13 @@
     "acknowledge and retransmit (docs/faults.md)")                                                                    \
   X(int, message_jitter, 0, 0, 100'000, "steps",                                                                      \
     "Each block-to-block transmission takes up to this many extra steps (uniform), so messages can overtake each "   \
-    "other; links deliver in order")
+    "other; links deliver in order")                                                                                  \
+  X(std::string, replace, "", 0, 0, "X,Y@T",                                                                          \
+    "Error correction (§7.2; docs/repair.md): at step T the block at lattice cell (X, Y) is found faulty and "       \
+    "replaced; if none is there yet, the block that lands there later is; repeatable (or joined with ';')")           \
+  X(double, repair_removers, 0.5, 0, 1, "",                                                                           \
+    "During a repair, the share of robots setting out for the structure that come empty-handed to take the "         \
+    "quadrant away (§7.2)")
 // clang-format on
 
 namespace swarmbuild::world {

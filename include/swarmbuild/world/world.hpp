@@ -70,6 +70,8 @@ enum class MessageKind : std::uint8_t {
   survey_explore,   ///< a flood's wave into a sector
   survey_echo,      ///< a flood's echo, back toward the faulty block, with what it gathered
   survey_decide,    ///< the chosen quadrant, to every block
+  survey_member,    ///< to a neighbour: whether I am in the quadrant (nonempty = yes)
+  survey_near,      ///< to a neighbour: whether the quadrant touches me or I am in it (nonempty = yes)
 };
 [[nodiscard]] const char* to_string(MessageKind k);
 
@@ -154,10 +156,14 @@ struct Robot {
   std::int32_t stuck = 0;
   /// Steps left in attaching or picking.
   std::int32_t timer = 0;
+  /// It left the structure to come back empty-handed and take a repair's blocks away (§7.2).
+  bool switching = false;
   /// Cells moved along the perimeter since reaching it with the current block (D of §6.1).
   std::int64_t perimeter_moves = 0;
   std::int64_t blocks_attached = 0;
 };
+
+static_assert(sizeof(Robot) <= 72, "a robot's memory fits in 72 bytes (docs/performance.md)");
 
 /// A block's part in a disassembly (§7.1, docs/disassembly.md).
 struct RemovalState {
@@ -276,6 +282,10 @@ class World {
   std::vector<RemovalState> removal;
   /// Error correction's survey of the quadrants around a faulty block (§7.2).
   Survey survey;
+  /// The run's replacements and what they did (§7.2).
+  Repairs repairs;
+  /// A repair is under way or still to come: the run is not over even if every cell is filled.
+  [[nodiscard]] bool repairing() const { return survey.stage != Survey::Stage::idle || !repairs.pending.empty(); }
   /// Side states of communicative blocks, indexed by block then Dir.
   std::vector<std::array<BlockSide, 4>> sides;
   /// The box holding every block.

@@ -215,6 +215,8 @@ void handle(const Scenario& sc, World& w, const Message& m) {
     case MessageKind::survey_explore:
     case MessageKind::survey_echo:
     case MessageKind::survey_decide:
+    case MessageKind::survey_member:
+    case MessageKind::survey_near:
       break;  // handled above
   }
 }
@@ -262,6 +264,7 @@ Answer answer(const Scenario& sc, World& w, BlockId b, Dir side) {
 
 void on_attached(const Scenario& sc, World& w, BlockId nb) {
   const Cell c = w.block_cell(nb);
+  if (!w.repairs.freed.empty()) on_repair_attachment(w, c);
   // neighbours: the side touching the new block is done; tell the blocks beside that side
   for (const Dir d : lattice::kAllDirs) {
     const BlockId n = w.block_at(neighbour(c, d));
@@ -305,6 +308,7 @@ void on_attached(const Scenario& sc, World& w, BlockId nb) {
 }
 
 void deliver_due(const Scenario& sc, World& w) {
+  if (!w.repairs.pending.empty()) start_due_repair(sc, w);
   drain_immediate(sc, w);
   while (!w.messages.empty() && w.messages.front().due <= w.step) {
     const Message m = w.messages.front();
@@ -380,6 +384,18 @@ namespace swarmbuild::algorithms::communicative {
 
 namespace {
 
+/// A builder touching a block that asks to be taken away switches roles with probability
+/// repair_removers (§7.2).
+[[gnu::noinline]] bool switches_role(RobotTurn& turn, const BlockId* blocks, int n) {
+  if (!repair_wants_removers(turn.world)) return false;
+  for (int i = 0; i < n; ++i)
+    if (repair_wants_removed(turn.world, blocks[i])) {
+      turn.robot.switching = turn.world.rng.uniform() < turn.scenario.params.repair_removers;
+      return turn.robot.switching;
+    }
+  return false;
+}
+
 /// Algorithm 2 as a controller: part B for the robots, part A and the messages for the blocks.
 class Communicative final : public Algorithm {
  public:
@@ -406,6 +422,10 @@ class Communicative final : public Algorithm {
       blocks[n] = turn.touching(d);
       sides[n++] = opposite(d);
     }
+    // a repair (§7.2) asks for its quadrant's blocks to be taken away: some builders who touch
+    // one switch roles, leaving to put their block down and come back empty-handed
+    if (turn.world.survey.stage == world::Survey::Stage::decided && switches_role(turn, blocks, n))
+      return Action::leave;
     // a refusal from any block settles it before anyone starts consulting its row (every
     // block refuses a site outside the target)
     if (!turn.scenario.target.contains(turn.robot.pos)) return Action::follow;
@@ -434,10 +454,14 @@ class Communicative final : public Algorithm {
   /// may be removed; the first that does not refuse settles it.
   [[nodiscard]] Action at_perimeter_empty(RobotTurn& turn) const override {
     const LocalView& view = turn.view;
+    // in a repair (§7.2) only the chosen quadrant's blocks go, and only until the faulty one has
+    const bool repair = !turn.scenario.disassemble;
+    if (repair && !repair_wants_removers(turn.world)) return Action::leave;
     const Dir left = lattice::left_of(turn.robot.heading);
     for (int k = 0; k < 4; ++k) {
       const Dir d = lattice::dir_from_index(lattice::index(left) - k);
       if (!view.block(d)) continue;
+      if (repair && !repair_wants_removed(turn.world, turn.touching(d))) continue;
       switch (removal_answer(turn.scenario, turn.world, turn.touching(d))) {
         case Answer::yes:
           turn.remove_dir = d;
@@ -452,7 +476,13 @@ class Communicative final : public Algorithm {
     return Action::follow;
   }
   [[nodiscard]] bool confirm_removal(const Scenario& sc, World& w, BlockId b) const override {
+    if (!sc.disassemble && !repair_wants_removed(w, b)) return false;
     return removal_granted(sc, w, b);
+  }
+  [[nodiscard]] bool repairs() const override { return true; }
+  [[nodiscard]] bool wants_removers(const World& w) const override { return repair_wants_removers(w); }
+  void on_removed(const Scenario& sc, World& w, BlockId b) const override {
+    if (!sc.disassemble) on_repair_removal(sc, w, b);
   }
 
   [[nodiscard]] bool still_accepts(const Scenario& /*sc*/, const World& w, Cell c) const override {
@@ -495,7 +525,7 @@ class Communicative final : public Algorithm {
     return all_yes;
   }
   [[nodiscard]] bool may_progress(const Scenario& sc, const World& w) const override {
-    return any_grantable_site(sc, w);
+    return w.repairing() || any_grantable_site(sc, w);
   }
 };
 

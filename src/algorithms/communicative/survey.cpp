@@ -43,11 +43,15 @@ Dir flood_side(int f) { return lattice::dir_from_index(f % 2 == 0 ? f / 2 + 1 : 
 
 SurveyNode& node(World& w, BlockId b) { return w.survey.nodes[b.value]; }
 
+/// The current survey's number as its messages carry it (the top 16 bits of `epoch`).
+std::uint32_t generation(const World& w) { return w.repairs.surveys & 0xffffU; }
+
 /// Sends a survey message one hop from `from` in `m.travel`; false if no block is there.
 bool hop(const Scenario& sc, World& w, BlockId from, Message m) {
   const BlockId to = w.block_at(neighbour(w.block_cell(from), m.travel));
   if (!to.valid()) return false;
   m.to = to;
+  m.epoch = (m.epoch & 0xffffU) | (generation(w) << 16);
   send(sc, w, m);
   return true;
 }
@@ -95,6 +99,48 @@ void decide_here(World& w, BlockId b, int k, std::uint8_t extra) {
   n.in_quadrant = k >= 0 && in_quadrant(place, k, extra);
 }
 
+/// Sends a one-bit survey message to every neighbour of `b`.
+void tell_neighbours(const Scenario& sc, World& w, BlockId b, MessageKind kind, bool bit) {
+  for (const Dir d : lattice::kAllDirs) {
+    Message m;
+    m.kind = kind;
+    m.travel = d;
+    m.nonempty = bit;
+    hop(sc, w, b, m);
+  }
+}
+
+/// The neighbours of `b` now, a bit per side.
+std::uint8_t neighbour_bits(const World& w, BlockId b) {
+  std::uint8_t bits = 0;
+  for (const Dir d : lattice::kAllDirs)
+    if (w.has_block(neighbour(w.block_cell(b), d))) bits |= static_cast<std::uint8_t>(1U << lattice::index(d));
+  return bits;
+}
+
+/// After the choice has reached `b`: round 1, tell the neighbours whether it is in the quadrant.
+void begin_rounds(const Scenario& sc, World& w, BlockId b) {
+  SurveyNode& n = node(w, b);
+  n.neighbours = neighbour_bits(w, b);
+  tell_neighbours(sc, w, b, MessageKind::survey_member, n.in_quadrant);
+}
+
+/// Moves `b` on through the rounds as far as what it has heard allows.
+void advance_rounds(const Scenario& sc, World& w, BlockId b) {
+  SurveyNode& n = node(w, b);
+  if (!n.decided || n.rounds_done) return;
+  // round 2 starts once every neighbour has said whether it is in the quadrant
+  if ((n.heard_member & n.neighbours) != n.neighbours) return;
+  if ((n.heard_near & 0x80) == 0) {
+    n.heard_near |= 0x80;  // round 2 sent
+    tell_neighbours(sc, w, b, MessageKind::survey_near, n.in_quadrant || n.quadrant_next);
+  }
+  if ((n.heard_near & n.neighbours) != n.neighbours) return;
+  n.rounds_done = true;
+  // outside the quadrant and more than two cells from it: nothing it knows rests on the quadrant
+  n.released = !n.in_quadrant && !n.quadrant_next && !n.quadrant_near;
+}
+
 /// F has every flood's echo: the census, the choice, and the word to every block.
 void choose(const Scenario& sc, World& w) {
   Survey& s = w.survey;
@@ -106,6 +152,8 @@ void choose(const Scenario& sc, World& w) {
   const std::uint8_t extra = k >= 0 ? s.choice.quadrants[k].extra : 0;
   decide_here(w, s.faulty, k, extra);
   broadcast_choice(sc, w, s.faulty, Dir::east, false);
+  begin_rounds(sc, w, s.faulty);
+  advance_rounds(sc, w, s.faulty);
 }
 
 void broadcast_choice(const Scenario& sc, World& w, BlockId b, Dir except, bool has_except) {
@@ -197,7 +245,7 @@ void handle_explore(const Scenario& sc, World& w, const Message& m) {
 
 void handle_echo(const Scenario& sc, World& w, const Message& m) {
   const int f = static_cast<int>(m.epoch & 0xff);
-  const auto flags = static_cast<std::uint8_t>(m.epoch >> 8);
+  const auto flags = static_cast<std::uint8_t>((m.epoch >> 8) & 0xffU);
   SurveyNode& n = node(w, m.to);
   n.count[f] += static_cast<std::uint32_t>(m.site.x);
   n.both[f] += static_cast<std::uint32_t>(m.site.y);
@@ -216,6 +264,7 @@ bool start_survey(const Scenario& sc, World& w, BlockId faulty) {
   Survey& s = w.survey;
   if (s.stage != Survey::Stage::idle && s.stage != Survey::Stage::decided) return false;
   s = Survey{};
+  ++w.repairs.surveys;
   s.stage = Survey::Stage::arms;
   s.faulty = faulty;
   s.started = w.step;
@@ -234,6 +283,8 @@ bool start_survey(const Scenario& sc, World& w, BlockId faulty) {
 
 void handle_survey_message(const Scenario& sc, World& w, const Message& m) {
   Survey& s = w.survey;
+  // a late message of a survey that has ended
+  if (s.stage == Survey::Stage::idle || (m.epoch >> 16) != generation(w)) return;
   switch (m.kind) {
     case MessageKind::survey_arm: {
       SurveyNode& n = node(w, m.to);
@@ -272,13 +323,130 @@ void handle_survey_message(const Scenario& sc, World& w, const Message& m) {
       const SurveyNode& n = node(w, m.to);
       if (n.decided) return;
       const int k = static_cast<std::int8_t>(m.epoch & 0xff);
-      decide_here(w, m.to, k, static_cast<std::uint8_t>(m.epoch >> 8));
+      decide_here(w, m.to, k, static_cast<std::uint8_t>((m.epoch >> 8) & 0xffU));
       broadcast_choice(sc, w, m.to, opposite(m.travel), true);
+      begin_rounds(sc, w, m.to);
+      advance_rounds(sc, w, m.to);
+      break;
+    }
+    case MessageKind::survey_member:
+    case MessageKind::survey_near: {
+      SurveyNode& n = node(w, m.to);
+      const auto from = static_cast<std::uint8_t>(1U << lattice::index(opposite(m.travel)));
+      if (m.kind == MessageKind::survey_member) {
+        n.heard_member |= from;
+        n.quadrant_next = n.quadrant_next || m.nonempty;
+      } else {
+        n.heard_near |= from;
+        n.quadrant_near = n.quadrant_near || m.nonempty;
+      }
+      advance_rounds(sc, w, m.to);
       break;
     }
     default:
       break;
   }
+}
+
+// --- the repair around a survey: removal, then the rebuild
+
+void start_due_repair(const Scenario& sc, World& w) {
+  world::Repairs& r = w.repairs;
+  if (r.pending.empty() || w.survey.stage != Survey::Stage::idle) return;
+  const world::Replacement& next = r.pending.front();
+  if (next.step > w.step) return;
+  // no block there yet: the one that lands there later is the faulty one
+  const BlockId b = w.block_at(next.cell);
+  if (!b.valid()) return;
+  r.pending.erase(r.pending.begin());
+  start_survey(sc, w, b);
+}
+
+bool repair_wants_removers(const World& w) {
+  return w.survey.stage == Survey::Stage::decided && w.survey.choice.chosen >= 0 && !w.removed(w.survey.faulty);
+}
+
+bool repair_wants_removed(const World& w, BlockId b) {
+  if (!repair_wants_removers(w)) return false;
+  const auto it = w.survey.nodes.find(b.value);
+  return it != w.survey.nodes.end() && it->second.in_quadrant && it->second.rounds_done;
+}
+
+namespace {
+
+/// A side of the block at `g` facing cell `p` of a segment: its state from what stands now
+/// (done, corner, closed if the segment holds a block, else open), with no claim.
+void relearn_side(World& w, Cell g, Dir side, Cell p, bool segment_has_block, bool beside_block) {
+  const BlockId b = w.block_at(g);
+  if (!b.valid()) return;
+  world::BlockSide& s = w.sides[b.value][lattice::index(side)];
+  if (w.has_block(p))
+    s.state = world::SideState::done;
+  else if (beside_block)
+    s.state = world::SideState::corner;
+  else if (segment_has_block)
+    s.state = world::SideState::closed;
+  else
+    s.state = world::SideState::open;
+  // the segment held blocks until the repair, so no consultation about it is under way: a claim
+  // left from when it was first built would hold its first site for ever
+  s.has_claim = false;
+  s.granted = false;
+  s.failed = false;
+  s.pending = 0;
+  ++s.epoch;
+}
+
+/// The guards of the target segment through `c` along `along` (east: a row; north: a column)
+/// learn it afresh.
+void relearn_segment(const Scenario& sc, World& w, Cell c, Dir along) {
+  const Dir back = opposite(along);
+  Cell first = c;
+  while (sc.target.contains(neighbour(first, back))) first = neighbour(first, back);
+  bool has_block = false;
+  for (Cell p = first; sc.target.contains(p); p = neighbour(p, along)) has_block = has_block || w.has_block(p);
+  for (Cell p = first; sc.target.contains(p); p = neighbour(p, along)) {
+    const bool beside = (sc.target.contains(neighbour(p, along)) && w.has_block(neighbour(p, along))) ||
+                        (sc.target.contains(neighbour(p, back)) && w.has_block(neighbour(p, back)));
+    // the guards stand either side of the segment and face it
+    for (const Dir out : {lattice::left_of(along), lattice::right_of(along)})
+      relearn_side(w, neighbour(p, out), opposite(out), p, has_block, beside);
+  }
+}
+
+}  // namespace
+
+void on_repair_removal(const Scenario& sc, World& w, BlockId b) {
+  world::Repairs& r = w.repairs;
+  ++r.removed;
+  r.freed.insert(world::Repairs::pack(w.block_cell(b)));
+  if (b != w.survey.faulty) return;
+  ++r.replaced;
+  // the faulty block is out: the blocks beside every emptied cell learn its row and column
+  // afresh (a block whose side said corner because of a block now gone would otherwise grant a
+  // site two cells from the next block of its row), and every block answers robots again.
+  // docs/repair.md: this step stands in for a sweep of messages along the rows of guards.
+  // the segments beside an emptied cell too: a block taken out may have been the one that
+  // granted the first site of the segment it guarded, which the rest of its guards now keep
+  // closed for a robot that will never be told yes
+  std::unordered_set<std::uint64_t> rows, columns;
+  const auto relearn = [&](Cell c, Dir along, std::unordered_set<std::uint64_t>& done) {
+    if (!sc.target.contains(c)) return;
+    Cell start = c;
+    while (sc.target.contains(neighbour(start, opposite(along)))) start = neighbour(start, opposite(along));
+    if (done.insert(world::Repairs::pack(start)).second) relearn_segment(sc, w, c, along);
+  };
+  for (const std::uint64_t packed : r.freed) {
+    const Cell c{static_cast<std::int32_t>(packed >> 32), static_cast<std::int32_t>(packed & 0xffffffffU)};
+    for (const Cell row : {c, neighbour(c, Dir::north), neighbour(c, Dir::south)}) relearn(row, Dir::east, rows);
+    for (const Cell column : {c, neighbour(c, Dir::east), neighbour(c, Dir::west)})
+      relearn(column, Dir::north, columns);
+  }
+  w.survey = Survey{};
+}
+
+void on_repair_attachment(World& w, Cell c) {
+  if (w.repairs.freed.erase(world::Repairs::pack(c)) != 0) ++w.repairs.rebuilt;
 }
 
 }  // namespace swarmbuild::algorithms::communicative
