@@ -1,5 +1,6 @@
 #include "swarmbuild/experiments/run.hpp"
 
+#include <limits>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -77,59 +78,93 @@ bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
 }
 
 Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers) {
-  for (sim::Observer* o : observers) o->on_start(sc, w);
-  const std::int64_t max_steps = sc.params.max_steps > 0 ? sc.params.max_steps : sim::default_max_steps(sc);
-  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
-  Summary s;
-  const auto blocks_at_start = static_cast<std::int64_t>(w.block_count());
-  while (!sim::complete(sc, w) && w.step < max_steps) {
-    sim::step(sc, alg, w, observers);
+  RunLoop loop(sc, w, observers);
+  (void)loop.advance(std::numeric_limits<std::int64_t>::max());
+  return loop.summary();
+}
+
+RunLoop::RunLoop(const Scenario& sc, World& w, std::span<sim::Observer* const> observers)
+    : sc_(sc),
+      w_(w),
+      observers_(observers.begin(), observers.end()),
+      alg_(algorithms::algorithm_named(sc.params.algorithm)),
+      max_steps_(sc.params.max_steps > 0 ? sc.params.max_steps : sim::default_max_steps(sc)),
+      blocks_at_start_(static_cast<std::int64_t>(w.block_count())) {
+  for (sim::Observer* o : observers_) o->on_start(sc_, w_);
+  if (sim::complete(sc_, w_) || w_.step >= max_steps_) end();
+}
+
+bool RunLoop::advance(std::int64_t n) {
+  for (std::int64_t i = 0; i < n && !ended_; ++i) {
+    sim::step(sc_, alg_, w_, observers_);
     // stop conditions are observers too
-    for (sim::Observer* o : observers)
-      if (std::string why = o->stop_reason(sc, w); !why.empty()) {
-        s.stop_reason = std::move(why);
+    for (sim::Observer* o : observers_)
+      if (std::string why = o->stop_reason(sc_, w_); !why.empty()) {
+        s_.stop_reason = std::move(why);
         break;
       }
-    if (!s.stop_reason.empty()) break;
+    if (!s_.stop_reason.empty()) {
+      end();
+      break;
+    }
     // faults that leave the run unfinishable end it at once
-    if (!w.faults.fatal.empty() && !sim::complete(sc, w)) {
-      s.stuck = true;
-      s.stuck_reason = w.faults.fatal;
+    if (!w_.faults.fatal.empty() && !sim::complete(sc_, w_)) {
+      s_.stuck = true;
+      s_.stuck_reason = w_.faults.fatal;
+      end();
       break;
     }
     // the exact check is cheap next to a step only when done now and then
-    if ((w.step & 63) == 0 && detect_stuck(sc, w, &s.stuck_reason)) {
-      s.stuck = true;
+    if ((w_.step & 63) == 0 && detect_stuck(sc_, w_, &s_.stuck_reason)) {
+      s_.stuck = true;
+      end();
       break;
     }
+    if (sim::complete(sc_, w_) || w_.step >= max_steps_) end();
   }
-  s.completed = sim::complete(sc, w);
-  if (s.completed)
-    for (world::Robot& r : w.robots) r.phase = world::RobotPhase::idle;
-  s.steps = w.step;
-  s.structure_blocks = static_cast<std::int64_t>(w.block_count());
-  s.target_blocks = sc.goal_blocks();
-  s.refused_attachments = w.counters.refused_attachments;
-  s.messages_sent = w.counters.messages_sent;
-  s.give_ups = w.counters.give_ups;
-  s.robot_moves = w.counters.robot_moves;
-  s.robot_steps = w.counters.robot_steps;
-  s.mean_perimeter_distance = w.counters.attachments > 0 ? static_cast<double>(w.counters.perimeter_moves_at_attach) /
-                                                               static_cast<double>(w.counters.attachments)
-                                                         : 0.0;
-  s.robots_failed = w.faults.robots_failed;
-  s.transmissions = w.faults.transmissions;
-  s.messages_lost = w.faults.messages_lost;
-  s.retransmissions = w.faults.retransmissions;
-  s.params = sc.params;
-  s.block_limit = sc.block_limit;
-  s.disassembly = sc.disassemble;
-  s.initial_blocks = blocks_at_start;
-  s.removed_blocks = w.counters.removals;
-  s.remaining_blocks = static_cast<std::int64_t>(w.block_count());
-  s.refused_removals = w.counters.refused_removals;
-  for (sim::Observer* o : observers) o->on_finish(sc, w);
+  return ended_;
+}
+
+void RunLoop::end() {
+  ended_ = true;
+  s_.completed = sim::complete(sc_, w_);
+  if (s_.completed)
+    for (world::Robot& r : w_.robots) r.phase = world::RobotPhase::idle;
+  fill(s_);
+  for (sim::Observer* o : observers_) o->on_finish(sc_, w_);
+}
+
+Summary RunLoop::summary() const {
+  if (ended_) return s_;
+  Summary s = s_;
+  s.completed = sim::complete(sc_, w_);
+  fill(s);
   return s;
+}
+
+void RunLoop::fill(Summary& s) const {
+  s.steps = w_.step;
+  s.structure_blocks = static_cast<std::int64_t>(w_.block_count());
+  s.target_blocks = sc_.goal_blocks();
+  s.refused_attachments = w_.counters.refused_attachments;
+  s.messages_sent = w_.counters.messages_sent;
+  s.give_ups = w_.counters.give_ups;
+  s.robot_moves = w_.counters.robot_moves;
+  s.robot_steps = w_.counters.robot_steps;
+  s.mean_perimeter_distance = w_.counters.attachments > 0 ? static_cast<double>(w_.counters.perimeter_moves_at_attach) /
+                                                                static_cast<double>(w_.counters.attachments)
+                                                          : 0.0;
+  s.robots_failed = w_.faults.robots_failed;
+  s.transmissions = w_.faults.transmissions;
+  s.messages_lost = w_.faults.messages_lost;
+  s.retransmissions = w_.faults.retransmissions;
+  s.params = sc_.params;
+  s.block_limit = sc_.block_limit;
+  s.disassembly = sc_.disassemble;
+  s.initial_blocks = blocks_at_start_;
+  s.removed_blocks = w_.counters.removals;
+  s.remaining_blocks = static_cast<std::int64_t>(w_.block_count());
+  s.refused_removals = w_.counters.refused_removals;
 }
 
 }  // namespace swarmbuild::experiments

@@ -6,6 +6,9 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "swarmbuild/algorithms/algorithm.hpp"
 
 #include "swarmbuild/sim/observer.hpp"
 #include "swarmbuild/world/world.hpp"
@@ -82,8 +85,35 @@ void for_each_result(S& s, F&& f) {
 [[nodiscard]] std::string result_csv(const Summary& s);
 
 /// Steps the world until it completes, reaches max_steps, is stuck, or an observer asks it to
-/// stop (Observer::stop_reason, asked after every step).
+/// stop (Observer::stop_reason, asked after every step). RunLoop's steps, all at once.
 [[nodiscard]] Summary run(const Scenario& sc, World& w, std::span<sim::Observer* const> observers = {});
+
+/// The loop of run(), stepped by its caller a piece at a time (Python's World): the same
+/// steps, stop conditions and summary as run(), however the steps are split.
+class RunLoop {
+ public:
+  /// Starts the run (the observers' on_start). `sc`, `w` and the observers must outlive it.
+  RunLoop(const Scenario& sc, World& w, std::span<sim::Observer* const> observers = {});
+  /// Advances by at most `n` steps, fewer when the run ends (it completes, reaches max_steps, is
+  /// stuck, or an observer stops it; then the observers' on_finish runs). Returns ended().
+  bool advance(std::int64_t n);
+  /// The run has ended: advance() does nothing more.
+  [[nodiscard]] bool ended() const { return ended_; }
+  /// The summary so far; once ended, the one run() returns.
+  [[nodiscard]] Summary summary() const;
+
+ private:
+  void fill(Summary& s) const;
+  void end();
+  const Scenario& sc_;
+  World& w_;
+  std::vector<sim::Observer*> observers_;
+  const algorithms::Algorithm& alg_;
+  std::int64_t max_steps_;
+  std::int64_t blocks_at_start_;
+  Summary s_;
+  bool ended_ = false;
+};
 
 /// Is the run stuck? Faults have made it unfinishable (w.faults.fatal: every robot has failed,
 /// or a frozen robot stands on a cell still to be built; run() checks this after every step);
