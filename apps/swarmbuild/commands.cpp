@@ -16,6 +16,7 @@
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/run_config.hpp"
+#include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
 #include "swarmbuild/output/files.hpp"
@@ -126,6 +127,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
 void check_run_outputs(const RunOptions& o, const std::string& shape, const algorithms::Algorithm& alg) {
   output::check_distinct({{"--json", o.json_file},
                           {"--final", o.final_file},
+                          {"--series", o.series_file},
                           {"--html", o.render.html_file},
                           {"--trace", o.render.trace_file},
                           {"--panel", o.render.panel_file},
@@ -199,6 +201,15 @@ void add_common_run_options(CLI::App& run, RunOptions& o) {
   run.add_flag("--timing", o.timing, "Add the run's wall time (wall_seconds) to the JSON summary");
   run.add_option("--final", o.final_file, "Write the final structure as a text grid ('M' at the marker)")
       ->check(non_empty());
+  CLI::Option* series =
+      run.add_option("--series", o.series_file,
+                     "Write per-step data as CSV: step, blocks, sites, robots_carrying, robots_waiting, "
+                     "messages_in_flight, give_ups (docs/cli.md, \"Per-step data\")")
+          ->check(non_empty());
+  run.add_option("--series-every", o.series_every, "A --series row every K steps (and at the last step)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}))
+      ->capture_default_str()
+      ->needs(series);
   run.add_flag("--watch", o.watch, "Animate the run in the terminal");
   run.add_option("--watch-fps", o.watch_fps, "Frames a second for --watch")
       ->check(CLI::Range(1.0, 1000.0))
@@ -246,6 +257,7 @@ int command_run(const RunOptions& o) {
     check_run_outputs(o, target.shape, alg);
     if (!o.json_file.empty()) output::check_writable(o.json_file);
     if (!o.final_file.empty()) output::check_writable(o.final_file);
+    if (!o.series_file.empty()) output::check_writable(o.series_file);
   } catch (const output::OutputError& e) {
     return fail(e.what());
   }
@@ -267,6 +279,8 @@ int command_run(const RunOptions& o) {
   if (o.watch) observers.push_back(&watch);
   render::TraceRecorder recorder;
   if (o.render.any()) observers.push_back(&recorder);
+  experiments::SeriesRecorder series(o.series_every);
+  if (!o.series_file.empty()) observers.push_back(&series);
   const auto start = std::chrono::steady_clock::now();
   const experiments::Summary s = experiments::run(sc, w, observers);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -277,6 +291,7 @@ int command_run(const RunOptions& o) {
   try {
     if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.structure_cells()));
     if (!o.json_file.empty()) output::write_file_atomic(o.json_file, j.dump(2) + "\n");
+    if (!o.series_file.empty()) output::write_file_atomic(o.series_file, experiments::series_csv(series.rows()));
     if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
   } catch (const output::OutputError& e) {
     journal.rollback();

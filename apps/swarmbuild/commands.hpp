@@ -22,6 +22,9 @@ struct RunOptions {
   bool timing = false;
   std::string json_file;
   std::string final_file;
+  /// --series: per-step data as CSV (experiments/series.hpp), a row every series_every steps.
+  std::string series_file;
+  std::int64_t series_every = 1;
   bool watch = false;
   double watch_fps = 30.0;
   bool quiet = false;

@@ -4,8 +4,10 @@
 
 #include <cstdio>
 
+#include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/render/trace.hpp"
+#include "swarmbuild/render/trace_series.hpp"
 
 namespace swarmbuild::app {
 
@@ -46,11 +48,22 @@ RenderCommands::RenderCommands(CLI::App& app)
           app.add_subcommand("replay", "Draw snapshots, a panel, a browser replay or a video from a recorded trace")) {
   replay_->add_option("TRACE", trace_file_, "Trace file written by `swarmbuild run --trace FILE`")->required();
   add_render_options(*replay_, options_, false);
+  CLI::Option* series =
+      replay_
+          ->add_option(
+              "--series", series_file_,
+              "Write per-step data as CSV from the trace: step, blocks, sites, robots_carrying, robots_waiting "
+              "(a trace holds no messages or give-ups)")
+          ->check(non_empty());
+  replay_->add_option("--series-every", series_every_, "A --series row every K steps (and at the last step)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}))
+      ->capture_default_str()
+      ->needs(series);
   replay_->add_flag("--quiet", quiet_, "Print nothing on success");
 }
 
 int RenderCommands::run() const {
-  if (!options_.any()) return fail("replay: give at least one of --html, --snapshots, --panel or --video");
+  if (const std::string problem = problem_without_files(); !problem.empty()) return fail(problem);
   render::Trace trace;
   try {
     trace = render::read_trace_file(trace_file_);
@@ -59,9 +72,22 @@ int RenderCommands::run() const {
   }
   try {
     render::check_outputs(options_, trace.has_sides);
-    render::write_outputs(trace, options_, quiet_);
+    if (!series_file_.empty()) output::check_writable(series_file_);
+    // all the outputs or none: what was written before a failing one is taken back
+    output::Journal journal;
+    try {
+      if (!series_file_.empty())
+        output::write_file_atomic(series_file_, experiments::series_csv(render::series_from_trace(trace, series_every_),
+                                                                        render::trace_series_columns()));
+      if (options_.any()) render::write_outputs(trace, options_, quiet_);
+    } catch (const output::OutputError&) {
+      journal.rollback();
+      throw;
+    }
   } catch (const output::OutputError& e) {
     return fail(e.what());
+  } catch (const render::TraceError& e) {
+    return fail(std::string("TRACE: ") + e.what());
   }
   if (!quiet_)
     std::printf("replayed %s: %lld steps, %zu blocks, %d robots\n",
@@ -71,8 +97,15 @@ int RenderCommands::run() const {
 }
 
 std::string RenderCommands::problem_without_files() const {
-  if (!options_.any()) return "replay: give at least one of --html, --snapshots, --panel or --video";
+  if (!options_.any() && series_file_.empty())
+    return "replay: give at least one of --html, --snapshots, --panel, --video or --series";
   try {
+    output::check_distinct({{"TRACE", trace_file_},
+                            {"--series", series_file_},
+                            {"--html", options_.html_file},
+                            {"--panel", options_.panel_file},
+                            {"--video", options_.video_file},
+                            {"--snapshots", options_.snapshots_dir}});
     // whether the trace holds side states is known once it is read: allow them here
     render::check_outputs(options_, true);
   } catch (const output::OutputError& e) {

@@ -31,6 +31,8 @@ class RenderCommands {
   CLI::App* replay_;
   std::string trace_file_;
   render::RenderOptions options_;
+  std::string series_file_;
+  std::int64_t series_every_ = 1;
   bool quiet_ = false;
 };
 

@@ -9,6 +9,7 @@
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
+#include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/output/files.hpp"
@@ -22,8 +23,10 @@ std::string sweep_header(const std::vector<std::string>& grid_keys) {
   return h + ",run,seed,target," + result_csv_header();
 }
 
-void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
-                      const std::string& version) {
+std::string series_file_name(std::size_t point, int run) { return fmt::format("series-{}-{}.csv", point, run); }
+
+std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
+                                          const std::string& version) {
   const std::string csv = (std::filesystem::path(out) / "results.csv").string();
   const std::string manifest_path = (std::filesystem::path(out) / "sweep.json").string();
   Table table{csv, sweep_header(cfg.grid_keys), cfg.grid_keys.size() + 2, {}};
@@ -43,11 +46,23 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
       const std::int64_t goal = point.target && point.target->bounded() ? point.target->size() : point.block_limit;
       j.cost = static_cast<double>(std::max<std::int64_t>(1, goal)) *
                (algorithms::algorithm_named(point.params.algorithm).builds_shapes() ? 1.0 : 2.0);
-      j.run = [&point, seed, key] {
+      const std::string series_path =
+          cfg.series ? (std::filesystem::path(out) / series_file_name(p, r)).string() : std::string();
+      j.run = [&point, seed, key, series_path, every = cfg.series_every] {
         world::Scenario sc = point.scenario();
         sc.params.seed = seed;
         world::World w = sim::make_world(sc);
-        const Summary s = experiments::run(sc, w);
+        SeriesRecorder series(every);
+        std::vector<sim::Observer*> observers;
+        if (!series_path.empty()) observers.push_back(&series);
+        const Summary s = experiments::run(sc, w, observers);
+        if (!series_path.empty()) {
+          try {
+            output::write_file_atomic(series_path, series_csv(series.rows()));
+          } catch (const output::OutputError& e) {
+            throw SweepError(e.what());
+          }
+        }
         return fmt::format("{},{},{},{}\n", key, seed, csv_field(point.target_name), result_csv(s));
       };
       table.jobs.push_back(std::move(j));
@@ -86,7 +101,8 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
     throw SweepError(e.what());
   }
   std::vector<Table> tables{std::move(table)};
-  (void)run_sweep(tables, options);
+  std::vector<TableRows> done = run_sweep(tables, options);
+  return std::move(done.front().rows_by_job);
 }
 
 }  // namespace swarmbuild::experiments

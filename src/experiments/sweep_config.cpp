@@ -148,6 +148,15 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       if (!node.is_integer() || node.as_integer()->get() < 0)
         fail(where(path, node.source()), "seed: expected a non-negative integer");
       cfg.seed = static_cast<std::uint64_t>(node.as_integer()->get());
+    } else if (key == "series") {
+      if (!node.is_boolean()) fail(where(path, node.source()), "series: expected true or false");
+      cfg.series = node.as_boolean()->get();
+    } else if (key == "series_every") {
+      if (!node.is_integer()) fail(where(path, node.source()), "series_every: expected an integer");
+      const std::int64_t every = node.as_integer()->get();
+      if (every < 1 || every > 1'000'000'000'000)
+        fail(where(path, node.source()), fmt::format("series_every: {} is out of range 1..1000000000000", every));
+      cfg.series_every = every;
     } else if (key == "target" || key == "params") {
       if (!node.is_table()) fail(at, "[" + key + "] must be a table");
       for (auto&& [pk, pnode] : *node.as_table())
@@ -177,7 +186,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
         grid.emplace_back(name, std::move(values));
       }
     } else {
-      fail(at, "unknown key '" + key + "' (a sweep config has runs, seed, [target], [params] and [grid])");
+      fail(at, "unknown key '" + key +
+                   "' (a sweep config has runs, seed, series, series_every, [target], [params] and [grid])");
     }
   }
   // overrides from the command line (--set KEY=VALUE) replace what the file says
@@ -340,6 +350,11 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
   nlohmann::json fixed_json = nlohmann::json::object();
   for (const auto& [name, v] : fixed) fixed_json[name] = json_of(v);
   cfg.resolved["fixed"] = fixed_json;
+  // only when asked for, so that the manifest of a sweep without series keeps its bytes
+  if (cfg.series) {
+    cfg.resolved["series"] = true;
+    cfg.resolved["series_every"] = cfg.series_every;
+  }
   nlohmann::json grid_json = nlohmann::json::array();
   for (const auto& [name, values] : grid) {
     nlohmann::json list = nlohmann::json::array();

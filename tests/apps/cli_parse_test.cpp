@@ -44,7 +44,8 @@ TEST(CliParse, ProblemsAreWordedAsTheProgramWordsThem) {
             "--svg: needs --snapshots DIR (a panel's format follows its file name)");
   EXPECT_EQ(problem({"reproduce", "--out", "o", "--dn-approach", "zigzag"}),
             "--dn-approach: must be 'line' or 'axis_first', not 'zigzag'");
-  EXPECT_EQ(problem({"replay", "t.trace"}), "replay: give at least one of --html, --snapshots, --panel or --video");
+  EXPECT_EQ(problem({"replay", "t.trace"}),
+            "replay: give at least one of --html, --snapshots, --panel, --video or --series");
   EXPECT_NE(
       problem({"run", "--square", "5", "--caches", "1000"}).find("--caches: 1000 caches and 10 robots do not fit"),
       std::string::npos);

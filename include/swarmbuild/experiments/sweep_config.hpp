@@ -5,6 +5,8 @@
 ///
 ///     runs = 20                 # runs per grid point
 ///     seed = 1                  # base seed: each run's seed is run_seed(seed, "sweep", point, run)
+///     series = false            # true: per-step data of every run beside results.csv
+///     series_every = 1          # a series row every K steps (and at the last step)
 ///     [target]                  # exactly one of: square = N, blocks = N, shape = "FILE"
 ///     square = 21
 ///     [params]                  # fixed run parameters (world::Params names)
@@ -56,6 +58,10 @@ struct SweepConfig {
   std::string file;
   int runs = 1;
   std::uint64_t seed = 1;
+  /// Write each run's per-step data (experiments/series.hpp) as series-POINT-RUN.csv beside
+  /// results.csv, a row every series_every steps.
+  bool series = false;
+  std::int64_t series_every = 1;
   std::vector<std::string> grid_keys;
   std::vector<SweepPoint> points;
   /// The fully resolved config: every parameter at every point, defaults filled in.
@@ -84,10 +90,15 @@ struct SweepOptions;
 
 /// Runs every point of `cfg` `cfg.runs` times into `out` (a folder that exists): results.csv
 /// (one row a run; docs/reproduce.md), and sweep.json beside it with the program's version,
-/// the fully resolved config and every run's seed. Throws SweepError.
-void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
-                      const std::string& version);
+/// the fully resolved config and every run's seed; with cfg.series, series-POINT-RUN.csv for
+/// every run too. Returns results.csv's rows in job order, each ending in '\n' (the header is
+/// sweep_header(cfg.grid_keys)). Throws SweepError.
+std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
+                                          const std::string& version);
 
+/// The name of a run's series file in a sweep's folder: "series-POINT-RUN.csv" (both from 0, as
+/// results.csv's point and run columns count them).
+[[nodiscard]] std::string series_file_name(std::size_t point, int run);
 /// The header of results.csv for a grid over `grid_keys`.
 [[nodiscard]] std::string sweep_header(const std::vector<std::string>& grid_keys);
 

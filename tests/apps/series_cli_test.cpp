@@ -1,0 +1,141 @@
+// Per-step data on the command line: `run --series`, `replay --series` from the run's trace,
+// and a sweep's `series = true`.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "swarmbuild/experiments/sweep.hpp"
+
+#include "support/test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using Result = swarmbuild::testing::CommandResult;
+using Table = std::vector<std::vector<std::string>>;
+
+class SeriesCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("swarmbuild-series-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Result run(const std::string& args) {
+    // in the scratch folder, where the relative file names of `args` land
+    return swarmbuild::testing::run_shell("cd '" + dir_.string() + "' && " + SWARMBUILD_BINARY + " " + args, dir_);
+  }
+  Table csv(const std::string& name) {
+    Table t;
+    std::istringstream in(swarmbuild::testing::read_file(dir_ / name));
+    for (std::string line; std::getline(in, line);) t.push_back(swarmbuild::experiments::split_csv(line));
+    return t;
+  }
+  static void expect_error(const Result& r, const std::string& needle) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("error:", 0), 0U) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "wanted '" << needle << "' in: " << r.err;
+  }
+  /// The column named `name` of table `t` (header first).
+  static std::vector<std::string> column(const Table& t, const std::string& name) {
+    std::vector<std::string> out;
+    if (t.empty()) return out;
+    const auto& header = t.front();
+    const auto at = std::find(header.begin(), header.end(), name) - header.begin();
+    for (std::size_t i = 1; i < t.size(); ++i) out.push_back(t[i].at(static_cast<std::size_t>(at)));
+    return out;
+  }
+  fs::path dir_;
+};
+
+TEST_F(SeriesCli, RunWritesARowEveryKStepsAndAtTheLastStep) {
+  const Result r = run("run --square 9 --robots 6 --seed 2 --series s.csv --series-every 25 --json j.json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = csv("s.csv");
+  ASSERT_GE(t.size(), 4U);
+  EXPECT_EQ(t.front(), (std::vector<std::string>{"step", "blocks", "sites", "robots_carrying", "robots_waiting",
+                                                 "messages_in_flight", "give_ups"}));
+  const nlohmann::json j = nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "j.json"));
+  const std::vector<std::string> steps = column(t, "step");
+  for (std::size_t i = 0; i + 1 < steps.size(); ++i) EXPECT_EQ(steps[i], std::to_string(25 * i));
+  EXPECT_EQ(steps.back(), std::to_string(j["steps"].get<std::int64_t>()));
+  EXPECT_EQ(column(t, "blocks").back(), std::to_string(j["structure_blocks"].get<std::int64_t>()));
+  EXPECT_EQ(column(t, "give_ups").back(), std::to_string(j["give_ups"].get<std::int64_t>()));
+}
+
+TEST_F(SeriesCli, SeriesEveryBelowOneIsRefusedInOneLine) {
+  expect_error(run("run --square 9 --series s.csv --series-every 0"), "--series-every");
+  expect_error(run("run --square 9 --series s.csv --series-every -3"), "--series-every");
+  expect_error(run("run --square 9 --series-every 5"), "--series");
+  EXPECT_FALSE(fs::exists(dir_ / "s.csv"));
+}
+
+TEST_F(SeriesCli, SeriesMayNotShareAFileWithAnotherOutput) {
+  expect_error(run("run --square 9 --series out.txt --json out.txt"), "out.txt");
+  expect_error(run("run --square 9 --series out.txt --final out.txt"), "out.txt");
+  EXPECT_FALSE(fs::exists(dir_ / "out.txt"));
+}
+
+TEST_F(SeriesCli, ReplayOfTheTraceGivesTheRunsSeriesOnTheColumnsATraceHolds) {
+  // communicative blocks (sites granted by the blocks) with robots crowding, and inert ones
+  for (const std::string algorithm : {"communicative", "inert"}) {
+    SCOPED_TRACE(algorithm);
+    const Result r = run("run --square 11 --robots 40 --seed 4 --algorithm " + algorithm +
+                         " --series live.csv --series-every 7 --trace t.swbtrace --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Result p = run("replay t.swbtrace --series replayed.csv --series-every 7 --quiet");
+    ASSERT_EQ(p.status, 0) << p.err;
+    const Table live = csv("live.csv");
+    const Table replayed = csv("replayed.csv");
+    EXPECT_EQ(replayed.front(),
+              (std::vector<std::string>{"step", "blocks", "sites", "robots_carrying", "robots_waiting"}));
+    ASSERT_EQ(live.size(), replayed.size());
+    for (const char* c : {"step", "blocks", "sites", "robots_carrying", "robots_waiting"})
+      EXPECT_EQ(column(live, c), column(replayed, c)) << c;
+    // the comparison says something: robots carried, waited and sites came and went
+    for (const char* c : {"robots_carrying", "robots_waiting", "sites"}) {
+      const std::vector<std::string> v = column(live, c);
+      EXPECT_TRUE(std::any_of(v.begin(), v.end(), [](const std::string& x) { return x != "0"; })) << c;
+    }
+  }
+}
+
+TEST_F(SeriesCli, ReplayRefusesSeriesEveryBelowOneAndTheTraceAsItsOutput) {
+  ASSERT_EQ(run("run --square 5 --robots 2 --trace t.swbtrace --quiet").status, 0);
+  expect_error(run("replay t.swbtrace --series s.csv --series-every 0"), "--series-every");
+  expect_error(run("replay t.swbtrace --series t.swbtrace"), "t.swbtrace");
+  EXPECT_FALSE(fs::exists(dir_ / "s.csv"));
+}
+
+TEST_F(SeriesCli, ASweepWithSeriesWritesAFilePerRunAndTheSameResults) {
+  const std::string config = "runs = 2\nseed = 3\n[target]\nsquare = 7\n[grid]\nrobots = [1, 4]\n";
+  std::ofstream(dir_ / "plain.toml") << config;
+  std::ofstream(dir_ / "series.toml") << "series = true\nseries_every = 10\n" << config;
+  ASSERT_EQ(run("sweep plain.toml --out plain --threads 2 --quiet").status, 0);
+  ASSERT_EQ(run("sweep series.toml --out with --threads 2 --quiet").status, 0);
+  EXPECT_EQ(swarmbuild::testing::read_file(dir_ / "plain" / "results.csv"),
+            swarmbuild::testing::read_file(dir_ / "with" / "results.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "plain" / "series-0-0.csv"));
+  const Table results = csv("with/results.csv");
+  ASSERT_EQ(results.size(), 5U);
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    const std::string name =
+        "with/series-" + column(results, "point")[i - 1] + "-" + column(results, "run")[i - 1] + ".csv";
+    ASSERT_TRUE(fs::exists(dir_ / name)) << name;
+    const Table s = csv(name);
+    EXPECT_EQ(column(s, "step").back(), column(results, "steps")[i - 1]) << name;
+    EXPECT_EQ(column(s, "blocks").back(), column(results, "structure_blocks")[i - 1]) << name;
+  }
+}
+
+}  // namespace
