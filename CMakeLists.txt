@@ -14,6 +14,7 @@ option(SWARMBUILD_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVE
 option(SWARMBUILD_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(SWARMBUILD_WERROR "Treat warnings as errors" OFF)
 option(SWARMBUILD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SWARMBUILD_PYTHON "Build the Python module (import swarmbuild) when pybind11 and the Python headers are found" ON)
 option(SWARMBUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only), the libraries instrumented for them" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -52,8 +53,32 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
+# the Python module, when pybind11 and Debian's python3 (with numpy) are there: a shared module
+# needs the libraries position-independent (docs/performance.md measured what that costs)
+set(SWARMBUILD_WITH_PYTHON OFF)
+if(SWARMBUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(SWARMBUILD_WITH_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    message(STATUS "swarmbuild: building the Python module for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+  else()
+    message(STATUS "swarmbuild: no Python module (needs pybind11-dev and python3-dev: scripts/install-deps.sh)")
+  endif()
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps/swarmbuild)
+if(SWARMBUILD_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # --- install: the libraries, the headers, the CLI, the plotting script, the CMake package --------
 install(TARGETS swarmbuild_core swarmbuild_experiments swarmbuild_io swarmbuild_render EXPORT swarmbuildTargets

@@ -16,6 +16,7 @@ RANK = {
     "experiments": 5,
     "io": 6,
     "render": 7,
+    "python": 8,  # the Python module (python/), above render like the CLI
 }
 CORE_RANK = RANK["sim"]
 TOP_LEVEL = {"swarmbuild.hpp": CORE_RANK, "version.hpp": 0}
@@ -31,13 +32,15 @@ def module_of(path: pathlib.Path, root: pathlib.Path):
         return parts[2], RANK.get(parts[2])
     if parts[0] == "src" and len(parts) > 2:
         return parts[1], RANK.get(parts[1])
+    if parts[0] == "python":
+        return "python", RANK["python"]
     return None, None
 
 
 def main() -> int:
     root = pathlib.Path(__file__).resolve().parent.parent
     problems = []
-    files = [p for d in ("include/swarmbuild", "src") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp", ".inc")]
+    files = [p for d in ("include/swarmbuild", "src", "python") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp", ".inc")]
     for path in sorted(files):
         module, rank = module_of(path, root)
         if module is None:

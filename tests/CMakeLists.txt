@@ -56,3 +56,12 @@ set_tests_properties(lint_layers lint_format PROPERTIES LABELS lint)
 add_test(NAME results_reproduction_checksums
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/check.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/results-check --sweep)
 set_tests_properties(results_reproduction_checksums PROPERTIES TIMEOUT 900 LABELS results)
+
+# --- python: the module (docs/python.md), its docs' examples and examples/python/fig10.py -------
+if(SWARMBUILD_WITH_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m unittest -v test_swarmbuild
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 LABELS python
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBUILD_BINARY=$<TARGET_FILE:swarmbuild>;SWARMBUILD_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMBUILD_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,14 @@
+# The Python module: `import swarmbuild` from build/python (PYTHONPATH=build/python), installed
+# into the Python's dist-packages layout under the prefix (docs/python.md). A package folder:
+# swarmbuild/__init__.py (sweep() of a dict) over the compiled swarmbuild/_core.
+pybind11_add_module(swarmbuild_python MODULE module.cpp controller.cpp)
+set_target_properties(swarmbuild_python PROPERTIES OUTPUT_NAME _core
+                                                   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/swarmbuild)
+target_compile_options(swarmbuild_python PRIVATE ${SWARMBUILD_WARNINGS})
+target_link_libraries(swarmbuild_python PRIVATE swarmbuild_io fmt::fmt)
+configure_file(swarmbuild/__init__.py ${PROJECT_BINARY_DIR}/python/swarmbuild/__init__.py COPYONLY)
+
+set(SWARMBUILD_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the swarmbuild Python package, under the prefix")
+install(TARGETS swarmbuild_python LIBRARY DESTINATION ${SWARMBUILD_PYTHON_INSTALL_DIR}/swarmbuild)
+install(FILES swarmbuild/__init__.py DESTINATION ${SWARMBUILD_PYTHON_INSTALL_DIR}/swarmbuild)

@@ -1,0 +1,83 @@
+"""swarmbuild from Python: robot swarms building structures (Werfel, Bar-Yam & Nagpal 2005).
+
+    import swarmbuild
+    summary = swarmbuild.run(square=21, robots=10, seed=1)     # the dict `run --json` writes
+    w = swarmbuild.World(square=21, robots=10)                # stepped from Python
+    rows = swarmbuild.sweep({"runs": 2, "target": {"square": 9}, "grid": {"robots": [1, 5]}})
+
+See docs/python.md.
+"""
+import json
+import math
+import os
+import shutil
+import tempfile
+
+from ._core import View, World, __version__, algorithms, parameters, run
+from ._core import _sweep
+
+__all__ = ["View", "World", "__version__", "algorithms", "parameters", "run", "sweep"]
+
+
+def _toml_value(key, v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            raise ValueError(f"{key}: {v} is not a finite number")
+        return repr(v)
+    if isinstance(v, (str, os.PathLike)):
+        # a JSON string is a TOML basic string
+        return json.dumps(os.fspath(v))
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(key, e) for e in v) + "]"
+    raise ValueError(f"{key}: expected a number, a boolean, text or a list of them, not {type(v).__name__}")
+
+
+def _config_text(config):
+    """A sweep config given as a dict, as the TOML text of a sweep config file."""
+    lines, tables = [], []
+    for key, value in config.items():
+        if isinstance(value, dict):
+            tables.append((key, value))
+        else:
+            lines.append(f"{key} = {_toml_value(key, value)}")
+    for name, table in tables:
+        lines.append(f"[{name}]")
+        for key, value in table.items():
+            # a shape file is relative to the current folder, not to the temporary file's
+            if key == "shape":
+                value = [os.path.abspath(os.fspath(e)) for e in value] if isinstance(value, (list, tuple)) \
+                    else os.path.abspath(os.fspath(value))
+            lines.append(f"{json.dumps(str(key))} = {_toml_value(key, value)}")
+    return "\n".join(lines) + "\n"
+
+
+def sweep(config, threads=None, out=None):
+    """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
+    series_every, target, params, grid) through the sweep engine and returns results.csv's rows
+    as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
+    results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):
+        raise ValueError(f"threads: expected a whole number or None, not {threads!r}")
+    scratch = tempfile.mkdtemp(prefix="swarmbuild-sweep-")
+    try:
+        if isinstance(config, dict):
+            path = os.path.join(scratch, "config.toml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(_config_text(config))
+        elif isinstance(config, (str, os.PathLike)):
+            path = os.fspath(config)
+        else:
+            raise ValueError(f"config: expected a TOML file's path or a dict, not {type(config).__name__}")
+        folder = os.path.join(scratch, "out") if out is None else os.fspath(out)
+        os.makedirs(folder, exist_ok=True)
+        try:
+            return _sweep(path, threads, folder)
+        except ValueError as e:
+            # a dict has no file to point at: name its keys instead of the temporary file
+            raise ValueError(str(e).replace(os.path.join(scratch, "config.toml"), "config")) from None
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)

@@ -1,0 +1,367 @@
+"""The Python module (docs/python.md) under CTest: run with /usr/bin/python3, PYTHONPATH=build/python,
+SWARMBUILD_BINARY the CLI and SWARMBUILD_SOURCE_DIR the source tree (tests/CMakeLists.txt)."""
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import numpy as np
+
+import swarmbuild
+
+BINARY = os.environ["SWARMBUILD_BINARY"]
+SOURCE = os.environ["SWARMBUILD_SOURCE_DIR"]
+RESULTS = ["completed", "stuck", "steps", "structure_blocks", "target_blocks", "refused_attachments",
+           "messages_sent", "give_ups", "robot_moves", "robot_steps", "mean_perimeter_distance"]
+
+
+def cli_json(*args):
+    r = subprocess.run([BINARY, "run", *args, "--json", "-"], capture_output=True, text=True, check=True)
+    return json.loads(r.stdout)
+
+
+def part_b(view):
+    """Algorithm 2's robot rule (part B) in Python: attach where every touching block says yes,
+    wait while one consults its row, else move on."""
+    a = view.answers.values()
+    if not view.answers or any(x in ("no", "unasked") for x in a):
+        return "follow"
+    return "wait" if "wait" in a else "attach"
+
+
+def fig2_rule(view):
+    """The baseline in Python: attach wherever Fig. 2 allows it in the target."""
+    return "attach" if view.attachable else "follow"
+
+
+class Run(unittest.TestCase):
+    def test_run_returns_what_the_cli_writes_as_json(self):
+        py = swarmbuild.run(square=9, robots=5, seed=3, message_delay=2)
+        self.assertEqual(py, cli_json("--square", "9", "--robots", "5", "--seed", "3", "--message-delay", "2"))
+        self.assertTrue(py["completed"])
+
+    def test_every_parameter_of_the_table_is_a_keyword(self):
+        names = [p["name"] for p in swarmbuild.parameters()]
+        self.assertIn("message_jitter", names)
+        s = swarmbuild.run(blocks=30, robots=3, **{"give_up_steps": 20.0, "literal_rules": False, "max_steps": 5000})
+        for n in names:
+            self.assertIn(n, s)
+        self.assertEqual(s["give_up_steps"], 20.0)
+
+    def test_a_shape_file_is_a_target(self):
+        shape = os.path.join(SOURCE, "examples", "shapes", "u.txt")
+        self.assertEqual(swarmbuild.run(shape=shape, robots=4), cli_json("--shape", shape, "--robots", "4"))
+
+    def test_one_run_through_the_cli_the_sweep_engine_and_python_gives_one_summary(self):
+        rows = swarmbuild.sweep({"runs": 1, "seed": 9, "target": {"square": 9},
+                                 "params": {"robots": 4, "algorithm": "inert"}}, threads=1)
+        self.assertEqual(len(rows), 1)
+        seed = rows[0]["seed"]
+        py = swarmbuild.run(square=9, robots=4, algorithm="inert", seed=seed)
+        cli = cli_json("--square", "9", "--robots", "4", "--algorithm", "inert", "--seed", str(seed))
+        self.assertEqual(py, cli)
+        for k in RESULTS:
+            if k == "mean_perimeter_distance":
+                self.assertAlmostEqual(rows[0][k], py[k], places=6)
+            else:
+                self.assertEqual(rows[0][k], py[k], k)
+
+    def test_bad_values_raise_value_error_with_the_librarys_message(self):
+        cases = [
+            (dict(square=9, robots=0), "robots: 0 is out of range 1..100000"),
+            (dict(square=9, robots="many"), "robots"),
+            (dict(square=9, algorithm="nope"), "unknown algorithm 'nope'"),
+            (dict(square=9, lose_robots="half"), "lose_robots"),
+            (dict(square=9, message_loss=0.95), "message_loss"),
+            (dict(square=0), "square: 0 is out of range"),
+            (dict(square=9, blocks=10), "exactly one"),
+            (dict(robots=3), "exactly one"),
+            (dict(square=9, colour="red"), "unknown keyword 'colour'"),
+            (dict(shape="/nonexistent/shape.txt"), "/nonexistent/shape.txt"),
+            (dict(square=9, robots=[1, 2]), "robots"),
+            (dict(square=9, algorithm="python"), "controller"),
+        ]
+        for kw, needle in cases:
+            with self.subTest(kw=kw):
+                with self.assertRaises(ValueError) as e:
+                    swarmbuild.run(**kw)
+                self.assertIn(needle, str(e.exception))
+                self.assertNotIn("\n", str(e.exception))
+
+    def test_the_message_is_the_clis(self):
+        r = subprocess.run([BINARY, "run", "--square", "9", "--lose-robots", "half"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        with self.assertRaises(ValueError) as e:
+            swarmbuild.run(square=9, lose_robots="half")
+        # the CLI names the option, Python the keyword; the message after it is the same
+        self.assertIn(str(e.exception).split(": ", 1)[1], r.stderr)
+
+    def test_long_calls_release_the_gil(self):
+        done = []
+        # a run of about a third of a second: a thread holding the GIL through it would let the
+        # main thread tick once or twice at most
+        t = threading.Thread(target=lambda: done.append(swarmbuild.run(square=201, robots=3000)))
+        ticks = 0
+        t.start()
+        while t.is_alive():
+            ticks += 1
+            time.sleep(0.001)
+        t.join()
+        self.assertTrue(done and done[0]["steps"] > 0)
+        self.assertGreater(ticks, 10)
+
+
+class WorldTest(unittest.TestCase):
+    def test_stepped_to_the_end_it_gives_runs_summary(self):
+        w = swarmbuild.World(square=9, robots=5, seed=3)
+        self.assertEqual(w.steps, 0)
+        self.assertFalse(w.completed)
+        self.assertFalse(w.step())
+        self.assertEqual(w.steps, 1)
+        while not w.step(37):
+            pass
+        self.assertTrue(w.completed)
+        self.assertFalse(w.stuck)
+        self.assertEqual(w.summary(), swarmbuild.run(square=9, robots=5, seed=3))
+
+    def test_blocks_and_robots_are_numpy_arrays(self):
+        w = swarmbuild.World(square=9, robots=5, seed=3)
+        b = w.blocks()
+        self.assertEqual(b.shape, (1, 2))
+        self.assertEqual(b.tolist(), [[0, 0]])
+        w.step(150)
+        b = w.blocks()
+        self.assertEqual(b.dtype, np.int64)
+        self.assertEqual(b.shape[1], 2)
+        self.assertEqual(len(b), w.summary()["structure_blocks"])
+        self.assertTrue((np.abs(b) <= 4).all())  # a 9x9 square around the marker
+        self.assertEqual(len({tuple(c) for c in b.tolist()}), len(b))
+        r = w.robots()
+        self.assertEqual(r.shape, (5, 3))
+        self.assertTrue(set(r[:, 2].tolist()) <= {0, 1})
+
+    def test_series_holds_every_column_to_the_last_step(self):
+        w = swarmbuild.World(square=9, robots=5, seed=3, series_every=10)
+        w.step(10_000)
+        s = w.series()
+        self.assertEqual(list(s), ["step", "blocks", "sites", "robots_carrying", "robots_waiting",
+                                   "messages_in_flight", "give_ups"])
+        self.assertEqual(s["step"][0], 0)
+        self.assertEqual(s["step"][1], 10)
+        self.assertEqual(s["step"][-1], w.steps)
+        self.assertEqual(s["blocks"][-1], 81)
+        self.assertTrue((np.diff(s["blocks"]) >= 0).all())
+
+    def test_the_cli_series_is_the_worlds(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "s.csv")
+            subprocess.run([BINARY, "run", "--square", "9", "--robots", "5", "--seed", "3", "--series", path,
+                            "--series-every", "10", "--quiet"], check=True)
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+        w = swarmbuild.World(square=9, robots=5, seed=3, series_every=10)
+        w.step(10_000)
+        s = w.series()
+        for k in s:
+            self.assertEqual([int(r[k]) for r in rows], s[k].tolist(), k)
+
+    def test_bad_world_keywords(self):
+        for kw, needle in [(dict(square=9, series_every=0), "series_every"),
+                           (dict(square=9, controller=3), "controller"),
+                           (dict(square=9, algorithm="inert", controller=fig2_rule), "controller"),
+                           (dict(square=9, robots=-1), "robots")]:
+            with self.subTest(kw=kw), self.assertRaises(ValueError) as e:
+                swarmbuild.World(**kw)
+            self.assertIn(needle, str(e.exception))
+        with self.assertRaises(ValueError):
+            swarmbuild.World(square=9).step(-1)
+
+
+class Controller(unittest.TestCase):
+    def test_algorithm_2s_robot_rule_in_python_builds_as_the_built_in_one(self):
+        built_in = swarmbuild.run(square=9, robots=6, seed=4)
+        w = swarmbuild.World(square=9, robots=6, seed=4, algorithm="python-communicative", controller=part_b)
+        w.step(100_000)
+        s = w.summary()
+        self.assertTrue(s["completed"])
+        self.assertEqual(s["algorithm"], "python-communicative")
+        for k in RESULTS:
+            self.assertEqual(s[k], built_in[k], k)
+
+    def test_the_baseline_in_python_runs_as_the_built_in_baseline(self):
+        shape = os.path.join(SOURCE, "examples", "shapes", "u.txt")
+        built_in = swarmbuild.run(shape=shape, robots=3, seed=2, algorithm="baseline", stall_steps=2000)
+        w = swarmbuild.World(shape=shape, robots=3, seed=2, controller=fig2_rule, stall_steps=2000)
+        w.step(1_000_000)
+        s = w.summary()
+        self.assertEqual(s["algorithm"], "python")
+        for k in RESULTS:
+            self.assertEqual(s[k], built_in[k], k)
+
+    def test_attaching_everywhere_is_refused_and_counted_never_done(self):
+        seen = []
+
+        def reckless(view):
+            seen.append((view.attachable, view.at_structure, view.blocks.shape, view.carrying))
+            return "attach"
+
+        w = swarmbuild.World(square=9, robots=5, seed=3, controller=reckless, max_steps=400)
+        w.step(400)
+        s = w.summary()
+        self.assertGreater(s["refused_attachments"], 0)
+        self.assertGreater(s["structure_blocks"], 1)
+        # every block placed is in the target and was legal when placed: the structure stays in
+        # the square, and a refused attach placed nothing
+        b = w.blocks()
+        self.assertTrue((np.abs(b) <= 4).all())
+        self.assertTrue(any(not a for a, _, _, _ in seen))
+        self.assertTrue(all(shape == (3, 3) and carrying for _, _, shape, carrying in seen))
+
+    def test_communicative_blocks_answer_the_python_rule(self):
+        answers = []
+
+        def rule(view):
+            answers.extend(view.answers.items())
+            return part_b(view)
+
+        w = swarmbuild.World(square=9, robots=4, seed=2, algorithm="python-communicative", controller=rule)
+        w.step(300)
+        sides = {k for k, _ in answers}
+        said = {v for _, v in answers}
+        self.assertTrue(sides <= {"east", "north", "west", "south"})
+        self.assertIn("yes", said)
+        self.assertIn("no", said)
+        # blocks that say nothing give no answers
+        quiet = []
+        w2 = swarmbuild.World(square=9, robots=4, seed=2, controller=lambda v: quiet.append(v.answers) or "follow",
+                              max_steps=50)
+        w2.step(50)
+        self.assertTrue(quiet and all(a == {} for a in quiet))
+
+    def test_a_controller_that_fails_stops_the_world(self):
+        def broken(view):
+            raise KeyError("oops")
+
+        w = swarmbuild.World(square=9, robots=3, controller=broken)
+        with self.assertRaises(KeyError):
+            w.step(1000)
+        with self.assertRaises(RuntimeError):
+            w.step()
+        bad = swarmbuild.World(square=9, robots=3, controller=lambda v: "jump")
+        with self.assertRaises(ValueError) as e:
+            bad.step(1000)
+        self.assertIn("'jump'", str(e.exception))
+
+    def test_python_and_built_in_worlds_step_side_by_side(self):
+        a = swarmbuild.World(square=9, robots=6, seed=4)
+        b = swarmbuild.World(square=9, robots=6, seed=4, algorithm="python-communicative", controller=part_b)
+        while not (a.ended and b.ended):
+            a.step(25)
+            b.step(25)
+            self.assertEqual(a.blocks().tolist(), b.blocks().tolist())
+
+
+class Sweep(unittest.TestCase):
+    CONFIG = {"runs": 2, "seed": 3, "target": {"square": 7}, "grid": {"robots": [1, 4]}}
+
+    def test_rows_are_dicts_with_typed_values_whatever_the_threads(self):
+        one = swarmbuild.sweep(self.CONFIG, threads=1)
+        two = swarmbuild.sweep(self.CONFIG, threads=2)
+        self.assertEqual(one, two)
+        self.assertEqual(len(one), 4)
+        self.assertEqual([(r["point"], r["robots"], r["run"]) for r in one], [(0, 1, 0), (0, 1, 1), (1, 4, 0), (1, 4, 1)])
+        self.assertIs(one[0]["completed"], True)
+        self.assertIsInstance(one[0]["mean_perimeter_distance"], float)
+
+    def test_a_toml_file_gives_the_rows_of_the_same_dict(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "c.toml")
+            with open(path, "w") as f:
+                f.write("runs = 2\nseed = 3\n[target]\nsquare = 7\n[grid]\nrobots = [1, 4]\n")
+            self.assertEqual(swarmbuild.sweep(path), swarmbuild.sweep(self.CONFIG))
+            # and the CLI's results.csv holds the same rows
+            subprocess.run([BINARY, "sweep", path, "--out", os.path.join(d, "out"), "--quiet"], check=True)
+            with open(os.path.join(d, "out", "results.csv"), newline="") as f:
+                cli = list(csv.DictReader(f))
+            py = swarmbuild.sweep(path)
+            self.assertEqual([r["steps"] for r in py], [int(r["steps"]) for r in cli])
+            self.assertEqual([r["seed"] for r in py], [int(r["seed"]) for r in cli])
+
+    def test_series_files_land_in_out(self):
+        with tempfile.TemporaryDirectory() as d:
+            rows = swarmbuild.sweep(dict(self.CONFIG, series=True, series_every=5), out=d)
+            self.assertTrue(os.path.exists(os.path.join(d, "results.csv")))
+            for r in rows:
+                with open(os.path.join(d, f"series-{r['point']}-{r['run']}.csv"), newline="") as f:
+                    series = list(csv.DictReader(f))
+                self.assertEqual(int(series[-1]["step"]), r["steps"])
+
+    def test_bad_configs_raise_value_error(self):
+        for config, needle in [({"runs": 0, "target": {"square": 7}}, "runs"),
+                               ({"target": {"square": 7}, "grid": {"robots": [0]}}, "robots"),
+                               ({"target": {"square": 7}, "colour": 1}, "colour"),
+                               ({"params": {"robots": 2}}, "no target"),
+                               ({"target": {"square": 7}, "params": {"algorithm": "python"}}, "controller")]:
+            with self.subTest(config=config), self.assertRaises(ValueError) as e:
+                swarmbuild.sweep(config)
+            self.assertIn(needle, str(e.exception))
+            self.assertNotIn("swarmbuild-sweep-", str(e.exception))
+        with self.assertRaises(ValueError):
+            swarmbuild.sweep(42)
+
+
+class Install(unittest.TestCase):
+    def test_cmake_install_puts_an_importable_package_under_the_prefix(self):
+        with tempfile.TemporaryDirectory() as prefix:
+            subprocess.run(["cmake", "--install", os.environ["SWARMBUILD_BUILD_DIR"], "--prefix", prefix],
+                           check=True, capture_output=True)
+            site = os.path.join(prefix, "lib", "python3", "dist-packages")
+            env = dict(os.environ, PYTHONPATH=site)
+            r = subprocess.run([sys.executable, "-c", "import swarmbuild; print(swarmbuild.__file__); "
+                                "print(swarmbuild.run(square=5, robots=2)['completed'])"],
+                               env=env, capture_output=True, text=True, check=True, cwd=prefix)
+            where, completed = r.stdout.split()
+            self.assertTrue(where.startswith(site), where)
+            self.assertEqual(completed, "True")
+
+
+class Docs(unittest.TestCase):
+    def test_the_examples_of_docs_python_md_run(self):
+        with open(os.path.join(SOURCE, "docs", "python.md"), encoding="utf-8") as f:
+            blocks = re.findall(r"```python\n(.*?)```", f.read(), re.S)
+        self.assertGreaterEqual(len(blocks), 5)
+        with tempfile.TemporaryDirectory() as d:
+            old = os.getcwd()
+            os.chdir(d)
+            try:
+                scope = {"SOURCE": SOURCE}
+                for code in blocks:
+                    exec(compile(code, "docs/python.md", "exec"), scope)
+            finally:
+                os.chdir(old)
+
+    def test_fig10_example_draws_a_small_sweep(self):
+        with tempfile.TemporaryDirectory() as d:
+            config = os.path.join(d, "tiny.toml")
+            with open(config, "w") as f:
+                f.write("runs = 2\nseed = 1\n[target]\nsquare = 7\n"
+                        "[grid]\nalgorithm = [\"inert\", \"communicative\"]\nrobots = [1, 2, 4]\n")
+            out = os.path.join(d, "fig")
+            subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "python", "fig10.py"),
+                            "--config", config, "--out", out], check=True, capture_output=True)
+            with open(os.path.join(out, "fig10.png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            with open(os.path.join(out, "fig10.csv"), newline="") as f:
+                table = list(csv.DictReader(f))
+            self.assertEqual(len(table), 6)
+            self.assertTrue(all(int(r["runs"]) == 2 for r in table))
+
+
+if __name__ == "__main__":
+    unittest.main()
