@@ -197,6 +197,90 @@ test('every control responds: steps, scrubber, speed, play, zoom, pan and the to
   await page.close();
 });
 
+test('the charts draw the run\'s series, with a cursor at the shown step, and a click seeks', async () => {
+  // the series the viewer computes from the trace is the one `replay --series` writes from it
+  const crowd = record('crowd11', '--square', '11', '--robots', '40', '--seed', '4');
+  const csv = join(work, 'crowd11-series.csv');
+  swarmbuild('replay', crowd.trace, '--series', csv, '--quiet');
+  const lines = readFileSync(csv, 'utf8').trim().split('\n');
+  assert.deepEqual(lines[0].split(','), ['step', 'blocks', 'sites', 'robots_carrying', 'robots_waiting']);
+  const { page, errors } = await open(crowd.html);
+  const series = await api(page, () => window.swarmbuild.series());
+  assert.equal(lines.length - 1, crowd.summary.steps + 1);
+  for (const line of lines.slice(1)) {
+    const [step, blocks, sites, carrying, waiting] = line.split(',').map(Number);
+    assert.deepEqual([series.blocks[step], series.sites[step], series.carrying[step], series.waiting[step]],
+                     [blocks, sites, carrying, waiting], `step ${step}`);
+  }
+  assert.ok(series.waiting.some((v) => v > 0) && series.sites.some((v) => v > 0), 'the series say something');
+  // four charts beside the counters, with the waiting robots counted too
+  assert.equal(await page.locator('#charts canvas').count(), 4);
+  await page.locator('#scrubber').fill('10');
+  assert.equal(await page.textContent('#c-waiting'), String(series.waiting[10]));
+  // the cursor: the chart's column for the shown step is the cursor's red
+  const red = [0xc0, 0x39, 0x2b];
+  const at = (f) => api(page, () => window.swarmbuild.chartColumn('blocks', window.swarmbuild.frame));
+  assert.deepEqual(await page.evaluate(([x]) => window.swarmbuild.chartPixel('blocks', x, 2), [await at()]), red);
+  // a click on a chart seeks to its step; the cursor follows
+  const box = await page.locator('#charts canvas[data-series="sites"]').boundingBox();
+  await page.mouse.click(box.x + box.width * 0.75, box.y + box.height / 2);
+  const want = Math.round(0.75 * crowd.summary.steps);
+  assert.ok(Math.abs((await frame(page)) - want) <= Math.ceil(crowd.summary.steps / box.width) + 1, `near step ${want}`);
+  assert.deepEqual(await page.evaluate(([x]) => window.swarmbuild.chartPixel('sites', x, 2), [await at()]), red);
+  // and a drag moves it along
+  await page.mouse.move(box.x + box.width * 0.2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.4, box.y + box.height / 2, { steps: 3 });
+  await page.mouse.up();
+  assert.ok(Math.abs((await frame(page)) - Math.round(0.4 * crowd.summary.steps)) <= Math.ceil(crowd.summary.steps / box.width) + 1);
+  await page.screenshot({ path: join(ARTIFACTS, 'replay-charts.png') });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the colour-blind safe palette tells robots, trails and the four side states apart', async () => {
+  const { page, errors } = await open(square.html);
+  const mid = Math.floor(square.summary.steps / 2);
+  await page.locator('#scrubber').fill(String(mid));
+  // a robot with a block, not attaching, on the grid
+  const robot = (await api(page, () => window.swarmbuild.robots())).find((r) => r.onGrid && r.carrying && r.phase === 2);
+  assert.ok(robot, 'a robot following the perimeter with a block');
+  const pixel = () => page.evaluate(([x, y]) => window.swarmbuild.pixelAt(x, y), [robot.x, robot.y]);
+  assert.equal(await api(page, () => window.swarmbuild.palette), 'paper');
+  assert.deepEqual(await pixel(), [128, 128, 128]);
+  const greys = await canvasShot(page);
+  await page.selectOption('#palette', 'okabe-ito');
+  assert.equal(await api(page, () => window.swarmbuild.palette), 'okabe-ito');
+  assert.deepEqual(await pixel(), [0xe6, 0x9f, 0x00], 'a robot is Okabe-Ito orange');
+  assert.notDeepEqual(await canvasShot(page), greys);
+  // the key names the colours; with side states shown every state has its own
+  await page.check('#toggle-sides');
+  const swatches = await page.$$eval('#key .swatch', (els) => els.map((e) => getComputedStyle(e).backgroundColor));
+  for (const c of ['rgb(240, 228, 66)', 'rgb(0, 114, 178)', 'rgb(86, 180, 233)', 'rgb(0, 158, 115)', 'rgb(230, 159, 0)'])
+    assert.ok(swatches.includes(c), `${c} in the key`);
+  assert.equal(new Set(swatches.filter((c) => c !== 'rgba(0, 0, 0, 0)')).size, swatches.filter((c) => c !== 'rgba(0, 0, 0, 0)').length,
+               'no two things share a colour');
+  // a block's done side (the marker's sides, half-way through the build) is drawn in green now
+  const marker = await page.evaluate(() => {
+    const p = window.swarmbuild.screenOf(0, 0), d = document.getElementById('view').getContext('2d');
+    const dpr = window.devicePixelRatio || 1, s = window.swarmbuild.camera().scale;
+    const px = (dx, dy) => Array.from(d.getImageData(Math.floor((p.x + dx * s) * dpr), Math.floor((p.y + dy * s) * dpr), 1, 1).data.slice(0, 3));
+    return [px(0.3, 0), px(-0.3, 0), px(0, 0.3), px(0, -0.3)];
+  });
+  assert.ok(marker.some((c) => c.join() === '0,158,115'), `a done side in green: ${JSON.stringify(marker)}`);
+  await page.check('#toggle-trails');
+  const trails = await page.$$eval('#key .swatch', (els) => els.map((e) => getComputedStyle(e).backgroundColor));
+  assert.ok(trails.includes('rgba(204, 121, 167, 0.75)'), 'trails have their own colour in the key');
+  await page.screenshot({ path: join(ARTIFACTS, 'replay-okabe-ito.png') });
+  // and back to the paper's greys
+  await page.selectOption('#palette', 'paper');
+  await page.uncheck('#toggle-sides');
+  await page.uncheck('#toggle-trails');
+  assert.deepEqual(await pixel(), [128, 128, 128]);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the viewer opens trace files from its button and by drag and drop', async () => {
   const small = record('square9', '--square', '9', '--robots', '10', '--seed', '2');
   const { page, errors } = await open(square.html);
