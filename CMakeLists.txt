@@ -56,7 +56,10 @@ find_package(tomlplusplus REQUIRED)
 # the Python module, when pybind11 and Debian's python3 (with numpy) are there: a shared module
 # needs the libraries position-independent (docs/performance.md measured what that costs)
 set(SWARMBUILD_WITH_PYTHON OFF)
-if(SWARMBUILD_PYTHON)
+if(SWARMBUILD_PYTHON AND (SWARMBUILD_SANITIZE OR SWARMBUILD_FUZZ))
+  # Debian's python3 does not load the sanitizers' runtime first, so it could not import the module
+  message(STATUS "swarmbuild: no Python module in a sanitizer or fuzz build")
+elseif(SWARMBUILD_PYTHON)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)
   endif()
