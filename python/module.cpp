@@ -235,11 +235,21 @@ class PyWorld {
     if (n < 0) throw py::value_error("step: n must be 0 or more, not " + std::to_string(n));
     if (broken_)
       throw std::runtime_error("World: a step failed half-way (an exception in the controller); build a new World");
+    // checked and set while holding the GIL: one thread steps a world at a time
+    if (stepping_)
+      throw std::runtime_error("World: step() is already running (on another thread, or from its controller)");
+    stepping_ = true;
     try {
-      py::gil_scoped_release release;
-      ControllerScope scope(controller_ ? &controller_ : nullptr);
-      return loop_->advance(n);
+      bool ended = false;
+      {
+        py::gil_scoped_release release;
+        ControllerScope scope(controller_ ? &controller_ : nullptr);
+        ended = loop_->advance(n);
+      }
+      stepping_ = false;
+      return ended;
     } catch (...) {
+      stepping_ = false;
       broken_ = true;
       throw;
     }
@@ -288,6 +298,7 @@ class PyWorld {
   std::unique_ptr<experiments::RunLoop> loop_;
   py::object controller_;
   bool broken_ = false;
+  bool stepping_ = false;
 };
 
 // --- sweep() ----------------------------------------------------------------------------------

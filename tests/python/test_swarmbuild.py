@@ -258,6 +258,18 @@ class Controller(unittest.TestCase):
             bad.step(1000)
         self.assertIn("'jump'", str(e.exception))
 
+    def test_a_controller_may_not_step_its_own_world(self):
+        box = {}
+
+        def rule(view):
+            box["w"].step()
+            return "follow"
+
+        box["w"] = swarmbuild.World(square=9, robots=3, controller=rule)
+        with self.assertRaises(RuntimeError) as e:
+            box["w"].step(1000)
+        self.assertIn("already running", str(e.exception))
+
     def test_python_and_built_in_worlds_step_side_by_side(self):
         a = swarmbuild.World(square=9, robots=6, seed=4)
         b = swarmbuild.World(square=9, robots=6, seed=4, algorithm="python-communicative", controller=part_b)
