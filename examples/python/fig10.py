@@ -6,9 +6,8 @@ swarmbuild.sweep (docs/python.md).
 Usage: PYTHONPATH=build/python examples/python/fig10.py [--runs R] [--robots 1,2,5,...] [--side S]
                                                        [--config SWEEP.toml] [--threads T] [--out DIR]
 Without --config the sweep is the paper's: a 21x21 square (fenced for inert blocks), N in
-{1, 2, 3, 5, 7, 10, 15, 20, 30, 50, 70, 84, 100}, R runs per point (default 5; the paper's 10
-take about ten minutes on two cores). A run with no attachment for 12000 steps is gridlocked and
-left out of the means, as the paper did. Writes DIR/fig10.png and DIR/fig10.csv (default: .).
+{1, 2, 3, 5, 7, 10, 15, 20, 30, 50, 70, 84, 100}, R runs per point (default 5; the paper averaged 100).
+A run with no attachment for 12000 steps is gridlocked and left out of the means, as the paper did. Writes DIR/fig10.png and DIR/fig10.csv (default: .).
 """
 import argparse
 import csv
