@@ -14,6 +14,7 @@ option(SWARMBUILD_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVE
 option(SWARMBUILD_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(SWARMBUILD_WERROR "Treat warnings as errors" OFF)
 option(SWARMBUILD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SWARMBUILD_MPI "Build sweeps over MPI ranks (mpirun -n K swarmbuild sweep) when MPI is found" ON)
 option(SWARMBUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only), the libraries instrumented for them" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -51,6 +52,16 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# MPI (OpenMPI from Debian) is optional: without it `sweep` under mpirun says how to get it
+set(SWARMBUILD_WITH_MPI OFF)
+if(SWARMBUILD_MPI)
+  enable_language(C)  # FindMPI's C component checks with the C compiler
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(SWARMBUILD_WITH_MPI ON)
+  endif()
+endif()
+message(STATUS "swarmbuild: MPI sweeps ${SWARMBUILD_WITH_MPI}")
 
 add_subdirectory(src)
 add_subdirectory(apps/swarmbuild)

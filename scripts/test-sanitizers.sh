@@ -9,7 +9,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
   -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results"
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results|mpi"
 
 # fuzz each parser for a short while (libFuzzer needs clang; docs/testing.md has the hour-long runs):
 # the libraries built with the fuzzer's coverage hooks and the sanitizers into build-fuzz/, then

@@ -56,3 +56,13 @@ set_tests_properties(lint_layers lint_format PROPERTIES LABELS lint)
 add_test(NAME results_reproduction_checksums
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/check.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/results-check --sweep)
 set_tests_properties(results_reproduction_checksums PROPERTIES TIMEOUT 900 LABELS results)
+
+# --- cluster: a real MPI job (mpirun --oversubscribe -n 2) and the Slurm scripts (docs/cluster.md)
+# Label `mpi`: the sanitizer stage skips it (OpenMPI's MPI_Init leaves allocations LeakSanitizer
+# reports); the shard and merge tests (tests/apps/shard_test.cpp) need no MPI and run there too.
+if(SWARMBUILD_WITH_MPI)
+  add_test(NAME cluster_mpi_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/run.sh $<TARGET_FILE:swarmbuild> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_BINARY_DIR}/cluster-check)
+  set_tests_properties(cluster_mpi_sweep PROPERTIES TIMEOUT 300 LABELS mpi)
+endif()

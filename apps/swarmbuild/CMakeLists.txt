@@ -15,3 +15,15 @@ target_compile_definitions(swarmbuild_cli PRIVATE SWARMBUILD_BUILD_SCRIPTS_DIR="
 add_executable(swarmbuild main.cpp)
 target_compile_options(swarmbuild PRIVATE ${SWARMBUILD_WARNINGS})
 target_link_libraries(swarmbuild PRIVATE swarmbuild_cli)
+
+# MPI sweeps (docs/cluster.md): only the program links MPI, through mpi/; the CLI library, its
+# tests and the fuzzer never do
+if(SWARMBUILD_WITH_MPI)
+  add_library(swarmbuild_mpi STATIC mpi/mpi_cluster.cpp)
+  target_compile_options(swarmbuild_mpi PRIVATE ${SWARMBUILD_WARNINGS})
+  target_link_libraries(swarmbuild_mpi PUBLIC swarmbuild_cli PRIVATE MPI::MPI_C)
+  # the C API only: OpenMPI's mpi.h would pull in its deprecated C++ bindings from C++
+  target_compile_definitions(swarmbuild_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  target_link_libraries(swarmbuild PRIVATE swarmbuild_mpi)
+  target_compile_definitions(swarmbuild PRIVATE SWARMBUILD_WITH_MPI=1)
+endif()

@@ -104,6 +104,9 @@ Cli::Cli() : app_{"swarmbuild: robot swarms building structures out of blocks (W
   add_faults_options(*faults_, faults_opts_);
   sweep_ = app_.add_subcommand("sweep", "Run a grid of parameters (a TOML file) times R runs into one CSV");
   add_sweep_options(*sweep_, sweep_opts_);
+  merge_ = app_.add_subcommand(
+      "merge", "Join the shards of a sweep (sweep --shard I/K) into one results.csv, as one process writes it");
+  add_merge_options(*merge_, merge_opts_);
   render_commands_ = register_render_commands(app_);
 }
 
@@ -133,9 +136,10 @@ int Cli::run() {
   if (check_->parsed()) return command_shape_check(check_file_);
   if (algorithms_->parsed()) return command_algorithms();
   if (params_->parsed()) return command_params(params_markdown_, params_results_);
-  if (reproduce_->parsed()) return command_reproduce(reproduce_opts_);
+  if (reproduce_->parsed()) return command_reproduce(reproduce_opts_, cluster_factory_);
   if (faults_->parsed()) return command_faults(faults_opts_);
-  if (sweep_->parsed()) return command_sweep(sweep_opts_);
+  if (sweep_->parsed()) return command_sweep(sweep_opts_, cluster_factory_);
+  if (merge_->parsed()) return command_merge(merge_opts_);
   if (render_commands_->parsed()) return render_commands_->run();
   // no command: the usage, on stderr, and the status of bad input
   std::fputs(app_.help().c_str(), stderr);
@@ -146,6 +150,7 @@ std::string Cli::check_without_files() const {
   if (run_->parsed()) return run_problem_without_files(run_opts_);
   if (disassemble_->parsed()) return run_problem_without_files(disassemble_opts_);
   if (reproduce_->parsed()) return reproduce_problem(reproduce_opts_);
+  if (sweep_->parsed()) return sweep_problem(sweep_opts_);
   if (render_commands_->parsed()) return render_commands_->problem_without_files();
   return {};
 }

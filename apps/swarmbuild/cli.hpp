@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "cluster.hpp"
 #include "commands.hpp"
 #include "commands_experiments.hpp"
 #include "commands_render.hpp"
@@ -39,6 +40,10 @@ class Cli {
 
   [[nodiscard]] CLI::App& app() { return app_; }
 
+  /// How `sweep` and `reproduce` start MPI under mpirun or with --mpi (main.cpp sets it when
+  /// the program was built with MPI); without one they refuse and say how to get it.
+  void set_cluster_factory(ClusterFactory factory) { cluster_factory_ = std::move(factory); }
+
  private:
   CLI::App app_;
   RunOptions run_opts_;
@@ -50,6 +55,8 @@ class Cli {
   bool params_results_ = false;
   ReproduceCliOptions reproduce_opts_;
   SweepCliOptions sweep_opts_;
+  MergeCliOptions merge_opts_;
+  ClusterFactory cluster_factory_;
   CLI::App* run_ = nullptr;
   CLI::App* disassemble_ = nullptr;
   CLI::App* faults_ = nullptr;
@@ -59,6 +66,7 @@ class Cli {
   CLI::App* params_ = nullptr;
   CLI::App* reproduce_ = nullptr;
   CLI::App* sweep_ = nullptr;
+  CLI::App* merge_ = nullptr;
   std::unique_ptr<RenderCommands> render_commands_;
 };
 

@@ -146,6 +146,9 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
   cmd.add_option("--large-n-runs", o.run.large_n_runs, "Runs of the large-N growth (at most --runs)")
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
+  cmd.add_flag("--mpi", o.mpi,
+               "Run over the ranks of an MPI job (implied under mpirun; docs/cluster.md); one rank alone without "
+               "mpirun");
   cmd.add_option("--give-up-steps", o.run.give_up_steps,
                  "Fig. 10/11: a robot blocked k steps gives up with probability min(1, k/this) a step (§4.1); 0: it "
                  "waits for ever")
@@ -228,6 +231,27 @@ void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
       ->capture_default_str();
   cmd.add_flag("--resume", o.resume, "Keep the runs already recorded in --out and run only the missing ones");
   cmd.add_flag("--quiet", o.quiet, "No progress bar");
+  cmd.add_option("--shard", o.shard,
+                 "Run only the I-th of K slices of the runs (I/K, 1-based), for job arrays; swarmbuild merge joins "
+                 "them (docs/cluster.md)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            experiments::Shard shard;
+            const std::string problem = experiments::parse_shard(text, shard);
+            // CLI11 names the option itself
+            return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
+          },
+          "I/K"));
+  cmd.add_flag("--mpi", o.mpi,
+               "Run over the ranks of an MPI job (implied under mpirun; docs/cluster.md); one rank alone without "
+               "mpirun");
+}
+
+void add_merge_options(CLI::App& cmd, MergeCliOptions& o) {
+  cmd.add_option("OUT", o.out, "Folder for the joined results.csv and sweep.json")->required()->check(non_empty());
+  cmd.add_option("SHARD_DIR", o.shards, "The --out folders of all K shards of one sweep (sweep --shard I/K)")
+      ->required();
+  cmd.add_flag("--force", o.force, "Replace the results OUT already holds");
 }
 
 std::string reproduce_problem(const ReproduceCliOptions& c) {
@@ -237,8 +261,24 @@ std::string reproduce_problem(const ReproduceCliOptions& c) {
   return {};
 }
 
-int command_reproduce(const ReproduceCliOptions& c) {
+namespace {
+
+/// Starts the MPI job a command runs in under mpirun or with --mpi (null when neither); on
+/// failure returns false with the exit status in `status` (only rank 0 says why).
+bool join_cluster(bool mpi, const char* command, const ClusterFactory& start_cluster, std::unique_ptr<Cluster>& cluster,
+                  int& status) {
+  if (!mpi && !started_by_mpi_launcher()) return true;
+  std::string error;
+  if (!start_cluster) error = no_mpi_message(mpi ? "--mpi" : std::string(command) + " under mpirun");
+  if (error.empty()) cluster = start_cluster(error);
+  if (cluster) return true;
+  status = launcher_rank() == 0 ? fail(error) : 2;
+  return false;
+}
+
+int reproduce_main(const ReproduceCliOptions& c, experiments::JobExecutor* executor) {
   experiments::ReproduceOptions o = c.run;
+  o.executor = executor;
   if (const std::string problem = reproduce_problem(c); !problem.empty()) return fail(problem);
   (void)experiments::parse_approach(c.dn_approach, o.dn_approach);
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
@@ -279,7 +319,36 @@ int command_reproduce(const ReproduceCliOptions& c) {
   return status;
 }
 
-int command_sweep(const SweepCliOptions& c) {
+}  // namespace
+
+int command_reproduce(const ReproduceCliOptions& c, const ClusterFactory& start_cluster) {
+  std::unique_ptr<Cluster> cluster;
+  int status = 0;
+  if (!join_cluster(c.mpi, "reproduce", start_cluster, cluster, status)) return status;
+  if (cluster && cluster->rank() != 0) {
+    // another rank: the same runs, built from the same options; rank 0 writes every file
+    if (const std::string problem = reproduce_problem(c); !problem.empty()) return cluster->refuse(problem);
+    experiments::ReproduceOptions o = c.run;
+    (void)experiments::parse_approach(c.dn_approach, o.dn_approach);
+    return cluster->serve(experiments::reproduce_tables(o));
+  }
+  status = reproduce_main(c, cluster ? &cluster->executor() : nullptr);
+  if (cluster) cluster->finish();
+  return status;
+}
+
+std::string sweep_problem(const SweepCliOptions& c) {
+  experiments::Shard shard;
+  if (!c.shard.empty()) return experiments::parse_shard(c.shard, shard);
+  return {};
+}
+
+namespace {
+
+int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
+  experiments::Shard shard;
+  if (!c.shard.empty())
+    if (const std::string problem = experiments::parse_shard(c.shard, shard); !problem.empty()) return fail(problem);
   experiments::SweepConfig cfg;
   try {
     cfg = experiments::load_sweep_config(c.config, load_shape, c.set);
@@ -316,15 +385,66 @@ int command_sweep(const SweepCliOptions& c) {
   so.resume = c.resume;
   so.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   so.label = "sweep";
+  so.executor = executor;
   try {
-    experiments::run_config_sweep(cfg, c.out, so, std::string(swarmbuild::version()));
+    experiments::run_config_sweep(cfg, c.out, so, std::string(swarmbuild::version()), shard);
   } catch (const experiments::SweepError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {
     return fail(std::string("sweep: ") + e.what());
   }
-  if (!c.quiet)
-    std::printf("sweep: %zu points x %d runs into %s/results.csv\n", cfg.points.size(), cfg.runs, c.out.c_str());
+  if (!c.quiet) {
+    if (shard.given)
+      std::printf("sweep: shard %d/%d of %zu points x %d runs into %s/results.csv\n", shard.index, shard.count,
+                  cfg.points.size(), cfg.runs, c.out.c_str());
+    else
+      std::printf("sweep: %zu points x %d runs into %s/results.csv\n", cfg.points.size(), cfg.runs, c.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int command_sweep(const SweepCliOptions& c, const ClusterFactory& start_cluster) {
+  // a dry run lists the grid once: on rank 0, without MPI
+  if (c.dry_run) return launcher_rank() == 0 ? sweep_main(c, nullptr) : 0;
+  std::unique_ptr<Cluster> cluster;
+  int status = 0;
+  if (!join_cluster(c.mpi, "sweep", start_cluster, cluster, status)) return status;
+  if (cluster && cluster->rank() != 0) {
+    // another rank: the same runs, built from the same config; rank 0 writes every file
+    experiments::Shard shard;
+    if (const std::string problem = sweep_problem(c); !problem.empty()) return cluster->refuse(problem);
+    if (!c.shard.empty()) (void)experiments::parse_shard(c.shard, shard);
+    if (c.out.empty()) return cluster->refuse("sweep: --out DIR is required");
+    try {
+      const experiments::SweepConfig cfg = experiments::load_sweep_config(c.config, load_shape, c.set);
+      return cluster->serve({experiments::config_sweep_table(cfg, c.out, shard)});
+    } catch (const experiments::ConfigError& e) {
+      return cluster->refuse(e.what());
+    }
+  }
+  status = sweep_main(c, cluster ? &cluster->executor() : nullptr);
+  if (cluster) cluster->finish();
+  return status;
+}
+
+int command_merge(const MergeCliOptions& c) {
+  {
+    std::error_code ec;
+    const fs::path csv = fs::path(c.out) / "results.csv";
+    if (!c.force && fs::exists(csv, ec) && fs::file_size(csv, ec) > 0)
+      return fail("merge: " + c.out + " already holds a sweep's results (results.csv); --force replaces them");
+  }
+  std::string error;
+  if (!make_out_dir(c.out, error)) return fail(error);
+  try {
+    experiments::merge_sweep_shards(c.out, c.shards);
+  } catch (const experiments::SweepError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(std::string("merge: ") + e.what());
+  }
   return 0;
 }
 

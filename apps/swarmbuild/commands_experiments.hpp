@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cluster.hpp"
 #include "swarmbuild/experiments/fault_sweep.hpp"
 #include "swarmbuild/experiments/perimeter_distance.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
@@ -21,6 +22,7 @@ struct ReproduceCliOptions {
   std::string dn_approach = experiments::to_string(experiments::Approach::line);
   bool quiet = false;
   bool no_plots = false;
+  bool mpi = false;
 };
 
 struct SweepCliOptions {
@@ -31,6 +33,14 @@ struct SweepCliOptions {
   bool quiet = false;
   std::vector<std::string> set;
   bool dry_run = false;
+  bool force = false;
+  std::string shard;
+  bool mpi = false;
+};
+
+struct MergeCliOptions {
+  std::string out;
+  std::vector<std::string> shards;
   bool force = false;
 };
 
@@ -47,7 +57,13 @@ int command_faults(const FaultsCliOptions& o);
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o);
 /// What `reproduce` refuses in its options before it starts (an unknown --dn-approach), or "".
 [[nodiscard]] std::string reproduce_problem(const ReproduceCliOptions& o);
-int command_reproduce(const ReproduceCliOptions& o);
-int command_sweep(const SweepCliOptions& o);
+/// `reproduce`; under mpirun (or with --mpi) its runs go over the ranks `start_cluster` starts.
+int command_reproduce(const ReproduceCliOptions& o, const ClusterFactory& start_cluster = {});
+/// What `sweep` refuses in its options before it reads a file (a bad --shard), or "".
+[[nodiscard]] std::string sweep_problem(const SweepCliOptions& o);
+/// `sweep`; under mpirun (or with --mpi) its runs go over the ranks `start_cluster` starts.
+int command_sweep(const SweepCliOptions& o, const ClusterFactory& start_cluster = {});
+void add_merge_options(CLI::App& cmd, MergeCliOptions& o);
+int command_merge(const MergeCliOptions& o);
 
 }  // namespace swarmbuild::app

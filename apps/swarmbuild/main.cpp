@@ -9,9 +9,15 @@
 #include <optional>
 
 #include "cli.hpp"
+#ifdef SWARMBUILD_WITH_MPI
+#include "mpi/mpi_cluster.hpp"
+#endif
 
 int main(int argc, char** argv) {
   swarmbuild::app::Cli cli;
+#ifdef SWARMBUILD_WITH_MPI
+  cli.set_cluster_factory(&swarmbuild::app::mpi::start_cluster);
+#endif
   if (const std::optional<int> done = cli.parse(argc, argv)) return *done;
   const int status = cli.run();
   // what went to standard output through stdio must have arrived too

@@ -22,21 +22,57 @@ std::string sweep_header(const std::vector<std::string>& grid_keys) {
   return h + ",run,seed,target," + result_csv_header();
 }
 
-void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
-                      const std::string& version) {
-  const std::string csv = (std::filesystem::path(out) / "results.csv").string();
-  const std::string manifest_path = (std::filesystem::path(out) / "sweep.json").string();
-  Table table{csv, sweep_header(cfg.grid_keys), cfg.grid_keys.size() + 2, {}};
+std::string parse_shard(const std::string& text, Shard& out) {
+  const std::size_t slash = text.find('/');
+  const auto number = [](const std::string& digits, int& value) {
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    value = std::stoi(digits);
+    return true;
+  };
+  int i = 0;
+  int k = 0;
+  if (slash == std::string::npos || !number(text.substr(0, slash), i) || !number(text.substr(slash + 1), k))
+    return "--shard: '" + text + "' is not I/K (the I-th of K slices, e.g. 2/8)";
+  if (k < 1 || k > 100'000) return "--shard: '" + text + "': the number of slices K must be 1..100000";
+  if (i < 1 || i > k) return "--shard: '" + text + "': the slice I must be 1.." + std::to_string(k) + " (1-based)";
+  out = Shard{i, k, true};
+  return {};
+}
+
+namespace {
+
+/// Every run's seed, by point and run: the same for a whole sweep and for each of its shards.
+nlohmann::json sweep_seeds(const SweepConfig& cfg) {
   nlohmann::json seeds = nlohmann::json::array();
+  for (const SweepPoint& point : cfg.points) {
+    nlohmann::json point_seeds = nlohmann::json::array();
+    for (int r = 0; r < cfg.runs; ++r)
+      point_seeds.push_back(run_seed(cfg.seed, "sweep", point.canonical, static_cast<std::uint64_t>(r)));
+    seeds.push_back(point_seeds);
+  }
+  return seeds;
+}
+
+}  // namespace
+
+std::string shard_name(const nlohmann::json& shard) {
+  if (!shard.is_object()) return "the whole sweep";
+  return "shard " + shard.value("index", nlohmann::json()).dump() + "/" + shard.value("count", nlohmann::json()).dump();
+}
+
+Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const Shard& shard) {
+  const std::string csv = (std::filesystem::path(out) / "results.csv").string();
+  Table table{csv, sweep_header(cfg.grid_keys), cfg.grid_keys.size() + 2, {}};
+  std::size_t place = 0;
   for (std::size_t p = 0; p < cfg.points.size(); ++p) {
     const SweepPoint& point = cfg.points[p];
-    nlohmann::json point_seeds = nlohmann::json::array();
-    for (int r = 0; r < cfg.runs; ++r) {
+    for (int r = 0; r < cfg.runs; ++r, ++place) {
+      if (!shard.holds(place)) continue;
       std::string key = std::to_string(p);
       for (const std::string& v : point.values) key.append(",").append(csv_field(v));
       key.append(",").append(std::to_string(r));
       const std::uint64_t seed = run_seed(cfg.seed, "sweep", point.canonical, static_cast<std::uint64_t>(r));
-      point_seeds.push_back(seed);
       Job j;
       j.key = key;
       j.expected_rows = 1;
@@ -52,8 +88,15 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
       };
       table.jobs.push_back(std::move(j));
     }
-    seeds.push_back(point_seeds);
   }
+  return table;
+}
+
+void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
+                      const std::string& version, const Shard& shard) {
+  const std::string manifest_path = (std::filesystem::path(out) / "sweep.json").string();
+  Table table = config_sweep_table(cfg, out, shard);
+  const nlohmann::json seeds = sweep_seeds(cfg);
   nlohmann::json manifest;
   manifest["program"] = "swarmbuild";
   manifest["version"] = version;
@@ -62,6 +105,7 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
   manifest["seed_rule"] =
       "seeds[point][run] = run_seed(seed, \"sweep\", canonical parameters of the point, run) "
       "(include/swarmbuild/experiments/seeds.hpp)";
+  if (shard.given) manifest["shard"] = {{"index", shard.index}, {"count", shard.count}};
   // a resumed sweep must be the same sweep
   std::error_code ec;
   if (options.resume && std::filesystem::exists(manifest_path, ec)) {
@@ -74,11 +118,16 @@ void run_config_sweep(const SweepConfig& cfg, const std::string& out, const Swee
     } catch (const nlohmann::json::exception& e) {
       throw SweepError(manifest_path + ": not a swarmbuild sweep manifest: " + e.what());
     }
-    if (old.value("seeds", nlohmann::json()) != manifest["seeds"] ||
+    if (!old.is_object()) throw SweepError(manifest_path + ": not a swarmbuild sweep manifest (not a JSON object)");
+    if (old.value("seeds", nlohmann::json()) != manifest["seeds"] || !old.contains("config") ||
         old["config"].value("points", nlohmann::json()) != manifest["config"]["points"])
       throw SweepError("--resume: " + out +
                        " holds another sweep (its sweep.json differs from this config); use "
                        "another --out or run without --resume");
+    if (old.value("shard", nlohmann::json()) != manifest.value("shard", nlohmann::json()))
+      throw SweepError("--resume: " + out + " holds " + shard_name(old.value("shard", nlohmann::json())) + ", not " +
+                       shard_name(manifest.value("shard", nlohmann::json())) +
+                       "; resume it with the same --shard, or use another --out");
   }
   try {
     output::write_file_atomic(manifest_path, manifest.dump(2) + "\n");

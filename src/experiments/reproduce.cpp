@@ -201,12 +201,15 @@ nlohmann::json conditions_json(const ReproduceOptions& o) {
   return c;
 }
 
+std::vector<Table> reproduce_tables(const ReproduceOptions& o) {
+  return {dn_table(o, "dn.csv", "dn", o.dn_approach, o.runs), large_n_table(o), robots_table(o), sites_table(o),
+          dn_table(o, "dn_approach.csv", other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
+                   other_approach(o.dn_approach), approach_runs(o))};
+}
+
 ReproduceResult reproduce(const ReproduceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Table> tables = {
-      dn_table(o, "dn.csv", "dn", o.dn_approach, o.runs), large_n_table(o), robots_table(o), sites_table(o),
-      dn_table(o, "dn_approach.csv", other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
-               other_approach(o.dn_approach), approach_runs(o))};
+  std::vector<Table> tables = reproduce_tables(o);
   // the manifest: conditions, version and every run's seed; a resume must match it
   nlohmann::json manifest;
   manifest["program"] = "swarmbuild";
@@ -270,6 +273,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   so.resume = o.resume;
   so.progress = o.progress;
   so.label = "reproduce";
+  so.executor = o.executor;
   const std::vector<TableRows> done = run_sweep(tables, so);
   const detail::Rows rows{done[0].rows_by_job, done[1].rows_by_job, done[2].rows_by_job, done[3].rows_by_job,
                           done[4].rows_by_job};

@@ -120,20 +120,9 @@ std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, 
                      ":1: the header is not this sweep's (written by other options or another version); "
                      "remove the file or run without --resume");
   // whole lines only; a line cut short by a kill belongs to a job that did not finish
-  std::vector<std::string> lines;
-  std::size_t pos = header_end + 1;
-  bool cut = false;
   std::string cut_line;
-  while (pos < text.size()) {
-    const std::size_t end = record_end(text, pos);
-    if (end == std::string::npos) {
-      cut = true;
-      cut_line = text.substr(pos);
-      break;
-    }
-    lines.push_back(text.substr(pos, end - pos));
-    pos = end + 1;
-  }
+  const std::vector<std::string> lines = csv_records(text, header_end + 1, &cut_line);
+  const bool cut = !cut_line.empty();
   // group consecutive rows by key: one group is one job's single write
   struct Group {
     std::string key;
@@ -180,6 +169,40 @@ std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, 
 }
 
 }  // namespace
+
+std::vector<std::string> csv_records(const std::string& text, std::size_t from, std::string* cut) {
+  std::vector<std::string> records;
+  std::size_t pos = from;
+  while (pos < text.size()) {
+    const std::size_t end = record_end(text, pos);
+    if (end == std::string::npos) {
+      if (cut != nullptr) *cut = text.substr(pos);
+      break;
+    }
+    records.push_back(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  return records;
+}
+
+std::uint64_t sweep_fingerprint(const std::vector<Table>& tables) {
+  // FNV-1a over every field, each ended by a zero byte
+  std::uint64_t h = 14695981039346656037ULL;
+  const auto mix = [&h](const std::string& text) {
+    for (const char c : text) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ULL;
+    }
+    h *= 1099511628211ULL;
+  };
+  for (const Table& t : tables) {
+    mix(t.path);
+    mix(t.header);
+    mix(std::to_string(t.key_columns));
+    for (const Job& j : t.jobs) mix(j.key + "/" + std::to_string(j.expected_rows));
+  }
+  return h;
+}
 
 int resolve_threads(int requested) {
   if (requested > 0) return requested;
@@ -313,6 +336,22 @@ std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions&
   const int threads = std::max(1, std::min<int>(resolve_threads(options.threads), static_cast<int>(pending.size())));
   if (pending.empty()) {
     // nothing to run
+  } else if (options.executor != nullptr) {
+    // other processes run the jobs; their rows are streamed here as they come
+    std::vector<JobRef> order;
+    order.reserve(pending.size());
+    for (const Pending& p : pending) order.push_back(JobRef{p.table, p.job});
+    try {
+      options.executor->execute(tables, order, [&](std::size_t k, std::string rows) {
+        const Pending& p = pending[k];
+        append_all(fds[p.table], tables[p.table].path, rows);
+        out[p.table].rows_by_job[p.job] = std::move(rows);
+        ++out[p.table].ran;
+        progress.advance(p.cost);
+      });
+    } catch (...) {
+      if (!failure) failure = std::current_exception();
+    }
   } else if (threads == 1) {
     worker();
   } else {

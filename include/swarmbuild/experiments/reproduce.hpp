@@ -13,10 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "swarmbuild/experiments/perimeter_distance.hpp"
+#include "swarmbuild/experiments/sweep.hpp"
 
 namespace swarmbuild::experiments {
 
-/// The conditions of a reproduction. Everything but out, threads, resume and progress is
+/// The conditions of a reproduction. Everything but out, threads, resume, progress and executor is
 /// recorded in manifest.json, and --resume insists on the same.
 struct ReproduceOptions {
   std::string out;
@@ -47,6 +48,8 @@ struct ReproduceOptions {
   std::int64_t stall_steps = 12000;
   /// Fig. 11 samples the sites every max(1, sites_scaled_every / N) steps (time scaled by N).
   std::int64_t sites_scaled_every = 50;
+  /// Runs the jobs elsewhere: the ranks of an MPI job (not owned; null: threads here).
+  JobExecutor* executor = nullptr;
 };
 
 /// The outcome: the summary written to summary.json, and the paths written.
@@ -59,6 +62,10 @@ struct ReproduceResult {
 /// and writes the CSVs, manifest.json, summary.json and REPORT.md (not the figures).
 /// Throws SweepError for a file problem or a resume that does not match.
 [[nodiscard]] ReproduceResult reproduce(const ReproduceOptions& options);
+
+/// The tables (files and runs) of a reproduction: what reproduce() runs, and what every rank
+/// of an MPI job builds alike.
+[[nodiscard]] std::vector<Table> reproduce_tables(const ReproduceOptions& options);
 
 /// The conditions as recorded in manifest.json.
 [[nodiscard]] nlohmann::json conditions_json(const ReproduceOptions& options);

@@ -15,6 +15,7 @@
 /// its Job::expected_rows, rewrites the file with the whole jobs and runs the missing ones.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -50,6 +51,25 @@ struct Table {
   std::vector<Job> jobs;
 };
 
+/// A job of a sweep's tables: tables[table].jobs[job].
+struct JobRef {
+  std::size_t table = 0;
+  std::size_t job = 0;
+};
+
+/// Where a sweep's jobs run when not on this process's threads: the ranks of an MPI job
+/// (apps/swarmbuild/mpi/, docs/cluster.md). Every process builds the same tables; the
+/// executor only moves job numbers one way and rows the other.
+class JobExecutor {
+ public:
+  virtual ~JobExecutor() = default;
+  /// Runs the jobs `order` names (start them in that order), calling `done(i, rows)` on the
+  /// calling thread, one at a time, as order[i] finishes. When a job fails it starts no more,
+  /// waits for the jobs in flight (their rows still go to `done`) and throws.
+  virtual void execute(const std::vector<Table>& tables, const std::vector<JobRef>& order,
+                       const std::function<void(std::size_t, std::string)>& done) = 0;
+};
+
 struct SweepOptions {
   /// Worker threads; 0 uses every core.
   int threads = 0;
@@ -59,6 +79,9 @@ struct SweepOptions {
   bool progress = false;
   /// A label for the progress bar.
   std::string label = "runs";
+  /// Runs the jobs elsewhere (not owned; null: `threads` threads here). The files are still
+  /// read, streamed and rewritten by this process alone.
+  JobExecutor* executor = nullptr;
 };
 
 /// What a sweep did, per table: the rows of every job, in job order.
@@ -72,6 +95,14 @@ struct TableRows {
 /// file in job order. Throws SweepError for a file problem, or rethrows the first exception a
 /// job threw (after the other threads stop; the rows streamed so far stay, for --resume).
 [[nodiscard]] std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions& options);
+
+/// A hash of the tables' files, headers and job keys: processes that build the same sweep agree on it.
+[[nodiscard]] std::uint64_t sweep_fingerprint(const std::vector<Table>& tables);
+
+/// The CSV records of `text` (a newline inside a quoted field belongs to its record), without
+/// their newlines. A last record cut short (no newline) is not returned; it goes to `cut` when given.
+[[nodiscard]] std::vector<std::string> csv_records(const std::string& text, std::size_t from = 0,
+                                                   std::string* cut = nullptr);
 
 /// The number of threads `requested` stands for (0: every core, at least 1).
 [[nodiscard]] int resolve_threads(int requested);

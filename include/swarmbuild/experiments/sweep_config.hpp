@@ -25,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/world/scenario.hpp"
 
 namespace swarmbuild::experiments {
@@ -80,13 +81,41 @@ using ShapeLoader = std::function<bool(const std::string& path, shape::Shape& ou
 
 namespace swarmbuild::experiments {
 
-struct SweepOptions;
+/// The slice of a sweep one task of a job array runs (`sweep --shard I/K`, docs/cluster.md):
+/// the runs whose place in sweep order (point * runs + run, from 0) is I - 1 modulo K, so that
+/// every slice gets runs of every point.
+struct Shard {
+  int index = 1;  ///< I, 1-based
+  int count = 1;  ///< K
+  /// False for a whole sweep (no --shard): its sweep.json records no shard.
+  bool given = false;
+  [[nodiscard]] bool holds(std::size_t place) const {
+    return static_cast<int>(place % static_cast<std::size_t>(count)) == index - 1;
+  }
+};
 
-/// Runs every point of `cfg` `cfg.runs` times into `out` (a folder that exists): results.csv
-/// (one row a run; docs/reproduce.md), and sweep.json beside it with the program's version,
-/// the fully resolved config and every run's seed. Throws SweepError.
+/// Reads "I/K" (1 <= I <= K <= 100000) into `out`; returns "" or what is wrong with it.
+[[nodiscard]] std::string parse_shard(const std::string& text, Shard& out);
+
+/// The table of `cfg`'s runs (of `shard`'s slice) writing to `out`/results.csv: what
+/// run_config_sweep runs, and what every rank of an MPI job builds alike.
+[[nodiscard]] Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const Shard& shard = {});
+
+/// Runs every point of `cfg` `cfg.runs` times (or `shard`'s slice of those runs) into `out` (a
+/// folder that exists): results.csv (one row a run, in sweep order; docs/reproduce.md), and
+/// sweep.json beside it with the program's version, the fully resolved config, every run's
+/// seed and the shard. Throws SweepError.
 void run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
-                      const std::string& version);
+                      const std::string& version, const Shard& shard = {});
+
+/// "shard I/K" for a sweep.json's shard entry, "the whole sweep" for none.
+[[nodiscard]] std::string shard_name(const nlohmann::json& shard);
+
+/// Joins the folders of the K shards of one sweep into `out` (a folder that exists):
+/// results.csv byte for byte what one process writes for the whole sweep, and its sweep.json.
+/// Throws SweepError naming the shard folder at fault: one missing, duplicated, unfinished or
+/// of another sweep (another config, seed or version), or an unreadable folder.
+void merge_sweep_shards(const std::string& out, const std::vector<std::string>& shard_dirs);
 
 /// The header of results.csv for a grid over `grid_keys`.
 [[nodiscard]] std::string sweep_header(const std::vector<std::string>& grid_keys);

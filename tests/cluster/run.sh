@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# A real MPI job on this machine (docs/cluster.md): `mpirun -n 2 swarmbuild sweep` and
+# `reproduce` write the bytes one process writes; a killed MPI sweep resumes under mpirun to the
+# same bytes; the Slurm scripts of docs/cluster.md run as plain shell (one task) to the same
+# bytes too. Usage: run.sh SWARMBUILD MPIEXEC SCRATCH_DIR
+set -euo pipefail
+bin="$1"
+mpiexec="$2"
+work="$3"
+here="$(cd "$(dirname "$0")" && pwd)"
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+mpirun=("$mpiexec" --oversubscribe)
+# OpenMPI refuses root unless told; CI containers run as root
+if [[ "$(id -u)" == 0 ]]; then mpirun+=(--allow-run-as-root); fi
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+same() { cmp "$1" "$2" || fail "$1 and $2 differ"; }
+
+cat >grid.toml <<'TOML'
+runs = 4
+seed = 13
+[target]
+square = 11
+[params]
+stall_steps = 4000
+[grid]
+algorithm = ["inert", "communicative"]
+robots = [1, 8, 30]
+TOML
+
+echo "one process"
+"$bin" sweep grid.toml --out single --quiet --threads 1
+echo "mpirun -n 2"
+"${mpirun[@]}" -n 2 "$bin" sweep grid.toml --out mpi --quiet
+same single/results.csv mpi/results.csv
+same single/sweep.json mpi/sweep.json
+
+echo "mpirun -n 3 (more ranks than cores), --mpi"
+"${mpirun[@]}" -n 3 "$bin" sweep grid.toml --out mpi3 --quiet --mpi
+same single/results.csv mpi3/results.csv
+
+echo "a killed MPI sweep: the rows streamed so far, cut inside a row, resumed under mpirun"
+head -c 2500 single/results.csv >mpi/results.csv
+"${mpirun[@]}" -n 2 "$bin" sweep grid.toml --out mpi --quiet --resume
+same single/results.csv mpi/results.csv
+echo "... and resumed without mpirun"
+head -c 1500 single/results.csv >mpi/results.csv
+"$bin" sweep grid.toml --out mpi --quiet --resume
+same single/results.csv mpi/results.csv
+
+echo "one shard over MPI"
+"$bin" sweep grid.toml --out shard2 --shard 2/3 --quiet
+"${mpirun[@]}" -n 2 "$bin" sweep grid.toml --out mpishard2 --shard 2/3 --quiet
+same shard2/results.csv mpishard2/results.csv
+
+echo "a refusal under mpirun is rank 0's one line, and the job's status is 2"
+set +e
+"${mpirun[@]}" -n 2 "$bin" sweep grid.toml --out mpi --quiet 2>err.txt
+status=$?
+set -e
+[[ $status == 2 ]] || fail "mpirun over a full --out exited $status, not 2"
+[[ "$(grep -c '^error: ' err.txt)" == 1 ]] || fail "not one error line: $(cat err.txt)"
+grep -q "^error: --out: mpi already holds a sweep's results" err.txt || fail "$(cat err.txt)"
+
+echo "reproduce under mpirun"
+small=(--runs 2 --dn-max-blocks 40 --dn-approach-runs 1 --large-n-max-blocks 300 --large-n-inert-max-blocks 80
+  --large-n-runs 1 --no-plots --quiet)
+"$bin" reproduce --out rep1 "${small[@]}" --threads 1
+"${mpirun[@]}" -n 2 "$bin" reproduce --out rep2 "${small[@]}"
+for f in dn.csv dn_approach.csv large_n.csv robots.csv sites.csv large_n_cells.csv summary.json; do
+  if [[ "$f" == summary.json ]]; then
+    # the wall time differs; everything else is the same
+    diff <(grep -v wall_seconds rep1/$f) <(grep -v wall_seconds rep2/$f) || fail "rep1/$f and rep2/$f differ"
+  else
+    same rep1/$f rep2/$f
+  fi
+done
+
+echo "the Slurm scripts of docs/cluster.md, run as plain shell"
+bash "$here/slurm.sh" "$bin" "${mpirun[*]}" "$work" single/results.csv
+echo "cluster: all the same"
