@@ -2,7 +2,7 @@
 // arrives, so a killed job loses only the runs in flight, and rewrites them in sweep order at
 // the end) and hands out job numbers on demand: a rank that finishes a run sends its rows and
 // gets the next, so long and short runs balance themselves. Rank 0 runs jobs too, on a thread,
-// while its main thread serves the others (docs/decisions/0008-mpi-sweeps.md).
+// while its main thread serves the others (docs/decisions/0005-sweeps-over-mpi.md).
 //
 // The messages (bytes): a worker sends READY (the sweep's fingerprint) once, then RESULT (the
 // job's place in the order, then its rows) or FAILED (a message); rank 0 answers JOB (place,
