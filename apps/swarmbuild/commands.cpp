@@ -19,6 +19,7 @@
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
 #include "swarmbuild/output/files.hpp"
+#include "swarmbuild/render/progress.hpp"
 #include "swarmbuild/render/terminal.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
@@ -36,11 +37,19 @@ struct TargetOrError {
   std::vector<std::string> problems;
 };
 
-TargetOrError load_target(const std::string& file) {
+TargetOrError load_target(const std::string& file, int scale) {
   TargetOrError t;
   t.name = file;
   try {
     io::LoadedShape loaded = io::load_shape_file(file);
+    if (scale > 1) {
+      // the file's own problems first, at its own lines; then the magnified shape's
+      if (const std::vector<std::string> problems = io::check_shape(loaded); !problems.empty()) {
+        t.problems = problems;
+        return t;
+      }
+      loaded = io::scale_shape(loaded, scale);
+    }
     t.problems = io::check_shape(loaded);
     t.shape = std::move(loaded.shape);
   } catch (const io::ShapeFileError& e) {
@@ -108,7 +117,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
     sc = sim::square_scenario(target.square, p);
     return true;
   }
-  TargetOrError t = load_target(target.shape);
+  TargetOrError t = load_target(target.shape, target.scale);
   if (!t.problems.empty()) {
     error = t.problems.front();
     // one line: the first problem, and how many more `shape check` would list
@@ -212,6 +221,10 @@ void add_common_run_options(CLI::App& run, RunOptions& o) {
 void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--shape", o.target.shape, "Target shape file (text grid, rectangles or PNG; docs/shape-files.md)")
       ->check(non_empty());
+  run.add_option("--scale", o.target.scale,
+                 "Magnify the --shape file K times: each cell becomes K x K cells (within the shape limits)")
+      ->check(CLI::Range(1, sim::TargetSpec::kMaxScale))
+      ->capture_default_str();
   run.add_option("--square", o.target.square,
                  "An N x N square target, marker at its centre (fenced square for inert blocks)")
       ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
@@ -267,6 +280,9 @@ int command_run(const RunOptions& o) {
   if (o.watch) observers.push_back(&watch);
   render::TraceRecorder recorder;
   if (o.render.any()) observers.push_back(&recorder);
+  // progress on a terminal only, and not over the terminal view
+  render::RunProgress progress(stderr, !o.quiet && !o.watch && ::isatty(STDERR_FILENO) != 0);
+  if (progress.enabled()) observers.push_back(&progress);
   const auto start = std::chrono::steady_clock::now();
   const experiments::Summary s = experiments::run(sc, w, observers);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -338,7 +354,7 @@ int command_demo(const DemoOptions& o) {
 }
 
 int command_shape_check(const std::string& file) {
-  TargetOrError t = load_target(file);
+  TargetOrError t = load_target(file, 1);
   if (!t.problems.empty()) {
     for (const std::string& p : t.problems) (void)fail(p);
     return 2;

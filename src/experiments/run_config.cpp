@@ -56,7 +56,7 @@ void set_parameter(const std::string& at, RunConfig& c, const std::string& key, 
   c.given.push_back(key);
 }
 
-bool is_target_key(const std::string& k) { return k == "square" || k == "blocks" || k == "shape"; }
+bool is_target_key(const std::string& k) { return k == "square" || k == "blocks" || k == "shape" || k == "scale"; }
 
 RunConfig load_toml(const std::string& path) {
   toml::table root;

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <utility>
@@ -383,6 +384,37 @@ LoadedShape load_shape_file(const std::string& path) {
   if (has_extension(path, ".png")) fail(path, "not a PNG image (the file does not start with the PNG signature)");
   if (has_extension(path, ".rects") || looks_like_rectangles(bytes)) return parse_rectangles(bytes, path);
   return parse_text_grid(bytes, path);
+}
+
+LoadedShape scale_shape(const LoadedShape& s, int k) {
+  if (k < 1) fail(s.path, fmt::format("--scale {}: must be at least 1", k));
+  const std::int64_t cells = s.shape.size() * k * k;
+  const Box box = s.shape.bounds();
+  if (cells > kMaxCells)
+    fail(s.path,
+         fmt::format(
+             "--scale {}: the shape's {} cells become {}, more than the limit of {} (at most --scale {})", k,
+             s.shape.size(), cells, kMaxCells,
+             static_cast<std::int64_t>(std::sqrt(static_cast<double>(kMaxCells) /
+                                                 static_cast<double>(std::max<std::int64_t>(1, s.shape.size()))))));
+  if (box.width() * k > kMaxExtent || box.height() * k > kMaxExtent)
+    fail(s.path,
+         fmt::format("--scale {}: the shape's {} by {} cells become {} by {}, more than the limit of {} in width "
+                     "or height",
+                     k, box.width(), box.height(), box.width() * k, box.height() * k, kMaxExtent));
+  std::vector<Cell> out;
+  out.reserve(static_cast<std::size_t>(cells));
+  for (const Cell c : s.shape.cells())
+    for (int j = 0; j < k; ++j)
+      for (int i = 0; i < k; ++i) out.push_back(Cell{c.x * k + i, c.y * k + j});
+  LoadedShape scaled;
+  scaled.shape = shape::Shape::from_cells(out, shape::Shape::marker());
+  scaled.path = s.path;
+  scaled.locate = [locate = s.locate, path = s.path, k](Cell c) {
+    const Cell from{c.x >= 0 ? c.x / k : -((-c.x + k - 1) / k), c.y >= 0 ? c.y / k : -((-c.y + k - 1) / k)};
+    return (locate ? locate(from) : fmt::format("{}:cell {},{}", path, from.x, from.y)) + fmt::format(" (x{})", k);
+  };
+  return scaled;
 }
 
 std::vector<std::string> check_shape(const LoadedShape& s) {

@@ -25,6 +25,7 @@ void target_to_json(const sim::TargetSpec& t, nlohmann::json& j) {
   if (t.square > 0) j["square"] = t.square;
   if (t.blocks > 0) j["blocks"] = t.blocks;
   if (!t.shape.empty()) j["shape"] = t.shape;
+  if (t.scale > 1) j["scale"] = t.scale;
 }
 
 nlohmann::json summary_to_json(const experiments::Summary& s, const std::string& target, const sim::TargetSpec* spec) {

@@ -9,7 +9,7 @@ namespace swarmbuild::sim {
 std::string TargetSpec::name() const {
   if (square > 0) return "square " + std::to_string(square);
   if (blocks > 0) return "unbounded, " + std::to_string(blocks) + " blocks";
-  return shape;
+  return scale > 1 ? shape + " x" + std::to_string(scale) : shape;
 }
 
 std::string set_target_key(TargetSpec& t, std::string_view key, const world::ParamValue& v) {
@@ -21,8 +21,11 @@ std::string set_target_key(TargetSpec& t, std::string_view key, const world::Par
     t.shape = *s;
     return {};
   }
-  if (key != "square" && key != "blocks") return "'" + name + "' is not a target (square, blocks or shape)";
-  const std::int64_t hi = key == "square" ? TargetSpec::kMaxSquare : TargetSpec::kMaxBlocks;
+  if (key != "square" && key != "blocks" && key != "scale")
+    return "'" + name + "' is not a target (square, blocks or shape)";
+  const std::int64_t hi = key == "square"  ? TargetSpec::kMaxSquare
+                          : key == "scale" ? TargetSpec::kMaxScale
+                                           : TargetSpec::kMaxBlocks;
   std::int64_t n = 0;
   if (const auto* i = std::get_if<std::int64_t>(&v))
     n = *i;
@@ -33,6 +36,8 @@ std::string set_target_key(TargetSpec& t, std::string_view key, const world::Par
   if (n < 1 || n > hi) return name + ": " + world::value_text(v) + " is out of range 1.." + std::to_string(hi);
   if (key == "square")
     t.square = static_cast<int>(n);
+  else if (key == "scale")
+    t.scale = static_cast<int>(n);
   else
     t.blocks = n;
   return {};
@@ -40,6 +45,7 @@ std::string set_target_key(TargetSpec& t, std::string_view key, const world::Par
 
 std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   if (t.given() != 1) return "give exactly one target: square N, blocks N or a shape file";
+  if (t.scale > 1 && t.shape.empty()) return "scale: magnifies a shape file only (give --shape FILE)";
   const algorithms::Algorithm* alg = algorithms::find_algorithm(p.algorithm);
   if (alg == nullptr) return algorithms::algorithm_problem(p.algorithm);
   if (t.blocks > 0 && p.caches > 0)

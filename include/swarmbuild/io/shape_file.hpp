@@ -45,6 +45,12 @@ struct LoadedShape {
 /// kMaxFileBytes, is malformed, or holds a shape beyond shape::kMaxCells or shape::kMaxExtent.
 [[nodiscard]] LoadedShape load_shape_file(const std::string& path);
 
+/// `s` magnified `k` times: each cell (x, y) becomes the k x k cells (k x + i, k y + j), so the
+/// marker stays at (0, 0); `locate` names the file's cell a scaled cell came from. Throws
+/// ShapeFileError, before allocating anything, when the result would exceed shape::kMaxCells
+/// cells or shape::kMaxExtent in width or height (the limits of a shape file), or k < 1.
+[[nodiscard]] LoadedShape scale_shape(const LoadedShape& s, int k);
+
 /// Parses text-grid content given in memory (path used only in messages): '#' a target cell, 'M' the
 /// marker's target cell (exactly one), '.' or ' ' empty; the first line is the north edge.
 [[nodiscard]] LoadedShape parse_text_grid(std::string_view text, const std::string& path);

@@ -18,6 +18,10 @@ struct TargetSpec {
   int square = 0;           ///< an N x N square, marker at its centre
   std::int64_t blocks = 0;  ///< unbounded growth to N blocks, marker included
   std::string shape;        ///< a shape file (text grid, rectangles or PNG)
+  /// The shape file magnified: each of its cells becomes a scale x scale block of cells (the
+  /// result within the limits of a shape file, shape::kMaxCells and shape::kMaxExtent).
+  int scale = 1;
+  static constexpr int kMaxScale = 4096;
   /// How many of the three are set (a valid spec has exactly one).
   [[nodiscard]] int given() const { return (square > 0) + (blocks > 0) + !shape.empty(); }
   /// "square 21", "unbounded, 500 blocks", or the shape file's path.
