@@ -52,6 +52,32 @@ head -c 1500 single/results.csv >mpi/results.csv
 "$bin" sweep grid.toml --out mpi --quiet --resume
 same single/results.csv mpi/results.csv
 
+echo "an MPI sweep killed mid-way: the rows streamed before the kill stay, --resume finishes it"
+cat >long.toml <<'TOML'
+runs = 24
+seed = 3
+[target]
+square = 151
+[params]
+robots = 5
+TOML
+"$bin" sweep long.toml --out long-single --quiet --threads 2
+"${mpirun[@]}" -n 2 "$bin" sweep long.toml --out long-mpi --quiet &
+job=$!
+seen=0
+for ((i = 0; i < 1500; i++)); do
+  seen=$(($({ cat long-mpi/results.csv 2>/dev/null || true; } | wc -l) - 1))
+  ((seen >= 3)) && break
+  sleep 0.02
+done
+kill -TERM "$job" || true
+wait "$job" || true
+kept=$(($(wc -l <long-mpi/results.csv) - 1))
+((seen >= 3 && kept >= seen && kept < 24)) || fail "killed after $seen rows, $kept of 24 kept (expected some, not all)"
+echo "killed with $kept of 24 runs recorded"
+"${mpirun[@]}" -n 2 "$bin" sweep long.toml --out long-mpi --quiet --resume
+same long-single/results.csv long-mpi/results.csv
+
 echo "one shard over MPI"
 "$bin" sweep grid.toml --out shard2 --shard 2/3 --quiet
 "${mpirun[@]}" -n 2 "$bin" sweep grid.toml --out mpishard2 --shard 2/3 --quiet
