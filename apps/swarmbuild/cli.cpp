@@ -130,6 +130,16 @@ std::string Cli::error_line(const CLI::ParseError& e, int argc, char** argv) con
 }
 
 int Cli::run() {
+  // only sweep and reproduce share their runs over the ranks of an MPI job; any other command
+  // would run once a rank, over the same files
+  if (launcher_size() > 1 && !sweep_->parsed() && !reproduce_->parsed()) {
+    const std::vector<CLI::App*> chosen = app_.get_subcommands();
+    const std::string name = chosen.empty() ? std::string("swarmbuild") : chosen.front()->get_name();
+    return launcher_rank() == 0 ? fail(name +
+                                       ": only sweep and reproduce run under mpirun, over its ranks "
+                                       "(docs/cluster.md); start it without mpirun")
+                                : 2;
+  }
   if (run_->parsed()) return command_run(run_opts_);
   if (disassemble_->parsed()) return command_run(disassemble_opts_);
   if (demo_->parsed()) return command_demo(demo_opts_);

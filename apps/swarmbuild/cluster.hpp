@@ -20,6 +20,10 @@ namespace swarmbuild::app {
 /// This process's rank as the launcher's environment says it (0 without a launcher).
 [[nodiscard]] int launcher_rank();
 
+/// The number of ranks the launcher's environment says the job has (1 without a launcher, or
+/// when it does not say).
+[[nodiscard]] int launcher_size();
+
 /// Why an MPI sweep cannot run in a program built without MPI, and how to get it, as one line;
 /// `what` names what asked for MPI ("--mpi", or the command started by mpirun).
 [[nodiscard]] std::string no_mpi_message(const std::string& what);

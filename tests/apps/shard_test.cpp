@@ -136,6 +136,14 @@ TEST_F(Shards, WithoutMpiBuiltInMpiAndMpirunAreRefusedWithHowToGetIt) {
   ::setenv("OMPI_COMM_WORLD_RANK", "1", 1);
   EXPECT_EQ(run_in_process({"sweep", config, "--out", out}, err), 2);
   EXPECT_EQ(err, "");
+  // another command under mpirun would run once a rank over the same files
+  ::setenv("OMPI_COMM_WORLD_RANK", "0", 1);
+  EXPECT_EQ(run_in_process({"run", "--square", "5", "--quiet"}, err), 2);
+  EXPECT_EQ(err,
+            "error: run: only sweep and reproduce run under mpirun, over its ranks (docs/cluster.md); start it without "
+            "mpirun\n");
+  ::setenv("OMPI_COMM_WORLD_SIZE", "1", 1);
+  EXPECT_EQ(run_in_process({"algorithms"}, err), 0) << "one rank is one process";
   ::unsetenv("OMPI_COMM_WORLD_SIZE");
   ::unsetenv("OMPI_COMM_WORLD_RANK");
   EXPECT_FALSE(fs::exists(dir_ / "o"));
