@@ -65,3 +65,13 @@ if(SWARMBUILD_WITH_PYTHON)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 LABELS python
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBUILD_BINARY=$<TARGET_FILE:swarmbuild>;SWARMBUILD_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMBUILD_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# --- cluster: a real MPI job (mpirun --oversubscribe -n 2) and the Slurm scripts (docs/cluster.md)
+# Label `mpi`: the sanitizer stage skips it (OpenMPI's MPI_Init leaves allocations LeakSanitizer
+# reports); the shard and merge tests (tests/apps/shard_test.cpp) need no MPI and run there too.
+if(SWARMBUILD_WITH_MPI)
+  add_test(NAME cluster_mpi_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/run.sh $<TARGET_FILE:swarmbuild> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_BINARY_DIR}/cluster-check)
+  set_tests_properties(cluster_mpi_sweep PROPERTIES TIMEOUT 300 LABELS mpi)
+endif()

@@ -104,6 +104,9 @@ Cli::Cli() : app_{"swarmbuild: robot swarms building structures out of blocks (W
   add_faults_options(*faults_, faults_opts_);
   sweep_ = app_.add_subcommand("sweep", "Run a grid of parameters (a TOML file) times R runs into one CSV");
   add_sweep_options(*sweep_, sweep_opts_);
+  merge_ = app_.add_subcommand(
+      "merge", "Join the shards of a sweep (sweep --shard I/K) into one results.csv, as one process writes it");
+  add_merge_options(*merge_, merge_opts_);
   render_commands_ = register_render_commands(app_);
 }
 
@@ -127,15 +130,26 @@ std::string Cli::error_line(const CLI::ParseError& e, int argc, char** argv) con
 }
 
 int Cli::run() {
+  // only sweep and reproduce share their runs over the ranks of an MPI job; any other command
+  // would run once a rank, over the same files
+  if (launcher_size() > 1 && !sweep_->parsed() && !reproduce_->parsed()) {
+    const std::vector<CLI::App*> chosen = app_.get_subcommands();
+    const std::string name = chosen.empty() ? std::string("swarmbuild") : chosen.front()->get_name();
+    return launcher_rank() == 0 ? fail(name +
+                                       ": only sweep and reproduce run under mpirun, over its ranks "
+                                       "(docs/cluster.md); start it without mpirun")
+                                : 2;
+  }
   if (run_->parsed()) return command_run(run_opts_);
   if (disassemble_->parsed()) return command_run(disassemble_opts_);
   if (demo_->parsed()) return command_demo(demo_opts_);
   if (check_->parsed()) return command_shape_check(check_file_);
   if (algorithms_->parsed()) return command_algorithms();
   if (params_->parsed()) return command_params(params_markdown_, params_results_);
-  if (reproduce_->parsed()) return command_reproduce(reproduce_opts_);
+  if (reproduce_->parsed()) return command_reproduce(reproduce_opts_, cluster_factory_);
   if (faults_->parsed()) return command_faults(faults_opts_);
-  if (sweep_->parsed()) return command_sweep(sweep_opts_);
+  if (sweep_->parsed()) return command_sweep(sweep_opts_, cluster_factory_);
+  if (merge_->parsed()) return command_merge(merge_opts_);
   if (render_commands_->parsed()) return render_commands_->run();
   // no command: the usage, on stderr, and the status of bad input
   std::fputs(app_.help().c_str(), stderr);
@@ -146,6 +160,7 @@ std::string Cli::check_without_files() const {
   if (run_->parsed()) return run_problem_without_files(run_opts_);
   if (disassemble_->parsed()) return run_problem_without_files(disassemble_opts_);
   if (reproduce_->parsed()) return reproduce_problem(reproduce_opts_);
+  if (sweep_->parsed()) return sweep_problem(sweep_opts_);
   if (render_commands_->parsed()) return render_commands_->problem_without_files();
   return {};
 }
