@@ -19,12 +19,6 @@ class Disassemble : public testing::CliTest {
   static std::string examples(const std::string& name) {
     return std::string(SWARMBUILD_SOURCE_DIR) + "/examples/shapes/" + name;
   }
-  static void expect_error(const testing::CommandResult& r, const std::string& needle) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.err.rfind("error:", 0), 0U) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << "wanted '" << needle << "' in: " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-  }
 };
 
 TEST_F(Disassemble, PrintsASummaryWithTheIssuesKeys) {
@@ -98,16 +92,16 @@ TEST_F(Disassemble, DrawsThePicturesAndATraceThatReplays) {
 }
 
 TEST_F(Disassemble, RefusesWhatItCannotTakeApart) {
-  expect_error(run("disassemble --robots 3"), "give exactly one of --shape FILE or --square N");
-  expect_error(run("disassemble --square 5 --shape " + examples("mit.txt")), "exactly one");
-  expect_error(run("disassemble --square 5 --algorithm baseline"), "cannot take a structure apart");
-  expect_error(run("disassemble --blocks 10"), "--blocks");
-  expect_error(run("disassemble --square 0"), "--square");
-  expect_error(run("disassemble --square 5 --robots 0"), "--robots");
-  expect_error(run("disassemble --square 5 --message-delay -1"), "--message-delay");
-  expect_error(run("disassemble --shape nowhere.txt"), "nowhere.txt");
-  expect_error(run("disassemble --square 5 --freeze-robots 0.5@10"),
-               "--freeze-robots: robot faults during a disassembly");
+  expect_one_line_error(run("disassemble --robots 3"), "give exactly one of --shape FILE or --square N");
+  expect_one_line_error(run("disassemble --square 5 --shape " + examples("mit.txt")), "exactly one");
+  expect_one_line_error(run("disassemble --square 5 --algorithm baseline"), "cannot take a structure apart");
+  expect_one_line_error(run("disassemble --blocks 10"), "--blocks");
+  expect_one_line_error(run("disassemble --square 0"), "--square");
+  expect_one_line_error(run("disassemble --square 5 --robots 0"), "--robots");
+  expect_one_line_error(run("disassemble --square 5 --message-delay -1"), "--message-delay");
+  expect_one_line_error(run("disassemble --shape nowhere.txt"), "nowhere.txt");
+  expect_one_line_error(run("disassemble --square 5 --freeze-robots 0.5@10"),
+                        "--freeze-robots: robot faults during a disassembly");
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 

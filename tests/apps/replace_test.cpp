@@ -11,15 +11,7 @@
 namespace swarmbuild {
 namespace {
 
-class Replace : public testing::CliTest {
- protected:
-  static void expect_error(const testing::CommandResult& r, const std::string& needle) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.err.rfind("error:", 0), 0U) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << "wanted '" << needle << "' in: " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-  }
-};
+class Replace : public testing::CliTest {};
 
 TEST_F(Replace, ReplacesEveryBlockAskedForAndEndsWithTheExactTarget) {
   const testing::CommandResult r =
@@ -50,15 +42,15 @@ TEST_F(Replace, TheSameSeedGivesTheSameBytes) {
 }
 
 TEST_F(Replace, RefusesWhatCannotBeReplacedInOneLine) {
-  expect_error(run("run --square 11 --replace 0,0@5"), "marker");
-  expect_error(run("run --square 11 --replace 9,9@5"), "not a cell of the target");
-  expect_error(run("run --square 11 --replace 1,2"), "expected X,Y@T");
-  expect_error(run("run --square 11 --replace 1,2@-1"), "step");
-  expect_error(run("run --square 11 --algorithm inert --replace 1,1@5"), "communicative");
-  expect_error(run("run --blocks 40 --replace 1,1@5"), "finite target");
-  expect_error(run("run --square 11 --literal-rules --replace 1,1@5"), "literal_rules");
-  expect_error(run("disassemble --square 5 --replace 1,1@5"), "replace is for run");
-  expect_error(run("run --square 11 --repair-removers 2"), "repair-removers");
+  expect_one_line_error(run("run --square 11 --replace 0,0@5"), "marker");
+  expect_one_line_error(run("run --square 11 --replace 9,9@5"), "not a cell of the target");
+  expect_one_line_error(run("run --square 11 --replace 1,2"), "expected X,Y@T");
+  expect_one_line_error(run("run --square 11 --replace 1,2@-1"), "step");
+  expect_one_line_error(run("run --square 11 --algorithm inert --replace 1,1@5"), "communicative");
+  expect_one_line_error(run("run --blocks 40 --replace 1,1@5"), "finite target");
+  expect_one_line_error(run("run --square 11 --literal-rules --replace 1,1@5"), "literal_rules");
+  expect_one_line_error(run("disassemble --square 5 --replace 1,1@5"), "replace is for run");
+  expect_one_line_error(run("run --square 11 --repair-removers 2"), "repair-removers");
 }
 
 }  // namespace

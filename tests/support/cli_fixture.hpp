@@ -27,6 +27,13 @@ class CliTest : public ::testing::Test {
                          std::string(SWARMBUILD_BINARY) + " " + args,
                      dir_);
   }
+  /// Bad input: status 2 and one line on stderr that begins "error:" and mentions `needle`.
+  static void expect_one_line_error(const CommandResult& r, const std::string& needle) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("error:", 0), 0U) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "wanted '" << needle << "' in: " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  }
   std::filesystem::path write(const std::string& name, const std::string& content) {
     const std::filesystem::path p = dir_ / name;
     std::ofstream(p) << content;
