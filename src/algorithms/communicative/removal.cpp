@@ -113,9 +113,11 @@ Answer removal_answer(const Scenario& sc, World& w, BlockId b) {
   m.epoch = s.epoch;
   send_to(sc, w, neighbour(here, a), m);
   drain_immediate(sc, w);
-  if (s.request == Request::granted) return Answer::yes;
-  if (s.request == Request::refused) {
-    s.request = Request::none;
+  // delivering may have grown the state vector (a repair's blocks join while others come out)
+  RemovalState& after = state_of(w, b);
+  if (after.request == Request::granted) return Answer::yes;
+  if (after.request == Request::refused) {
+    after.request = Request::none;
     return Answer::no;
   }
   return Answer::wait;
