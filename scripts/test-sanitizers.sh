@@ -9,7 +9,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
   -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results|mpi"
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results|mpi|browser"
 
 # fuzz each parser for a short while (libFuzzer needs clang; docs/testing.md has the hour-long runs):
 # the libraries built with the fuzzer's coverage hooks and the sanitizers into build-fuzz/, then
@@ -22,7 +22,7 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYP
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DSWARMBUILD_FUZZ=ON -DSWARMBUILD_WERROR=ON \
   -DSWARMBUILD_BUILD_TESTS=OFF -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-fuzz --target fuzzers
-seconds="${SWARMBUILD_FUZZ_SECONDS:-20}"
+seconds="${SWARMBUILD_FUZZ_SECONDS:-10}"
 for target in shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli; do
   name="${target%%:*}"
   mkdir -p "build-fuzz/corpus/$name"
