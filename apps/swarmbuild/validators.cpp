@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "swarmbuild/output/text.hpp"
+
 namespace swarmbuild::app {
 
 CLI::Validator decimal_u64() {
@@ -47,19 +49,7 @@ CLI::Validator non_empty() {
 }
 
 int fail(const std::string& message) {
-  std::string line;
-  for (const char c : message) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n')
-      line += "\\n";
-    else if (c == '\t')
-      line += "\\t";
-    else if (u < 0x20 || u == 0x7f)
-      line += fmt::format("\\x{:02x}", u);
-    else
-      line += c;
-  }
-  std::fprintf(stderr, "error: %s\n", line.c_str());
+  std::fprintf(stderr, "error: %s\n", output::one_line(message).c_str());
   return 2;
 }
 

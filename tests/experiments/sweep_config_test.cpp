@@ -96,6 +96,20 @@ TEST(SweepConfig, BadConfigsAreRefusedWithTheFileLineAndColumn) {
   EXPECT_EQ(syntax.rfind(file + ":2:", 0), 0U) << syntax;
 }
 
+TEST(SweepConfig, AnErrorThatQuotesAValueStaysOneLine) {
+  // TOML strings may hold any control character; the message quotes them escaped (a fuzzer's find)
+  const std::string file =
+      (fs::temp_directory_path() / ("swarmbuild-config-test-" + std::to_string(::getpid())) / "bad.toml").string();
+  EXPECT_EQ(error_of("[target]\nsquare = 5\n[params]\nreplace = \"1,\\n2@3\"\n"),
+            file +
+                ":4:11: replace: expected X,Y@T, a lattice cell (marker at 0,0) and a step, like 3,-2@500, not "
+                "'1,\\n2@3'");
+  EXPECT_EQ(error_of("[target]\nsquare = 5\n[params]\nlose_robots = \"0.5@\\t\\u001b1\"\n"),
+            file +
+                ":4:15: lose_robots: expected F@T, a fraction of the robots in 0..1 and a step, like 0.5@1000, "
+                "not '0.5@\\t\\x1b1'");
+}
+
 TEST(SweepConfig, TheCliRefusesABadConfigWithStatusTwoAndWritesNothing) {
   const fs::path p = write_config("cli.toml", "[target]\nsquare = 21\n[params]\nrobts = 3\n");
   const fs::path out = p.parent_path() / "never-made";

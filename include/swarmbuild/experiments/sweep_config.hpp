@@ -28,14 +28,16 @@
 #include <nlohmann/json.hpp>
 
 #include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/output/text.hpp"
 #include "swarmbuild/world/scenario.hpp"
 
 namespace swarmbuild::experiments {
 
-/// A bad sweep config; what() is "FILE:LINE:COLUMN: message" (or "FILE: message").
+/// A bad sweep config; what() is "FILE:LINE:COLUMN: message" (or "FILE: message"), one line
+/// whatever the file holds (control characters escaped, output/text.hpp).
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& message) : std::runtime_error(output::one_line(message)) {}
 };
 
 /// One point of the grid: its scenario (seed 0; each run sets its own) and its grid values.
