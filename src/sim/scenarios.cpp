@@ -71,12 +71,9 @@ std::string disassembly_problem(const TargetSpec& t, const world::Params& p) {
   if (alg == nullptr) return algorithms::algorithm_problem(p.algorithm);
   if (!alg->disassembles())
     return "algorithm " + p.algorithm + ": its robots cannot take a structure apart; use communicative or inert";
-  // a robot frozen while it holds a block would pin it for good: not modelled yet (messages may
-  // be lost or late: the pins of docs/disassembly.md stay safe)
+  // every fault of §8 is modelled (docs/disassembly.md): a failing robot lets go of the block it
+  // pulls, and late or lost messages leave the pins safe
   if (!p.replace.empty()) return "replace: a disassembly takes every block away; replace is for run";
-  for (const char* fault : {"lose_robots", "freeze_robots", "robot_failure_rate"})
-    if (world::get_param(p, fault) != world::get_param(world::Params{}, fault))
-      return std::string(fault) + ": robot faults during a disassembly are not modelled yet (docs/disassembly.md)";
   return {};
 }
 

@@ -152,6 +152,12 @@ void fail_robot(const Scenario& sc, World& w, std::size_t i, RobotHealth how) {
   Robot& r = w.robots[i];
   if (r.health != RobotHealth::working) return;
   const RobotId id{static_cast<std::uint32_t>(i)};
+  // a robot that fails while it pulls a block out lets go of it: the block stays in place, for
+  // another robot to take (a grip held for good would pin it, and a repair or a disassembly would
+  // never end)
+  if (r.phase == RobotPhase::removing)
+    if (const BlockId b = w.block_at(r.origin); b.valid() && b.value < w.removal.size())
+      w.removal[b.value].gripped = false;
   r.health = how;
   r.phase = RobotPhase::idle;
   r.timer = 0;
@@ -162,8 +168,9 @@ void fail_robot(const Scenario& sc, World& w, std::size_t i, RobotHealth how) {
     r.carrying = false;
     return;
   }
-  // frozen: it stays where it stands; on a cell the target still needs, nothing can be built
-  if (r.on_grid && w.faults.fatal.empty() && sc.target.contains(r.pos) && !w.has_block(r.pos))
+  // frozen: it stays where it stands; on a cell the target still needs, nothing can be built (a
+  // disassembly needs no cell: a frozen robot is only an obstacle the others go round)
+  if (!sc.disassemble && r.on_grid && w.faults.fatal.empty() && sc.target.contains(r.pos) && !w.has_block(r.pos))
     w.faults.fatal = fmt::format("a frozen robot at ({}, {}) stands on a cell still to be built", r.pos.x, r.pos.y);
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <map>
 #include <string>
 
 #include "support/test_support.hpp"
@@ -109,6 +111,54 @@ TEST(Disassembly, RandomValidShapesComeApartConnectedAfterEveryStep) {
         EXPECT_EQ(o.summary.refused_removals, 0);
       }
   }
+}
+
+TEST(Disassembly, RandomShapesComeApartWhileRobotsFail) {
+  // §8's robot faults during §7.1: lost robots leave with what they carry, frozen ones stand as
+  // obstacles, and one that fails while pulling a block out lets go of it; the structure stays
+  // one piece, and a run ends either with no block left or saying why
+  const int shapes = testing::env_int("SWARMBUILD_STRESS_SHAPES", 40) / 2;
+  world::Rng rng(20261217);
+  int finished = 0, runs = 0;
+  std::map<std::string, int> reasons;
+  for (int i = 0; i < shapes; ++i) {
+    const shape::Shape target = sim::random_shape(rng, 10 + static_cast<int>(rng.below(150)));
+    for (const char* alg : {"communicative", "inert"})
+      for (int fault = 0; fault < 3; ++fault) {
+        world::Params p;
+        p.algorithm = alg;
+        p.robots = 4 + static_cast<int>(rng.below(30));
+        p.attach_time = 1 + static_cast<int>(rng.below(8));
+        p.message_delay = static_cast<int>(rng.below(3));
+        p.seed = rng.next();
+        p.stall_steps = 3000;
+        const std::string when = std::to_string(5 + rng.below(200));
+        if (fault == 0) p.lose_robots = "0.6@" + when;
+        if (fault == 1) p.freeze_robots = "0.3@" + when;
+        if (fault == 2) p.robot_failure_rate = 0.0005;
+        const world::Scenario sc = sim::shape_scenario(target, p);
+        const Outcome o = disassemble(sc);
+        SCOPED_TRACE(std::string(alg) + " fault " + std::to_string(fault) + " robots=" + std::to_string(p.robots) +
+                     " attach=" + std::to_string(p.attach_time) + " seed=" + std::to_string(p.seed) +
+                     testing::describe(sc));
+        ASSERT_TRUE(o.violations.empty()) << o.violations.front();
+        ++runs;
+        if (o.summary.completed) {
+          ++finished;
+          EXPECT_EQ(o.summary.removed_blocks, target.size());
+        } else {
+          EXPECT_FALSE(o.summary.stuck_reason.empty());
+          EXPECT_GT(o.summary.remaining_blocks, 0);
+          ++reasons[o.summary.stuck_reason.substr(0, o.summary.stuck_reason.find(" for "))];
+        }
+        // with robots only lost (never in the way) the rest always finish
+        if (fault == 0) {
+          EXPECT_TRUE(o.summary.completed) << o.summary.stuck_reason;
+        }
+      }
+  }
+  std::printf("%d of %d runs with robot faults finished\n", finished, runs);
+  for (const auto& [reason, count] : reasons) std::printf("  %d stuck: %s\n", count, reason.c_str());
 }
 
 TEST(Disassembly, IsDeterministic) {

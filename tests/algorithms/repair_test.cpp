@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "support/test_support.hpp"
@@ -33,25 +31,6 @@ Outcome run_repair(const world::Scenario& sc) {
   experiments::ConnectivityChecker connected;   // and after every removal
   sim::Observer* obs[] = {&invariants, &connected};
   Outcome o{experiments::run(sc, w, obs), invariants.violations(), w.structure_cells()};
-  if (!o.summary.completed && std::getenv("REPAIR_DEBUG")) {
-    for (const Cell c : sc.target.cells()) {
-      if (w.has_block(c)) continue;
-      bool touches = false;
-      std::string line;
-      for (const lattice::Dir d : lattice::kAllDirs) {
-        const world::BlockId b = w.block_at(lattice::neighbour(c, d));
-        if (!b.valid()) continue;
-        touches = true;
-        const auto& side = w.sides[b.value][lattice::index(lattice::opposite(d))];
-        line += " dir" + std::to_string(lattice::index(d)) + ":" + world::to_string(side.state) +
-                (side.has_claim ? "/claim(" + std::to_string(side.claim.x) + "," + std::to_string(side.claim.y) + ")"
-                                : "") +
-                (side.granted ? "/granted" : "") + (side.failed ? "/failed" : "");
-      }
-      if (touches) std::printf("site (%d, %d):%s\n", c.x, c.y, line.c_str());
-    }
-    std::printf("%s\n", testing::describe(sc).c_str());
-  }
   o.violations.insert(o.violations.end(), connected.violations().begin(), connected.violations().end());
   return o;
 }
@@ -122,7 +101,8 @@ TEST(Repair, RandomShapesReplaceRandomBlocksExactly) {
       std::string replace;
       for (int k = 0; k < c.replacements; ++k) {
         const Cell faulty = cells[rng.below(static_cast<std::uint32_t>(cells.size()))];
-        replace += (k ? ";" : "") + at(faulty, rng.below(static_cast<std::uint32_t>(8 * target.size())));
+        if (k > 0) replace += ';';
+        replace += at(faulty, rng.below(static_cast<std::uint32_t>(8 * target.size())));
       }
       p.replace = replace;
       const world::Scenario sc = sim::shape_scenario(target, p);
@@ -132,6 +112,22 @@ TEST(Repair, RandomShapesReplaceRandomBlocksExactly) {
                    testing::describe(sc));
       expect_exact(run_repair(sc), sc, c.replacements);
     }
+  }
+}
+
+TEST(Repair, RobotsLostWhilePullingBlocksOutLetGoAndTheRepairFinishes) {
+  // half the robots leave while the quadrant comes out (A = 30: many are in the act); before the
+  // fix the blocks they gripped stayed held for good and five of these eight runs stalled
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    world::Params p;
+    p.robots = 30;
+    p.attach_time = 30;
+    p.replace = at({2, 2}, 300);
+    p.lose_robots = "0.5@420";
+    p.seed = seed;
+    const world::Scenario sc = sim::square_scenario(15, p);
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    expect_exact(run_repair(sc), sc, 1);
   }
 }
 

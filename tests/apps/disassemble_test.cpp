@@ -100,9 +100,31 @@ TEST_F(Disassemble, RefusesWhatItCannotTakeApart) {
   expect_one_line_error(run("disassemble --square 5 --robots 0"), "--robots");
   expect_one_line_error(run("disassemble --square 5 --message-delay -1"), "--message-delay");
   expect_one_line_error(run("disassemble --shape nowhere.txt"), "nowhere.txt");
-  expect_one_line_error(run("disassemble --square 5 --freeze-robots 0.5@10"),
-                        "--freeze-robots: robot faults during a disassembly");
+  expect_one_line_error(run("disassemble --square 5 --freeze-robots 1.5@10"), "--freeze-robots");
+  expect_one_line_error(run("disassemble --square 5 --robot-failure-rate -0.1"), "--robot-failure-rate");
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(Disassemble, GoesOnWhenRobotsFailAndSaysWhyWhenNoneIsLeft) {
+  for (const char* alg : {"communicative", "inert"}) {
+    // half the robots leave mid-way (with the blocks they carry); the rest finish
+    const testing::CommandResult lost = run(std::string("disassemble --square 9 --robots 10 --seed 3 --attach-time 4 "
+                                                        "--lose-robots 0.5@60 --json - --algorithm ") +
+                                            alg);
+    ASSERT_EQ(lost.status, 0) << lost.err;
+    const nlohmann::json j = nlohmann::json::parse(lost.out);
+    EXPECT_TRUE(j["completed"].get<bool>()) << j.dump();
+    EXPECT_EQ(j["remaining_blocks"].get<int>(), 0);
+    // every robot frozen: the run ends at once and says why
+    const testing::CommandResult frozen =
+        run(std::string("disassemble --square 9 --robots 4 --freeze-robots 1@30 --json - --algorithm ") + alg);
+    ASSERT_EQ(frozen.status, 0) << frozen.err;
+    const nlohmann::json k = nlohmann::json::parse(frozen.out);
+    EXPECT_FALSE(k["completed"].get<bool>());
+    EXPECT_TRUE(k["stuck"].get<bool>());
+    EXPECT_EQ(k["stuck_reason"].get<std::string>(), "every robot has failed");
+    EXPECT_GT(k["remaining_blocks"].get<int>(), 0);
+  }
 }
 
 }  // namespace
