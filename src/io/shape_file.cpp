@@ -260,9 +260,9 @@ LoadedShape parse_rectangles(std::string_view text, const std::string& path) {
     }
     Rect r{parse_coordinate(tokens[1], path, line), parse_coordinate(tokens[2], path, line),
            parse_length(tokens[3], "width", path, line), parse_length(tokens[4], "height", path, line)};
-    // as many rectangles as the largest shape has cells, at most: bounds what a file may allocate
-    if (static_cast<std::int64_t>(rects.size()) >= kMaxCells)
-      fail_at(path, line, keyword.col, fmt::format("more than {} rectangles, the limit", kMaxCells));
+    // a bound on what a file may allocate before the union is counted
+    if (static_cast<std::int64_t>(rects.size()) >= kMaxRectangles)
+      fail_at(path, line, keyword.col, fmt::format("more than {} rectangles, the limit", kMaxRectangles));
     if (r.w * r.h > kMaxCells)
       fail_at(path, line, tokens[3].col,
               fmt::format("area {} x {} = {} is more than the limit of {} cells", r.w, r.h, r.w * r.h, kMaxCells));

@@ -71,11 +71,11 @@ TEST_F(ScaleAndProgress, ScalesOutOfRangeOrBeyondTheShapeLimitsAreRefused) {
   expect_error(mit + " --scale -2", "--scale");
   expect_error(mit + " --scale x", "--scale");
   expect_error(mit + " --scale 99999", "--scale");
-  // 299 cells x 58^2 = 1,005,836 > shape::kMaxCells
-  static_assert(swarmbuild::shape::kMaxCells == 1'000'000);
-  expect_error(mit + " --scale 58",
-               "--scale 58: the shape's 299 cells become 1005836, more than the limit of 1000000 "
-               "(at most --scale 57)");
+  // 299 cells x 232^2 = 16,093,376 > shape::kMaxCells
+  static_assert(swarmbuild::shape::kMaxCells == 16'000'000);
+  expect_error(mit + " --scale 232",
+               "--scale 232: the shape's 299 cells become 16093376, more than the limit of 16000000 "
+               "(at most --scale 231)");
   // 100 cells in a row x 41 = 4100 wide > shape::kMaxExtent, though only 168,100 cells
   write("line.txt", "M" + std::string(99, '#') + "\n");
   expect_error("run --quiet --shape line.txt --scale 41", "become 4100 by 41, more than the limit of 4096");

@@ -105,10 +105,12 @@ TEST(TextGrid, RefusesABoundingBoxTallerThanTheLimit) {
 }
 
 TEST(TextGrid, RefusesMoreCellsThanTheLimitAtTheFirstCellBeyondIt) {
-  std::string text = "M" + std::string(999, '#') + "\n";
-  for (int i = 1; i < 1001; ++i) text += std::string(1000, '#') + "\n";
+  static_assert(shape::kMaxCells == 16'000'000);
+  std::string text = "M" + std::string(3999, '#') + "\n";
+  for (int i = 1; i < 4000; ++i) text += std::string(4000, '#') + "\n";
+  text += "#\n";
   EXPECT_EQ(error_of([&] { return parse_text_grid(text, "f.txt"); }),
-            "f.txt:1001:1: more than 1000000 target cells, the limit");
+            "f.txt:4001:1: more than 16000000 target cells, the limit");
 }
 
 // ---- rectangles ---------------------------------------------------------------------------
@@ -136,8 +138,10 @@ TEST(Rectangles, AcceptCommentsBlankLinesTabsAndCarriageReturns) {
 }
 
 TEST(Rectangles, AcceptOverlappingRectanglesWhoseUnionIsWithinTheLimit) {
-  const LoadedShape s = parse_rectangles("marker 0 0\nrect 0 0 1000 1000\nrect 0 0 1000 1000\n", "f.rects");
-  EXPECT_EQ(s.shape.size(), 1'000'000);
+  // overlap is counted once: two copies of half the limit's worth of cells, and a third over both
+  const LoadedShape s =
+      parse_rectangles("marker 0 0\nrect 0 0 4000 2000\nrect 0 0 4000 2000\nrect 0 1000 4000 3000\n", "f.rects");
+  EXPECT_EQ(s.shape.size(), 16'000'000);
 }
 
 TEST(Rectangles, ReportAnUnknownKeywordAtItsColumn) {
@@ -193,8 +197,8 @@ TEST(Rectangles, ReportAMarkerOutsideEveryRectangle) {
 }
 
 TEST(Rectangles, RefuseAnAreaBeyondTheCellLimitBeforeAllocating) {
-  EXPECT_EQ(error_of([] { return parse_rectangles("marker 0 0\nrect 0 0 2000 1000\n", "f.rects"); }),
-            "f.rects:2:10: area 2000 x 1000 = 2000000 is more than the limit of 1000000 cells");
+  EXPECT_EQ(error_of([] { return parse_rectangles("marker 0 0\nrect 0 0 4096 4000\n", "f.rects"); }),
+            "f.rects:2:10: area 4096 x 4000 = 16384000 is more than the limit of 16000000 cells");
 }
 
 TEST(Rectangles, RefuseASideBeyondTheExtentLimit) {
@@ -218,8 +222,8 @@ TEST(Rectangles, RefuseABoundingBoxBeyondTheExtentLimitAtTheRectangleThatGrowsIt
 }
 
 TEST(Rectangles, RefuseAUnionBeyondTheCellLimit) {
-  EXPECT_EQ(error_of([] { return parse_rectangles("marker 0 0\nrect 0 0 1000 1000\nrect 0 1000 1 1\n", "f.rects"); }),
-            "f.rects: the rectangles cover more than 1000000 cells, the limit");
+  EXPECT_EQ(error_of([] { return parse_rectangles("marker 0 0\nrect 0 0 4000 4000\nrect 0 4000 1 1\n", "f.rects"); }),
+            "f.rects: the rectangles cover more than 16000000 cells, the limit");
 }
 
 // ---- files, PNG images and format detection -----------------------------------------------

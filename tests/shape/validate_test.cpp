@@ -145,14 +145,14 @@ TEST(Validate, ReportsEveryCellOfAOneWideSlotAsAGapAlongItsColumn) {
 }
 
 TEST(Validate, ReportsMoreCellsThanTheLimit) {
-  const Shape s = Shape::rectangle(1001, 1000);
+  const Shape s = Shape::rectangle(4001, 4000);
   const auto problems = validate(s);
   ASSERT_EQ(problems.size(), 1u) << ::testing::PrintToString(whats(problems));
-  EXPECT_EQ(problems[0].what, "target has 1001000 cells, more than the limit of 1000000");
+  EXPECT_EQ(problems[0].what, "target has 16004000 cells, more than the limit of 16000000");
   EXPECT_TRUE(problems[0].where.empty());
 }
 
-TEST(Validate, AcceptsExactlyTheCellLimit) { EXPECT_TRUE(validate(Shape::rectangle(1000, 1000)).empty()); }
+TEST(Validate, AcceptsExactlyTheCellLimit) { EXPECT_TRUE(validate(Shape::rectangle(4000, 4000)).empty()); }
 
 TEST(Validate, ReportsABoundingBoxWiderThanTheLimit) {
   // two cells 4097 columns apart: also disconnected, but the box is refused before anything else

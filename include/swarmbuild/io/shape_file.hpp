@@ -25,6 +25,8 @@ class ShapeFileError : public std::runtime_error {
 
 /// The largest shape file, in bytes, that the loader reads.
 inline constexpr std::int64_t kMaxFileBytes = std::int64_t{256} << 20;
+/// The most `rect` lines a rectangles file may hold.
+inline constexpr std::int64_t kMaxRectangles = 1'000'000;
 
 /// A shape read from a file, with the way back from lattice cells to positions in that file.
 struct LoadedShape {

@@ -22,8 +22,9 @@ struct Problem {
   Kind kind = Kind::empty;
 };
 
-/// The most target cells a finite target may have.
-inline constexpr std::int64_t kMaxCells = 1'000'000;
+/// The most target cells a finite target may have: a 4000-square, room for the ten-million-block
+/// runs of docs/performance.md from a shape file (the MIT logo magnified 231 times).
+inline constexpr std::int64_t kMaxCells = 16'000'000;
 /// The largest width or height, in cells, of a finite target's bounding box.
 inline constexpr std::int64_t kMaxExtent = 4096;
 
