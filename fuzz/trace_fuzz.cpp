@@ -1,8 +1,9 @@
 // libFuzzer entry point for the trace decoder (`swarmbuild replay TRACE`, docs/visualisation.md):
 // the bytes are decoded; a trace that decodes is played back the way `replay` draws it (the
-// snapshot frames in order, then back to the first and on to the last), and written again, which
-// must give the same trace. Every input must either decode or throw render::TraceError, one
-// line; anything else (a crash, a sanitizer report, another exception) is a bug.
+// snapshot frames in order, then back to the first and on to the last), its per-step data is
+// computed as `replay --series` writes it, and it is written again, which must give the same trace. Every input must
+// either decode or throw render::TraceError, one line; anything else (a crash, a sanitizer report, another exception)
+// is a bug.
 //   build-fuzz/bin/trace_fuzz -max_total_time=60 -rss_limit_mb=4096 -malloc_limit_mb=4096 \
 //     build-fuzz/corpus/trace fuzz/corpus/trace
 
@@ -16,6 +17,7 @@
 #include "swarmbuild/render/outputs.hpp"
 #include "swarmbuild/render/trace.hpp"
 #include "swarmbuild/render/trace_player.hpp"
+#include "swarmbuild/render/trace_series.hpp"
 
 namespace {
 
@@ -29,7 +31,8 @@ bool same(const render::Trace& a, const render::Trace& b) {
   return a.info == b.info && a.target.bounded() == b.target.bounded() && a.target.cells() == b.target.cells() &&
          a.caches == b.caches && a.robot_count == b.robot_count && a.frames == b.frames && a.view.min == b.view.min &&
          a.view.max == b.view.max && a.goal_blocks == b.goal_blocks && a.has_sides == b.has_sides &&
-         a.blocks == b.blocks && a.sides == b.sides && a.sites == b.sites && a.robot_stream == b.robot_stream;
+         a.blocks == b.blocks && a.sides == b.sides && a.sites == b.sites && a.robot_stream == b.robot_stream &&
+         a.messages_in_flight == b.messages_in_flight && a.give_ups == b.give_ups;
 }
 
 void play(const render::Trace& t) {
@@ -44,6 +47,10 @@ void play(const render::Trace& t) {
   player.seek(0);
   player.seek(t.last_step());
   if (player.frame().step != t.last_step()) std::abort();
+  // and its per-step data, as `replay --series` writes it
+  const std::vector<swarmbuild::experiments::SeriesRow> rows = render::series_from_trace(t, 7);
+  if (rows.empty() || rows.front().step != 0 || rows.back().step != t.last_step()) std::abort();
+  if (t.has_counts() && rows.back().give_ups != t.give_ups.back()) std::abort();
 }
 
 }  // namespace

@@ -50,10 +50,9 @@ RenderCommands::RenderCommands(CLI::App& app)
   add_render_options(*replay_, options_, false);
   CLI::Option* series =
       replay_
-          ->add_option(
-              "--series", series_file_,
-              "Write per-step data as CSV from the trace: step, blocks, sites, robots_carrying, robots_waiting "
-              "(a trace holds no messages or give-ups)")
+          ->add_option("--series", series_file_,
+                       "Write per-step data as CSV from the trace, the columns of `run --series` (a trace of format "
+                       "version 1 or 2 holds no messages_in_flight or give_ups: they are left empty)")
           ->check(non_empty());
   replay_->add_option("--series-every", series_every_, "A --series row every K steps (and at the last step)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}))
@@ -76,9 +75,12 @@ int RenderCommands::run() const {
     // all the outputs or none: what was written before a failing one is taken back
     output::Journal journal;
     try {
-      if (!series_file_.empty())
-        output::write_file_atomic(series_file_, experiments::series_csv(render::series_from_trace(trace, series_every_),
-                                                                        render::trace_series_columns()));
+      if (!series_file_.empty()) {
+        // the seven columns of `run --series`; those an older trace lacks are left empty
+        const std::vector<std::string_view> missing = render::missing_series_columns(trace);
+        output::write_file_atomic(
+            series_file_, experiments::series_csv(render::series_from_trace(trace, series_every_), {}, missing));
+      }
       if (options_.any()) render::write_outputs(trace, options_, quiet_);
     } catch (const output::OutputError&) {
       journal.rollback();
@@ -89,6 +91,12 @@ int RenderCommands::run() const {
   } catch (const render::TraceError& e) {
     return fail(std::string("TRACE: ") + e.what());
   }
+  // said once everything is written (a failing output's error stays the only line)
+  if (!series_file_.empty() && !trace.has_counts() && !quiet_)
+    std::fprintf(stderr,
+                 "note: --series: %s is a trace of format version 1 or 2, which holds no messages or give-ups: "
+                 "messages_in_flight and give_ups are left empty\n",
+                 trace_file_.c_str());
   if (!quiet_)
     std::printf("replayed %s: %lld steps, %zu blocks, %d robots\n",
                 trace.info.value("name", std::string("trace")).c_str(), static_cast<long long>(trace.last_step()),

@@ -17,9 +17,13 @@ const SeriesColumn kColumns[] = {SWARMBUILD_SERIES_COLUMNS(SWARMBUILD_SERIES_ROW
 
 std::span<const SeriesColumn> series_columns() { return kColumns; }
 
-std::string series_csv(std::span<const SeriesRow> rows, std::span<const std::string_view> columns) {
+std::string series_csv(std::span<const SeriesRow> rows, std::span<const std::string_view> columns,
+                       std::span<const std::string_view> blank) {
   const auto wanted = [&](std::string_view name) {
     return columns.empty() || std::find(columns.begin(), columns.end(), name) != columns.end();
+  };
+  const auto unknown = [&](std::string_view name) {
+    return std::find(blank.begin(), blank.end(), name) != blank.end();
   };
   std::string out;
   std::string line;
@@ -31,10 +35,13 @@ std::string series_csv(std::span<const SeriesRow> rows, std::span<const std::str
   out += line + '\n';
   for (const SeriesRow& row : rows) {
     line.clear();
+    bool first = true;
+    // a blank column's cells stay empty: a value the source does not hold, not a zero
     for_each_series_column(row, [&](const SeriesColumn& c, std::int64_t v) {
       if (!wanted(c.name)) return;
-      if (!line.empty()) line += ',';
-      line += std::to_string(v);
+      if (!first) line += ',';
+      first = false;
+      if (!unknown(c.name)) line += std::to_string(v);
     });
     out += line + '\n';
   }

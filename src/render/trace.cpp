@@ -25,6 +25,8 @@ constexpr std::uint64_t kMaxBody = std::uint64_t{1} << 32;
 constexpr std::uintmax_t kMaxTraceFileBytes = std::uintmax_t{1} << 30;
 constexpr std::int64_t kMaxTraceCoordinate = std::int64_t{1} << 22;
 constexpr std::int64_t kMaxTraceTargetCells = std::int64_t{1} << 25;
+/// The largest message or give-up count read (exact in the viewer's JavaScript numbers).
+constexpr std::int64_t kMaxTraceCount = std::int64_t{1} << 53;
 
 // --- byte writing
 
@@ -210,10 +212,24 @@ std::string encode_trace(const Trace& t) {
     put_zigzag(sites, s - last);
     last = s;
   }
+  // version 3: messages in flight and give-ups, a difference a frame each
+  const auto differences = [](const std::vector<std::int64_t>& values) {
+    std::string out;
+    std::int64_t before = 0;
+    for (const std::int64_t v : values) {
+      put_zigzag(out, v - before);
+      before = v;
+    }
+    return out;
+  };
+  const std::string messages = differences(t.messages_in_flight);
+  const std::string give_ups = differences(t.give_ups);
+  // a trace read from an older version has no counts to write: it is written as version 2
+  const int version = t.has_counts() ? kTraceVersion : 2;
   // the header says what the body holds
   nlohmann::json h;
   h["format"] = "swarmbuild-trace";
-  h["version"] = kTraceVersion;
+  h["version"] = version;
   h["info"] = t.info;
   h["frames"] = t.frames;
   h["robots"] = t.robot_count;
@@ -229,11 +245,15 @@ std::string encode_trace(const Trace& t) {
                {"sides", sides.size()},
                {"sites", sites.size()},
                {"removals", removals.size()}};
+  if (version >= 3) {
+    h["body"]["messages"] = messages.size();
+    h["body"]["give_ups"] = give_ups.size();
+  }
   const std::string header = h.dump();
-  const std::string body = robots + blocks + sides + sites + removals;
+  const std::string body = robots + blocks + sides + sites + removals + messages + give_ups;
   // magic, version, header, inflated size, deflated body
   std::string out(kMagic);
-  put_u32(out, static_cast<std::uint32_t>(kTraceVersion));
+  put_u32(out, static_cast<std::uint32_t>(version));
   put_u32(out, static_cast<std::uint32_t>(header.size()));
   out += header;
   put_u32(out, static_cast<std::uint32_t>(body.size()));
@@ -246,7 +266,7 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
   if (bytes.substr(0, kMagic.size()) != kMagic) r.fail("it does not start with SWBTRACE");
   (void)r.take(kMagic.size());
   const std::uint32_t version = r.u32();
-  if (version != 1 && version != kTraceVersion)
+  if (version < 1 || version > kTraceVersion)
     throw TraceError(where + ": trace format version " + std::to_string(version) +
                      ", this swarmbuild reads versions 1 to " + std::to_string(kTraceVersion));
   const std::string_view header_text = r.take(r.u32());
@@ -254,7 +274,7 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
   const std::string_view packed = bytes.substr(r.pos());
   Trace t;
   // header
-  std::size_t n_robots = 0, n_blocks = 0, n_sides = 0, n_sites = 0, n_removals = 0;
+  std::size_t n_robots = 0, n_blocks = 0, n_sides = 0, n_sites = 0, n_removals = 0, n_messages = 0, n_give_ups = 0;
   try {
     const nlohmann::json h = nlohmann::json::parse(header_text);
     if (h.at("format") != "swarmbuild-trace") r.fail("wrong format name");
@@ -296,17 +316,28 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
     n_sides = b.at("sides").get<std::size_t>();
     n_sites = b.at("sites").get<std::size_t>();
     if (version >= 2) n_removals = b.at("removals").get<std::size_t>();
+    if (version >= 3) {
+      n_messages = b.at("messages").get<std::size_t>();
+      n_give_ups = b.at("give_ups").get<std::size_t>();
+    }
   } catch (const nlohmann::json::exception& e) {
     r.fail(std::string("bad header: ") + e.what());
   }
   // each section lies within the body (so that their sum cannot wrap round to the body's size),
   // and together they fill it
-  if (n_robots > raw_size || n_blocks > raw_size || n_sides > raw_size || n_sites > raw_size || n_removals > raw_size ||
-      n_robots + n_blocks + n_sides + n_sites + n_removals != raw_size)
-    r.fail("section sizes do not add up");
+  const std::array<std::size_t, 7> section = {n_robots, n_blocks, n_sides, n_sites, n_removals, n_messages, n_give_ups};
+  std::uint64_t sum = 0;
+  for (const std::size_t n : section) {
+    if (n > raw_size) r.fail("section sizes do not add up");
+    sum += n;
+  }
+  if (sum != raw_size) r.fail("section sizes do not add up");
   // a frame takes a byte of site count and a byte a robot at least: no more frames and robots
   // than the body has room for (the decoded trace and its playback are allocated from them)
   if (static_cast<std::uint64_t>(t.frames) > n_sites) r.fail("more frames than the sites section holds");
+  if (version >= 3 &&
+      (static_cast<std::uint64_t>(t.frames) > n_messages || static_cast<std::uint64_t>(t.frames) > n_give_ups))
+    r.fail("more frames than the message and give-up sections hold");
   if (t.robot_count > 0 && static_cast<std::uint64_t>(t.frames) > n_robots / static_cast<std::uint64_t>(t.robot_count))
     r.fail("more robots and frames than the robot stream holds");
   // body
@@ -364,7 +395,26 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
       t.has_removals = true;
     }
   }
-  if (!blocks.done() || !sides.done() || !sites.done() || !removals.done()) r.fail("trailing bytes in a section");
+  // version 3: messages in flight and give-ups at each frame, never below zero
+  const std::size_t counts_at = n_robots + n_blocks + n_sides + n_sites + n_removals;
+  Reader messages(std::string_view(body).substr(counts_at, n_messages), where);
+  Reader give_ups(std::string_view(body).substr(counts_at + n_messages, n_give_ups), where);
+  if (version >= 3) {
+    const auto read_counts = [&](Reader& in, std::vector<std::int64_t>& out, const char* what) {
+      out.reserve(static_cast<std::size_t>(t.frames));
+      std::int64_t v = 0;
+      for (std::int64_t f = 0; f < t.frames; ++f) {
+        const std::int64_t d = in.zigzag();
+        if ((d > 0 && v > kMaxTraceCount - d) || v + d < 0) in.fail(std::string(what) + " out of range");
+        v += d;
+        out.push_back(v);
+      }
+    };
+    read_counts(messages, t.messages_in_flight, "messages in flight");
+    read_counts(give_ups, t.give_ups, "give-up count");
+  }
+  if (!blocks.done() || !sides.done() || !sites.done() || !removals.done() || !messages.done() || !give_ups.done())
+    r.fail("trailing bytes in a section");
   // the robot stream must hold exactly one code per robot per frame
   std::size_t pos = 0;
   for (std::int64_t f = 0; f < t.frames; ++f)

@@ -89,10 +89,14 @@ void TraceRecorder::on_remove(const world::Scenario& /*sc*/, const world::World&
 void TraceRecorder::on_step(const world::Scenario& sc, const world::World& w) { record_frame(sc, w); }
 
 void TraceRecorder::on_finish(const world::Scenario& /*sc*/, const world::World& w) {
-  // the run may have changed robots after the last step (idle on completion): re-record it
+  // the run may have changed robots (idle on completion) and its counts after the last step:
+  // re-record them
   trace_.robot_stream.resize(last_frame_offset_);
   last_robots_ = before_last_robots_;
   record_robots(w);
+  trace_.messages_in_flight.pop_back();
+  trace_.give_ups.pop_back();
+  record_counts(w);
   // the default view: the target, or the structure grown, with the caches and a margin
   lattice::Box view = trace_.target.bounded() ? trace_.target.bounds() : w.structure_bounds();
   for (const Cell c : w.block_cells()) view.include(c);  // removed ones too: they were shown
@@ -120,8 +124,15 @@ void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& 
   removed_.clear();
   if (trace_.has_sides) record_sides(sc, w, first_new, changed);
   record_sites(sc, w, changed);
+  record_counts(w);
   last_counters_ = w.counters;
   ++trace_.frames;
+}
+
+void TraceRecorder::record_counts(const world::World& w) {
+  // as experiments::SeriesRecorder counts them
+  trace_.messages_in_flight.push_back(static_cast<std::int64_t>(w.messages.size() + w.immediate.size()));
+  trace_.give_ups.push_back(w.counters.give_ups);
 }
 
 void TraceRecorder::record_robots(const world::World& w) {

@@ -1,19 +1,15 @@
 #include "swarmbuild/render/trace_series.hpp"
 
-#include <array>
 #include <cassert>
 
 #include "swarmbuild/render/trace_player.hpp"
 
 namespace swarmbuild::render {
 
-namespace {
-
-constexpr std::array<std::string_view, 5> kColumns = {"step", "blocks", "sites", "robots_carrying", "robots_waiting"};
-
-}  // namespace
-
-std::span<const std::string_view> trace_series_columns() { return kColumns; }
+std::vector<std::string_view> missing_series_columns(const Trace& t) {
+  if (t.has_counts()) return {};
+  return {"messages_in_flight", "give_ups"};
+}
 
 std::vector<experiments::SeriesRow> series_from_trace(const Trace& t, std::int64_t every) {
   assert(every >= 1);
@@ -35,6 +31,10 @@ std::vector<experiments::SeriesRow> series_from_trace(const Trace& t, std::int64
         if (r.on_grid && experiments::series_moving_phase(r.phase) && f > 0 && before[i].on_grid &&
             before[i].pos == r.pos)
           ++row.robots_waiting;
+      }
+      if (t.has_counts()) {
+        row.messages_in_flight = t.messages_in_flight[static_cast<std::size_t>(f)];
+        row.give_ups = t.give_ups[static_cast<std::size_t>(f)];
       }
       rows.push_back(row);
     }

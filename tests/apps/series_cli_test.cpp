@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/render/trace.hpp"
 
 #include "support/test_support.hpp"
 
@@ -19,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+namespace render = swarmbuild::render;
 using Result = swarmbuild::testing::CommandResult;
 using Table = std::vector<std::vector<std::string>>;
 
@@ -86,28 +88,65 @@ TEST_F(SeriesCli, SeriesMayNotShareAFileWithAnotherOutput) {
   EXPECT_FALSE(fs::exists(dir_ / "out.txt"));
 }
 
-TEST_F(SeriesCli, ReplayOfTheTraceGivesTheRunsSeriesOnTheColumnsATraceHolds) {
-  // communicative blocks (sites granted by the blocks) with robots crowding, and inert ones
+TEST_F(SeriesCli, ReplayOfTheTraceGivesTheRunsSeriesRowForRowInAllSevenColumns) {
+  // communicative blocks (sites granted by the blocks, messages) with robots crowding and giving
+  // up, and inert ones
   for (const std::string algorithm : {"communicative", "inert"}) {
     SCOPED_TRACE(algorithm);
-    const Result r = run("run --square 11 --robots 40 --seed 4 --algorithm " + algorithm +
+    const Result r = run("run --square 11 --robots 40 --seed 4 --give-up-steps 8 --algorithm " + algorithm +
                          " --series live.csv --series-every 7 --trace t.swbtrace --quiet");
     ASSERT_EQ(r.status, 0) << r.err;
     const Result p = run("replay t.swbtrace --series replayed.csv --series-every 7 --quiet");
     ASSERT_EQ(p.status, 0) << p.err;
+    EXPECT_EQ(p.err, "");
     const Table live = csv("live.csv");
     const Table replayed = csv("replayed.csv");
-    EXPECT_EQ(replayed.front(),
-              (std::vector<std::string>{"step", "blocks", "sites", "robots_carrying", "robots_waiting"}));
+    EXPECT_EQ(replayed.front(), (std::vector<std::string>{"step", "blocks", "sites", "robots_carrying",
+                                                          "robots_waiting", "messages_in_flight", "give_ups"}));
     ASSERT_EQ(live.size(), replayed.size());
-    for (const char* c : {"step", "blocks", "sites", "robots_carrying", "robots_waiting"})
-      EXPECT_EQ(column(live, c), column(replayed, c)) << c;
-    // the comparison says something: robots carried, waited and sites came and went
-    for (const char* c : {"robots_carrying", "robots_waiting", "sites"}) {
+    for (std::size_t i = 0; i < live.size(); ++i) EXPECT_EQ(live[i], replayed[i]) << "row " << i;
+    EXPECT_EQ(swarmbuild::testing::read_file(dir_ / "live.csv"), swarmbuild::testing::read_file(dir_ / "replayed.csv"));
+    // the comparison says something: robots carried, waited and gave up, sites came and went,
+    // and communicative blocks talked
+    std::vector<const char*> busy = {"robots_carrying", "robots_waiting", "sites", "give_ups"};
+    if (algorithm == "communicative") busy.push_back("messages_in_flight");
+    for (const char* c : busy) {
       const std::vector<std::string> v = column(live, c);
       EXPECT_TRUE(std::any_of(v.begin(), v.end(), [](const std::string& x) { return x != "0"; })) << c;
     }
   }
+}
+
+TEST_F(SeriesCli, ReplayOfAnOlderTraceLeavesMessagesAndGiveUpsEmptyAndSaysSo) {
+  ASSERT_EQ(
+      run("run --square 9 --robots 20 --seed 4 --series live.csv --series-every 5 --trace t.swbtrace --quiet").status,
+      0);
+  // the same trace as format version 2 wrote it: without the two counts
+  render::Trace t = render::read_trace_file((dir_ / "t.swbtrace").string());
+  t.messages_in_flight.clear();
+  t.give_ups.clear();
+  std::ofstream(dir_ / "old.swbtrace", std::ios::binary) << render::encode_trace(t);
+  const Result p = run("replay old.swbtrace --series replayed.csv --series-every 5");
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(p.err,
+            "note: --series: old.swbtrace is a trace of format version 1 or 2, which holds no messages or give-ups: "
+            "messages_in_flight and give_ups are left empty\n");
+  const Table live = csv("live.csv");
+  const Table replayed = csv("replayed.csv");
+  ASSERT_EQ(live.size(), replayed.size());
+  EXPECT_EQ(replayed.front(), live.front());
+  for (std::size_t i = 1; i < live.size(); ++i) {
+    ASSERT_EQ(replayed[i].size(), 7U) << "row " << i;
+    EXPECT_EQ(std::vector<std::string>(replayed[i].begin(), replayed[i].begin() + 5),
+              std::vector<std::string>(live[i].begin(), live[i].begin() + 5))
+        << "row " << i;
+    EXPECT_EQ(replayed[i][5], "") << "row " << i;
+    EXPECT_EQ(replayed[i][6], "") << "row " << i;
+  }
+  // --quiet silences the note
+  const Result q = run("replay old.swbtrace --series quiet.csv --series-every 5 --quiet");
+  ASSERT_EQ(q.status, 0) << q.err;
+  EXPECT_EQ(q.err, "");
 }
 
 TEST_F(SeriesCli, ReplayRefusesSeriesEveryBelowOneAndTheTraceAsItsOutput) {

@@ -11,6 +11,7 @@ import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { deflateSync, inflateSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
 
 const BIN = process.env.SWARMBUILD_BINARY;
@@ -199,24 +200,30 @@ test('every control responds: steps, scrubber, speed, play, zoom, pan and the to
 
 test('the charts draw the run\'s series, with a cursor at the shown step, and a click seeks', async () => {
   // the series the viewer computes from the trace is the one `replay --series` writes from it
-  const crowd = record('crowd11', '--square', '11', '--robots', '40', '--seed', '4');
+  const crowd = record('crowd11', '--square', '11', '--robots', '40', '--seed', '4', '--give-up-steps', '8');
   const csv = join(work, 'crowd11-series.csv');
   swarmbuild('replay', crowd.trace, '--series', csv, '--quiet');
   const lines = readFileSync(csv, 'utf8').trim().split('\n');
-  assert.deepEqual(lines[0].split(','), ['step', 'blocks', 'sites', 'robots_carrying', 'robots_waiting']);
+  assert.deepEqual(lines[0].split(','), ['step', 'blocks', 'sites', 'robots_carrying', 'robots_waiting',
+                                         'messages_in_flight', 'give_ups']);
   const { page, errors } = await open(crowd.html);
   const series = await api(page, () => window.swarmbuild.series());
   assert.equal(lines.length - 1, crowd.summary.steps + 1);
   for (const line of lines.slice(1)) {
-    const [step, blocks, sites, carrying, waiting] = line.split(',').map(Number);
-    assert.deepEqual([series.blocks[step], series.sites[step], series.carrying[step], series.waiting[step]],
-                     [blocks, sites, carrying, waiting], `step ${step}`);
+    const [step, blocks, sites, carrying, waiting, messages, giveUps] = line.split(',').map(Number);
+    assert.deepEqual([series.blocks[step], series.sites[step], series.carrying[step], series.waiting[step],
+                      series.messages[step], series.give_ups[step]],
+                     [blocks, sites, carrying, waiting, messages, giveUps], `step ${step}`);
   }
-  assert.ok(series.waiting.some((v) => v > 0) && series.sites.some((v) => v > 0), 'the series say something');
-  // four charts beside the counters, with the waiting robots counted too
-  assert.equal(await page.locator('#charts canvas').count(), 4);
+  for (const name of ['waiting', 'sites', 'messages', 'give_ups'])
+    assert.ok(series[name].some((v) => v > 0), `the ${name} series says something`);
+  assert.equal(series.give_ups.at(-1), crowd.summary.give_ups);
+  // six charts beside the counters, with the waiting robots, messages and give-ups counted too
+  assert.equal(await page.locator('#charts canvas').count(), 6);
   await page.locator('#scrubber').fill('10');
   assert.equal(await page.textContent('#c-waiting'), String(series.waiting[10]));
+  assert.equal(await page.textContent('#c-messages'), String(series.messages[10]));
+  assert.equal(await page.textContent('#c-give_ups'), String(series.give_ups[10]));
   // the cursor: the chart's column for the shown step is the cursor's red
   const red = [0xc0, 0x39, 0x2b];
   const at = (f) => api(page, () => window.swarmbuild.chartColumn('blocks', window.swarmbuild.frame));
@@ -234,6 +241,44 @@ test('the charts draw the run\'s series, with a cursor at the shown step, and a 
   await page.mouse.up();
   assert.ok(Math.abs((await frame(page)) - Math.round(0.4 * crowd.summary.steps)) <= Math.ceil(crowd.summary.steps / box.width) + 1);
   await page.screenshot({ path: join(ARTIFACTS, 'replay-charts.png') });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a trace of format version 2 opens, its charts of messages and give-ups empty and saying why', async () => {
+  // the crowd's trace rewritten as version 2 wrote it: without the last two sections
+  const crowd = record('crowd11v2', '--square', '11', '--robots', '40', '--seed', '4');
+  const v3 = readFileSync(crowd.trace);
+  const headerLen = v3.readUInt32LE(12);
+  const header = JSON.parse(v3.subarray(16, 16 + headerLen).toString('utf8'));
+  assert.equal(v3.readUInt32LE(8), 3);
+  const body = inflateSync(v3.subarray(20 + headerLen));
+  const dropped = header.body.messages + header.body.give_ups;
+  delete header.body.messages;
+  delete header.body.give_ups;
+  header.version = 2;
+  const head = Buffer.from(JSON.stringify(header), 'utf8');
+  const u32 = (v) => { const b = Buffer.alloc(4); b.writeUInt32LE(v); return b; };
+  const v2 = Buffer.concat([Buffer.from('SWBTRACE'), u32(2), u32(head.length), head, u32(body.length - dropped),
+                            deflateSync(body.subarray(0, body.length - dropped))]);
+  const { page, errors } = await open(crowd.html);
+  const before = await api(page, () => window.swarmbuild.series());
+  await page.evaluate((b64) => {
+    const bin = atob(b64), u8 = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) u8[i] = bin.charCodeAt(i);
+    return window.swarmbuild.loadBytes(u8, 'old.swbtrace');
+  }, v2.toString('base64'));
+  assert.equal(await page.getAttribute('body', 'data-state'), 'ready');
+  const series = await api(page, () => window.swarmbuild.series());
+  for (const name of ['blocks', 'sites', 'carrying', 'waiting']) assert.deepEqual(series[name], before[name], name);
+  assert.equal(series.messages, null);
+  assert.equal(series.give_ups, null);
+  assert.equal(await page.textContent('#m-messages'), 'not in this trace (version 2)');
+  assert.equal(await page.textContent('#m-give_ups'), 'not in this trace (version 2)');
+  await page.locator('#scrubber').fill('10');
+  assert.equal(await page.textContent('#c-messages'), '\u2013');
+  const counters = await api(page, () => window.swarmbuild.counters());
+  assert.equal(counters.messages, null);
   assert.deepEqual(errors, []);
   await page.close();
 });

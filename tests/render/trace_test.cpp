@@ -6,15 +6,18 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "support/test_support.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
 #include "swarmbuild/algorithms/inert.hpp"
+#include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/render/trace_player.hpp"
 #include "swarmbuild/render/trace_recorder.hpp"
+#include "swarmbuild/render/trace_series.hpp"
 
 namespace swarmbuild {
 namespace {
@@ -209,9 +212,16 @@ TEST(Trace, ReplaysADisassemblyFrameByFrame) {
   }
 }
 
+/// `t` without its message counts: what a trace of format version 1 or 2 holds.
+render::Trace without_counts(render::Trace t) {
+  t.messages_in_flight.clear();
+  t.give_ups.clear();
+  return t;
+}
+
 /// `t` in format version 1 (before removals): the state bytes in the old layout, four sections.
 std::string version_one_bytes(const render::Trace& t) {
-  const std::string v2 = render::encode_trace(t);
+  const std::string v2 = render::encode_trace(without_counts(t));
   // the header and body of version 2, as written
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
@@ -265,7 +275,91 @@ TEST(Trace, ReadsTracesOfFormatVersionOne) {
   const Recorded r = record(sc);
   const render::Trace old = render::decode_trace(version_one_bytes(r.trace), "old.trace");
   EXPECT_FALSE(old.has_removals);
+  EXPECT_FALSE(old.has_counts());
   expect_replays_exactly(old, r.truth, "version 1");
+}
+
+TEST(Trace, WritesVersionThreeAndReadsAndRewritesVersionTwo) {
+  world::Scenario sc = sim::square_scenario(7, params("communicative", 6, 2, 3));
+  sc.disassemble = true;  // removals: version 2's addition
+  const Recorded r = record(sc);
+  const std::string v3 = render::encode_trace(r.trace);
+  EXPECT_EQ(v3[8], 3);
+  // a trace without the counts is version 2: it reads back the same, still without them
+  const std::string v2 = render::encode_trace(without_counts(r.trace));
+  EXPECT_EQ(v2[8], 2);
+  const render::Trace old = render::decode_trace(v2, "old.trace");
+  EXPECT_FALSE(old.has_counts());
+  EXPECT_TRUE(old.has_removals);
+  expect_replays_exactly(old, r.truth, "version 2");
+  EXPECT_EQ(render::encode_trace(old), v2);
+  // its series lacks the two columns, which the CSV leaves empty
+  const std::vector<std::string_view> missing = render::missing_series_columns(old);
+  EXPECT_EQ(missing, (std::vector<std::string_view>{"messages_in_flight", "give_ups"}));
+  EXPECT_TRUE(render::missing_series_columns(render::decode_trace(v3)).empty());
+  const std::string csv = experiments::series_csv(render::series_from_trace(old, 1000), {}, missing);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "step,blocks,sites,robots_carrying,robots_waiting,messages_in_flight,give_ups");
+  const std::size_t first = csv.find('\n') + 1;
+  const std::string row0 = csv.substr(first, csv.find('\n', first) - first);
+  EXPECT_EQ(std::count(row0.begin(), row0.end(), ','), 6) << row0;
+  EXPECT_EQ(row0.substr(row0.size() - 2), ",,") << row0;
+}
+
+/// The run's own series (experiments::SeriesRecorder) beside its trace's, through the file format.
+void expect_series_of_trace_is_the_runs(const world::Scenario& sc, const std::string& what, bool& messages,
+                                        bool& give_ups) {
+  world::World w = sim::make_world(sc);
+  render::TraceRecorder recorder;
+  experiments::SeriesRecorder series(1);
+  sim::Observer* observers[] = {&recorder, &series};
+  (void)experiments::run(sc, w, observers);
+  const render::Trace t = render::decode_trace(render::encode_trace(recorder.finish("test", {})));
+  ASSERT_TRUE(t.has_counts()) << what;
+  const std::vector<experiments::SeriesRow> got = render::series_from_trace(t, 1);
+  ASSERT_EQ(got.size(), series.rows().size()) << what;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(got[i], series.rows()[i]) << what << " row " << i;
+    messages = messages || got[i].messages_in_flight > 0;
+    give_ups = give_ups || got[i].give_ups > 0;
+  }
+}
+
+TEST(Trace, HoldsMessagesInFlightAndGiveUpsAtEveryFrameAsTheRunCountsThem) {
+  bool messages = false;
+  bool give_ups = false;
+  // messages delivered at once and a few steps on, crowds that give up, inert blocks, caches,
+  // slow attachment and a disassembly
+  for (const int delay : {0, 1, 3}) {
+    world::Scenario sc = sim::square_scenario(11, params("communicative", 40, delay, 4));
+    sc.params.give_up_steps = 8;
+    expect_series_of_trace_is_the_runs(sc, "delay " + std::to_string(delay), messages, give_ups);
+  }
+  world::Scenario inert = sim::square_scenario(9, params("inert", 20, 1, 2));
+  expect_series_of_trace_is_the_runs(inert, "inert", messages, give_ups);
+  world::Scenario caches = sim::square_scenario(9, params("communicative", 12, 1, 5));
+  caches.params.caches = 2;
+  caches.params.attach_time = 2;
+  expect_series_of_trace_is_the_runs(caches, "caches", messages, give_ups);
+  world::Scenario apart = sim::square_scenario(7, params("communicative", 6, 2, 11));
+  apart.disassemble = true;
+  expect_series_of_trace_is_the_runs(apart, "disassembly", messages, give_ups);
+  // the comparison says something
+  EXPECT_TRUE(messages);
+  EXPECT_TRUE(give_ups);
+}
+
+TEST(Trace, RefusesMessageAndGiveUpCountsOutOfRange) {
+  const world::Scenario sc = sim::square_scenario(5, params("communicative", 3, 1, 1));
+  render::Trace t = record(sc).trace;
+  for (const std::int64_t bad : {std::int64_t{-1}, (std::int64_t{1} << 53) + 1}) {
+    render::Trace m = t;
+    m.messages_in_flight.back() = bad;
+    EXPECT_THROW((void)render::decode_trace(render::encode_trace(m)), render::TraceError) << bad;
+    render::Trace g = t;
+    g.give_ups.back() = bad;
+    EXPECT_THROW((void)render::decode_trace(render::encode_trace(g)), render::TraceError) << bad;
+  }
 }
 
 // the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the

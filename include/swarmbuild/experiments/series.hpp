@@ -3,7 +3,7 @@
 /// Per-step data of a run (`run --series`, a sweep's `series = true`, Python's World.series()):
 /// an observer that samples the world every K steps (and at the last step) into rows of the
 /// columns below. The same columns come from a recorded trace (`replay --series`), as far as
-/// the trace holds them (series_from_trace in render/).
+/// the trace holds them (series_from_trace in render/: all of them from format version 3 on).
 
 #include <cstdint>
 #include <span>
@@ -56,8 +56,10 @@ void for_each_series_column(R& row, F&& f) {
 }
 
 /// The rows as CSV: a header, then one line a row. `columns` picks columns by name, in the
-/// order of the table (empty: all).
-[[nodiscard]] std::string series_csv(std::span<const SeriesRow> rows, std::span<const std::string_view> columns = {});
+/// order of the table (empty: all); the cells of the columns named in `blank` are left empty
+/// (the source does not hold them: pandas reads NaN, R reads NA).
+[[nodiscard]] std::string series_csv(std::span<const SeriesRow> rows, std::span<const std::string_view> columns = {},
+                                     std::span<const std::string_view> blank = {});
 
 /// Whether the robot phase counts as still on its way for robots_waiting.
 [[nodiscard]] bool series_moving_phase(world::RobotPhase p);

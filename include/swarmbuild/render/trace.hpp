@@ -20,9 +20,10 @@
 
 namespace swarmbuild::render {
 
-/// The trace format's version written; decode_trace() reads it and version 1 (before removals:
-/// its robot state bytes are read into version 2's layout).
-inline constexpr int kTraceVersion = 2;
+/// The trace format's version written; decode_trace() reads it, version 2 (before the per-frame
+/// messages in flight and give-ups) and version 1 (before removals: its robot state bytes are read
+/// into version 2's layout).
+inline constexpr int kTraceVersion = 3;
 
 /// A block attached during the run (the marker is block 0, frame 0, no robot), by world id.
 struct BlockEvent {
@@ -84,6 +85,14 @@ struct Trace {
   /// Some block was removed during the run (§7).
   bool has_removals = false;
 
+  /// Block-to-block messages not yet delivered, and give-ups so far (§4.1), at each frame, as
+  /// experiments::SeriesRecorder counts them. Version 3; empty in a trace read from version 1 or 2.
+  std::vector<std::int64_t> messages_in_flight;
+  std::vector<std::int64_t> give_ups;
+
+  /// The trace holds messages_in_flight and give_ups (version 3 on).
+  [[nodiscard]] bool has_counts() const { return !messages_in_flight.empty(); }
+
   /// The step of the last frame (the run's step count).
   [[nodiscard]] std::int64_t last_step() const { return frames - 1; }
   /// Block `b` is in the structure at frame `f`.
@@ -98,7 +107,9 @@ class TraceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The trace as file bytes: "SWBTRACE", version, header JSON, deflated body.
+/// The trace as file bytes: "SWBTRACE", version, header JSON, deflated body. A trace without
+/// message counts (read from version 1 or 2) is written as version 2, which lacks them too.
+/// Precondition: with message counts, one of each per frame.
 [[nodiscard]] std::string encode_trace(const Trace& t);
 
 /// Reads bytes written by encode_trace(). Throws TraceError (naming `where`) when they are not.

@@ -36,6 +36,7 @@ class TraceRecorder final : public sim::Observer {
   void record_blocks(const world::World& w);
   void record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new, bool changed);
   void record_sites(const world::Scenario& sc, const world::World& w, bool changed);
+  void record_counts(const world::World& w);
   void diff_side(const world::World& w, std::uint32_t b);
   void touch(std::uint32_t b);
   void frontier_add(lattice::Cell c);
