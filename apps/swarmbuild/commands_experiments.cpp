@@ -218,9 +218,10 @@ int command_faults(const FaultsCliOptions& c) {
 void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
   cmd.add_option("CONFIG", o.config, "Sweep config (TOML; docs/reproduce.md, examples/sweeps/)")->required();
   cmd.add_option("--out", o.out, "Folder for results.csv and sweep.json")->check(non_empty());
-  cmd.add_option("--set", o.set,
-                 "Override the config: KEY=VALUE (runs, seed, a target or a parameter; a list like robots=[1,5] "
-                 "sweeps it); repeatable")
+  cmd.add_option(
+         "--set", o.set,
+         "Override the config: KEY=VALUE (runs, seed, series, series_every, a target or a parameter; a list like "
+         "robots=[1,5] sweeps it); repeatable")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.add_flag("--dry-run", o.dry_run, "List the grid's points and the run count, and run nothing");

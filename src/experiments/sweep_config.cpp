@@ -214,8 +214,23 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
         cfg.seed = static_cast<std::uint64_t>(n);
       continue;
     }
+    // the per-step data, as the file's top-level series and series_every
+    if (key == "series") {
+      if (!node.is_boolean()) fail(at, "series: expected true or false");
+      cfg.series = node.as_boolean()->get();
+      continue;
+    }
+    if (key == "series_every") {
+      if (!node.is_integer()) fail(at, "series_every: expected an integer");
+      const std::int64_t every = node.as_integer()->get();
+      if (every < 1 || every > 1'000'000'000'000)
+        fail(at, fmt::format("series_every: {} is out of range 1..1000000000000", every));
+      cfg.series_every = every;
+      continue;
+    }
     const Key* spec = find_key(key);
-    if (!spec) fail(at, "unknown parameter '" + key + "' (known: runs, seed, " + known_names() + ")");
+    if (!spec)
+      fail(at, "unknown parameter '" + key + "' (known: runs, seed, series, series_every, " + known_names() + ")");
     std::erase_if(grid, [&](const auto& g) { return g.first == key; });
     fixed.erase(key);
     if (const toml::array* list = node.as_array()) {

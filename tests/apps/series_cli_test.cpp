@@ -177,4 +177,41 @@ TEST_F(SeriesCli, ASweepWithSeriesWritesAFilePerRunAndTheSameResults) {
   }
 }
 
+TEST_F(SeriesCli, SetSeriesOnTheCommandLineIsTheConfigsSeries) {
+  const std::string config = "runs = 2\nseed = 3\n[target]\nsquare = 7\n[grid]\nrobots = [1, 4]\n";
+  std::ofstream(dir_ / "plain.toml") << config;
+  std::ofstream(dir_ / "series.toml") << "series = true\nseries_every = 10\n" << config;
+  ASSERT_EQ(run("sweep series.toml --out file --threads 2 --quiet").status, 0);
+  const Result r = run("sweep plain.toml --out set --set series=true --set series_every=10 --threads 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // the same files, byte for byte: results, the manifest's series keys and every run's series
+  EXPECT_EQ(swarmbuild::testing::read_file(dir_ / "file" / "results.csv"),
+            swarmbuild::testing::read_file(dir_ / "set" / "results.csv"));
+  const nlohmann::json manifest = nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "set" / "sweep.json"));
+  EXPECT_EQ(manifest["config"]["series"], true);
+  EXPECT_EQ(manifest["config"]["series_every"], 10);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "file")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("series-", 0) != 0) continue;
+    ++files;
+    EXPECT_EQ(swarmbuild::testing::read_file(entry.path()), swarmbuild::testing::read_file(dir_ / "set" / name))
+        << name;
+  }
+  EXPECT_EQ(files, 4);
+  // and off again: --set series=false over the file's series = true
+  ASSERT_EQ(run("sweep series.toml --out off --set series=false --threads 2 --quiet").status, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "off" / "series-0-0.csv"));
+}
+
+TEST_F(SeriesCli, SetSeriesRefusesValuesThatAreNotOnesInOneLine) {
+  std::ofstream(dir_ / "plain.toml") << "runs = 1\n[target]\nsquare = 5\n";
+  expect_error(run("sweep plain.toml --out o --set series=3 --quiet"), "series: expected true or false");
+  expect_error(run("sweep plain.toml --out o --set series=yes --quiet"), "series: expected true or false");
+  expect_error(run("sweep plain.toml --out o --set series=true --set series_every=0 --quiet"),
+               "series_every: 0 is out of range");
+  expect_error(run("sweep plain.toml --out o --set series_every=two --quiet"), "series_every: expected an integer");
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "results.csv"));
+}
+
 }  // namespace
