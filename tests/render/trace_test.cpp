@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "support/test_support.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
@@ -362,19 +363,29 @@ TEST(Trace, RefusesMessageAndGiveUpCountsOutOfRange) {
   }
 }
 
+/// The format version a trace file names (the four bytes after SWBTRACE).
+int trace_file_version(const std::filesystem::path& path) {
+  const std::string bytes = swarmbuild::testing::read_file(path);
+  return bytes.size() < 12 ? -1 : static_cast<std::uint8_t>(bytes[8]) | static_cast<std::uint8_t>(bytes[9]) << 8;
+}
+
 // the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the
-// header checks; after a change of the format, record them again with `swarmbuild run --trace`
+// header checks, of every format version read (v1-*, v2-*: older ones); after a change of the
+// format, record new ones with `swarmbuild run --trace` and keep the old
 TEST(Trace, TheFuzzersSeedTracesDecodeAndPlay) {
   int seen = 0;
+  std::set<int> versions;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(SWARMBUILD_SOURCE_DIR) + "/fuzz/corpus/trace")) {
     ++seen;
+    versions.insert(trace_file_version(entry.path()));
     const render::Trace t = render::read_trace_file(entry.path().string());
     render::TracePlayer player(t);
     EXPECT_NO_THROW(player.seek(t.last_step())) << entry.path();
     EXPECT_LT(std::filesystem::file_size(entry.path()), 8192U) << entry.path();
   }
   EXPECT_GE(seen, 3);
+  EXPECT_EQ(versions, (std::set<int>{1, 2, render::kTraceVersion}));
 }
 
 }  // namespace
