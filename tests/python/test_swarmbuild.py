@@ -171,6 +171,25 @@ class WorldTest(unittest.TestCase):
         for k in s:
             self.assertEqual([int(r[k]) for r in rows], s[k].tolist(), k)
 
+    def test_a_traces_replayed_series_is_the_worlds_stepped_in_pieces(self):
+        # all seven columns, messages in flight and give-ups too (trace format version 3)
+        with tempfile.TemporaryDirectory() as d:
+            trace, path = os.path.join(d, "t.swbtrace"), os.path.join(d, "s.csv")
+            subprocess.run([BINARY, "run", "--square", "11", "--robots", "40", "--seed", "4", "--give-up-steps", "8",
+                            "--trace", trace, "--quiet"], check=True)
+            subprocess.run([BINARY, "replay", trace, "--series", path, "--series-every", "7", "--quiet"], check=True)
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+        w = swarmbuild.World(square=11, robots=40, seed=4, give_up_steps=8, series_every=7)
+        while not w.step(5):
+            pass
+        s = w.series()
+        self.assertEqual(list(rows[0]), list(s))
+        for k in s:
+            self.assertEqual([int(r[k]) for r in rows], s[k].tolist(), k)
+        self.assertGreater(s["give_ups"][-1], 0)
+        self.assertGreater(s["messages_in_flight"].max(), 0)
+
     def test_bad_world_keywords(self):
         for kw, needle in [(dict(square=9, series_every=0), "series_every"),
                            (dict(square=9, controller=3), "controller"),
