@@ -32,7 +32,8 @@ std::vector<experiments::SeriesRow> series_from_trace(const Trace& t, std::int64
             before[i].pos == r.pos)
           ++row.robots_waiting;
       }
-      if (static_cast<std::size_t>(f) < t.messages_in_flight.size() && static_cast<std::size_t>(f) < t.give_ups.size()) {
+      if (static_cast<std::size_t>(f) < t.messages_in_flight.size() &&
+          static_cast<std::size_t>(f) < t.give_ups.size()) {
         row.messages_in_flight = t.messages_in_flight[static_cast<std::size_t>(f)];
         row.give_ups = t.give_ups[static_cast<std::size_t>(f)];
       }
