@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "swarmbuild/world/rules.hpp"
+
 namespace swarmbuild::world {
 
 namespace {
@@ -110,6 +112,18 @@ std::string text_param_problem(std::string_view name, std::string_view value) {
     const std::string problem = parse_replacements(value);
     return problem.empty() ? problem : fmt::format("{}: {}", name, problem);
   }
+  // the parameters that name one of a few rules (world/rules.hpp)
+  const auto choice = [&](const auto& known) -> std::string {
+    std::string list;
+    for (const std::string_view k : known) {
+      if (value == k) return {};
+      list += fmt::format("{}{}", list.empty() ? "" : ", ", k);
+    }
+    return fmt::format("{}: unknown rule '{}' (known: {})", name, value, list);
+  };
+  if (name == "approach_path") return choice(kApproachPathNames);
+  if (name == "give_up_rule") return choice(kGiveUpRuleNames);
+  if (name == "inert_fence") return choice(kInertFenceNames);
   if (name != "lose_robots" && name != "freeze_robots") return {};
   const std::string problem = parse_fault_at(value);
   return problem.empty() ? problem : fmt::format("{}: {}", name, problem);

@@ -84,6 +84,26 @@ TEST(ParamTable, CanonicalTextKeepsTheSeedsOfEarlierSweeps) {
   EXPECT_EQ(canonical_text(p).find("seed"), std::string::npos) << "the seed is not part of a point";
 }
 
+TEST(ParamTable, TheUnstatedRulesTakeOnlyTheirNamedOptionsAndDefaultToTodaysBehaviour) {
+  Params p;
+  EXPECT_EQ(p.approach_path, "line");
+  EXPECT_EQ(p.give_up_rule, "linear");
+  EXPECT_EQ(p.inert_fence, "passed");
+  // the defaults stay out of the canonical text, so earlier sweeps keep their seeds
+  EXPECT_EQ(canonical_text(p).find("approach_path"), std::string::npos);
+  EXPECT_EQ(set_param(p, "approach_path", ParamValue{std::string("random_manhattan")}), "");
+  EXPECT_EQ(p.approach_path, "random_manhattan");
+  EXPECT_NE(canonical_text(p).find("approach_path=random_manhattan;"), std::string::npos);
+  EXPECT_EQ(set_param(p, "approach_path", ParamValue{std::string("zigzag")}),
+            "approach_path: unknown rule 'zigzag' (known: line, axis_first, larger_first, random_manhattan)");
+  EXPECT_EQ(set_param(p, "give_up_rule", ParamValue{std::string("ahead_blocked")}), "");
+  EXPECT_EQ(set_param(p, "give_up_rule", ParamValue{std::string("never")}),
+            "give_up_rule: unknown rule 'never' (known: linear, fixed, ahead_blocked)");
+  EXPECT_EQ(set_param(p, "inert_fence", ParamValue{std::string("ignored")}), "");
+  EXPECT_EQ(set_param(p, "inert_fence", ParamValue{std::string("")}),
+            "inert_fence: unknown rule '' (known: passed, ignored)");
+}
+
 TEST(ParamTable, RangesPrintExactly) {
   EXPECT_EQ(find_param("robots")->range_text(), "1..100000");
   EXPECT_EQ(find_param("seed")->range_text(), "0..18446744073709551615");

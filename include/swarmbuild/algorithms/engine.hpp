@@ -32,6 +32,7 @@
 #include "swarmbuild/world/faults.hpp"
 #include "swarmbuild/world/observer.hpp"
 #include "swarmbuild/world/physics.hpp"
+#include "swarmbuild/world/rules.hpp"
 
 namespace swarmbuild::algorithms {
 
@@ -80,6 +81,30 @@ inline int greedy_moves(Cell p, Cell origin, Cell goal, Dir out[2]) {
   return 2;
 }
 
+/// The moves toward the marker of approach path `path` from `p` (entered at `origin`), best
+/// first: line is greedy_moves; the others prefer x (axis_first), the larger coordinate
+/// difference (larger_first, x on a tie) or a random axis (random_manhattan, one draw of `rng`
+/// while both axes reduce the distance), the other reducing move second.
+inline int approach_moves(world::ApproachPath path, Cell p, Cell origin, world::Rng& rng, Dir out[2]) {
+  if (path == world::ApproachPath::line) return greedy_moves(p, origin, Cell{0, 0}, out);
+  const int ddx = -p.x;
+  const int ddy = -p.y;
+  const Dir mx = toward_x(ddx);
+  const Dir my = toward_y(ddy);
+  int n = 0;
+  if (ddx == 0 || ddy == 0) {
+    if (ddx != 0) out[n++] = mx;
+    if (ddy != 0) out[n++] = my;
+    return n;
+  }
+  const bool x_first = path == world::ApproachPath::axis_first     ? true
+                       : path == world::ApproachPath::larger_first ? std::abs(ddx) >= std::abs(ddy)
+                                                                   : rng.below(2) == 0;
+  out[0] = x_first ? mx : my;
+  out[1] = x_first ? my : mx;
+  return 2;
+}
+
 inline bool free_cell(const World& w, Cell c) { return !w.has_block(c) && !w.has_robot(c) && !w.is_cache(c); }
 
 /// free_cell() for the neighbour in direction `d`, read from a view taken since nothing moved.
@@ -117,7 +142,9 @@ class StepRunner {
         w_(w),
         obs_(obs),
         near_structure_(w.structure_bounds().grown(1)),
-        sense_target_(alg.senses_target() && sc.target.bounded()) {}
+        sense_target_(alg.senses_target() && sc.target.bounded()),
+        approach_path_(world::rule_of<world::ApproachPath>(sc.params.approach_path, world::kApproachPathNames)),
+        give_up_rule_(world::rule_of<world::GiveUpRule>(sc.params.give_up_rule, world::kGiveUpRuleNames)) {}
 
   void act(RobotId id) {
     Robot& r = w_.robots[id.value];
@@ -214,12 +241,22 @@ class StepRunner {
     r.phase = RobotPhase::approach;
   }
 
-  /// A robot that cannot move: count the steps, and maybe give up and leave (§4.1).
-  void blocked(RobotId id) {
+  /// A robot that cannot move into `ahead`: count the steps, and maybe give up and leave (§4.1,
+  /// by give_up_rule).
+  void blocked(RobotId id, Cell ahead) {
     Robot& r = w_.robots[id.value];
+    // ahead_blocked: a step counts only when the robot in the way is stuck too
+    if (give_up_rule_ == world::GiveUpRule::ahead_blocked) {
+      const RobotId other = w_.robot_at(ahead);
+      if (other.valid() && w_.robots[other.value].stuck == 0) return;
+    }
     ++r.stuck;
     const double scale = sc_.params.give_up_steps;
     if (scale <= 0.0) return;
+    if (give_up_rule_ == world::GiveUpRule::fixed) {
+      if (static_cast<double>(r.stuck) >= scale) leave(id);
+      return;
+    }
     const double p = std::min(1.0, static_cast<double>(r.stuck) / scale);
     if (w_.rng.uniform() >= p) return;
     leave(id);
@@ -239,14 +276,14 @@ class StepRunner {
     if (!near_structure_.contains(r.pos)) {
       // more than one cell beyond the structure's box: no block in sight, so the full view
       // would say no more than whether the next cell holds a robot or a cache
-      Dir moves[2];
-      const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
+      Dir moves[2]{};
+      const int n = approach_moves(approach_path_, r.pos, r.origin, w_.rng, moves);
       for (int i = 0; i < n; ++i) {
         if (!w_.try_move_robot(id, moves[i])) continue;
         moved(r);
         return;
       }
-      blocked(id);
+      blocked(id, neighbour(r.pos, moves[0]));
       return;
     }
     const LocalView view = look(r);
@@ -263,8 +300,8 @@ class StepRunner {
         seek(id);
       return;
     }
-    Dir moves[2];
-    const int n = greedy_moves(r.pos, r.origin, Cell{0, 0}, moves);
+    Dir moves[2]{};
+    const int n = approach_moves(approach_path_, r.pos, r.origin, w_.rng, moves);
     for (int i = 0; i < n; ++i) {
       if (!free_in(view, moves[i])) continue;
       [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, moves[i]);
@@ -272,7 +309,7 @@ class StepRunner {
       moved(r);
       return;
     }
-    blocked(id);
+    blocked(id, neighbour(r.pos, moves[0]));
   }
 
   /// The algorithm's robot rule at the current perimeter cell, then one counter-clockwise move.
@@ -302,7 +339,7 @@ class StepRunner {
     // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
     if (!free_in(view, d)) {
-      blocked(id);
+      blocked(id, neighbour(r.pos, d));
       return;
     }
     [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, d);
@@ -488,7 +525,7 @@ class StepRunner {
       return;
     }
     const LocalView view = look(r);
-    Dir moves[2];
+    Dir moves[2]{};
     const int n = greedy_moves(r.pos, r.wall_mode ? r.pos : r.origin, goal, moves);
     const bool may_leave_wall = !r.wall_mode || dist < r.wall_start_distance ||
                                 r.wall_steps > 8 * (w_.structure_bounds().width() + w_.structure_bounds().height() + 4);
@@ -508,7 +545,7 @@ class StepRunner {
         return;
       }
       if (!wall) {
-        blocked(id);
+        blocked(id, neighbour(r.pos, moves[0]));
         return;
       }
       if (!r.wall_mode) {
@@ -521,7 +558,7 @@ class StepRunner {
     const Dir d = algorithms::perimeter_move(view, r.heading);
     const Cell to = neighbour(r.pos, d);
     if (!free_cell(w_, to)) {
-      blocked(id);
+      blocked(id, to);
       return;
     }
     w_.move_robot(id, to);
@@ -538,6 +575,8 @@ class StepRunner {
   lattice::Box near_structure_;
   /// Robots sense the target's edge (the algorithm asks for it and the target is finite).
   bool sense_target_;
+  world::ApproachPath approach_path_;
+  world::GiveUpRule give_up_rule_;
   double bounded_radius_ = -1.0;
 };
 

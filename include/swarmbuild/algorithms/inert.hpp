@@ -8,6 +8,7 @@
 #include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
+#include "swarmbuild/world/rules.hpp"
 
 namespace swarmbuild::algorithms::inert {
 
@@ -21,12 +22,15 @@ struct Memory {
 
 /// Applies Algorithm 1's corner rule at the robot's cell, once per cell visited.
 /// Cells outside the fence of a fenced build are never attachment sites; a left corner there
-/// still counts as a left corner passed (the fence plays the role of the structure's edge).
-[[nodiscard]] Decision decide(const LocalView& view, Dir heading, Memory& memory);
+/// still counts as a left corner passed (the fence plays the role of the structure's edge), or
+/// with `fence` ignored is forgotten at once (the paper does not say; docs/reproduce.md).
+[[nodiscard]] Decision decide(const LocalView& view, Dir heading, Memory& memory,
+                              world::InertFence fence = world::InertFence::passed);
 
 /// Every cell where a robot following the perimeter could legally attach by Algorithm 1 now
 /// (Fig. 9, Fig. 11): the right corners, and the left corners whose previous corner on the
-/// counter-clockwise tour of the outer perimeter is a left corner, inside the fence if any.
+/// counter-clockwise tour of the outer perimeter is a left corner (one inside the fence, with
+/// sc.params.inert_fence ignored), inside the fence if any.
 [[nodiscard]] std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::World& w);
 
 /// The controller, as registered (algorithms/registry.hpp).

@@ -34,7 +34,8 @@ struct FaultAt {
 [[nodiscard]] std::string parse_replacements(std::string_view text, std::vector<Replacement>* out = nullptr);
 
 /// The problem with text parameter `name` holding `value` ("" when fine): lose_robots and
-/// freeze_robots must be empty or F@T, replace empty or X,Y@T;.... Other text parameters are checked elsewhere (the
+/// freeze_robots must be empty or F@T, replace empty or X,Y@T;..., approach_path, give_up_rule and
+/// inert_fence one of their rules (world/rules.hpp). Other text parameters are checked elsewhere (the
 /// algorithm by the registry).
 [[nodiscard]] std::string text_param_problem(std::string_view name, std::string_view value);
 

@@ -62,7 +62,18 @@
     "replaced; if none is there yet, the block that lands there later is; repeatable (or joined with ';')")           \
   X(double, repair_removers, 0.5, 0, 1, "",                                                                           \
     "During a repair, the share of robots setting out for the structure that come empty-handed to take the "         \
-    "quadrant away (§7.2)")
+    "quadrant away (§7.2)")                                                                                       \
+  X(std::string, approach_path, "line", 0, 0, "",                                                                     \
+    "How a robot moves toward the marker's signal (the paper does not say; docs/reproduce.md): line (a digital "    \
+    "straight line), axis_first (along x, then y), larger_first (the larger coordinate difference first) or "      \
+    "random_manhattan (a random axis that reduces the distance, each move)")                                       \
+  X(std::string, give_up_rule, "linear", 0, 0, "",                                                                    \
+    "How a blocked robot gives up (§4.1; docs/reproduce.md): linear (probability min(1, k/give_up_steps) a step), " \
+    "fixed (after give_up_steps steps blocked) or ahead_blocked (as linear, counting only steps in which the robot " \
+    "in the way is blocked too)")                                                                                     \
+  X(std::string, inert_fence, "passed", 0, 0, "",                                                                     \
+    "Algorithm 1 on a fenced target: a left corner outside the fence counts as passed (passed) or is ignored "      \
+    "(ignored; docs/reproduce.md)")
 // clang-format on
 
 namespace swarmbuild::world {

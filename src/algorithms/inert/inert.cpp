@@ -7,13 +7,14 @@
 
 namespace swarmbuild::algorithms::inert {
 
-Decision decide(const LocalView& view, Dir heading, Memory& memory) {
+Decision decide(const LocalView& view, Dir heading, Memory& memory, world::InertFence fence) {
   const Corner corner = corner_at(view, heading);
   // attach at a right corner, or at a left corner that follows a left corner
   const bool site = corner == Corner::right || (corner == Corner::left && memory.passed_left_corner);
   if (site && !view.here_fenced_out()) return Decision::attach;
   // otherwise remember passing a left corner and keep following the perimeter
-  if (corner == Corner::left) memory.passed_left_corner = true;
+  if (corner == Corner::left && (fence == world::InertFence::passed || !view.here_fenced_out()))
+    memory.passed_left_corner = true;
   return Decision::move;
 }
 
@@ -45,11 +46,13 @@ std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::Worl
     heading = d;
     if (p == start && heading == Dir::east) break;
   }
-  // right corners always; left corners right after a left corner
+  // right corners always; left corners right after a left corner (inside the fence, if so ruled)
+  const bool ignore_fenced =
+      world::rule_of<world::InertFence>(sc.params.inert_fence, world::kInertFenceNames) == world::InertFence::ignored;
   for (std::size_t i = 0; i < corners.size(); ++i) {
     const Seen& c = corners[i];
     const Seen& prev = corners[(i + corners.size() - 1) % corners.size()];
-    const bool ok = c.corner == Corner::right || prev.corner == Corner::left;
+    const bool ok = c.corner == Corner::right || (prev.corner == Corner::left && (!ignore_fenced || !prev.fenced_out));
     if (ok && !c.fenced_out) out.push_back(c.cell);
   }
   std::sort(out.begin(), out.end());
@@ -83,7 +86,9 @@ class Inert final : public Algorithm {
     if (r.evaluated_here) return Action::follow;
     r.evaluated_here = true;
     Memory mem{r.passed_left_corner};
-    const Decision d = decide(turn.view, r.heading, mem);
+    const Decision d =
+        decide(turn.view, r.heading, mem,
+               world::rule_of<world::InertFence>(turn.scenario.params.inert_fence, world::kInertFenceNames));
     r.passed_left_corner = mem.passed_left_corner;
     return d == Decision::attach ? Action::attach : Action::follow;
   }

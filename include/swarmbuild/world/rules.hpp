@@ -1,0 +1,72 @@
+#pragma once
+/// \file
+/// The rules the paper leaves unstated, each a text run parameter of the one table (params.hpp)
+/// read here once: how a robot moves toward the marker (approach_path), how a blocked robot gives
+/// up (give_up_rule, §4.1) and what Algorithm 1 makes of a left corner outside the fence
+/// (inert_fence). docs/reproduce.md says what the paper says, or does not, about each.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace swarmbuild::world {
+
+/// How a robot moves toward the marker's signal through empty space.
+enum class ApproachPath : std::uint8_t {
+  /// A digital straight line from where it entered (the simulator's default).
+  line,
+  /// Along the x axis until level with the marker, then along y.
+  axis_first,
+  /// The larger coordinate difference first; on a tie the x move (a staircase once they are equal).
+  larger_first,
+  /// Each move a random axis that reduces the distance (x or y with probability 1/2 each while both do).
+  random_manhattan,
+};
+inline constexpr std::array<std::string_view, 4> kApproachPathNames = {"line", "axis_first", "larger_first",
+                                                                       "random_manhattan"};
+
+/// How a blocked robot gives up and leaves (§4.1's remedy for gridlock).
+enum class GiveUpRule : std::uint8_t {
+  /// After k steps blocked it leaves with probability min(1, k / give_up_steps) a step.
+  linear,
+  /// It leaves once it has been blocked give_up_steps steps in a row.
+  fixed,
+  /// As linear, but a step counts only when the robot in its way is blocked too.
+  ahead_blocked,
+};
+inline constexpr std::array<std::string_view, 3> kGiveUpRuleNames = {"linear", "fixed", "ahead_blocked"};
+
+/// Algorithm 1 on a fenced target: what a left corner outside the fence does to the memory.
+enum class InertFence : std::uint8_t {
+  /// It counts as a left corner passed, so the next left corner is a site.
+  passed,
+  /// It is ignored: the robot remembers nothing.
+  ignored,
+};
+inline constexpr std::array<std::string_view, 2> kInertFenceNames = {"passed", "ignored"};
+
+/// Reads `text` as one of `names` into `out` (the enum with those names in order); false if none.
+template <class E, std::size_t N>
+[[nodiscard]] constexpr bool parse_rule(std::string_view text, const std::array<std::string_view, N>& names, E& out) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (names[i] == text) {
+      out = static_cast<E>(i);
+      return true;
+    }
+  return false;
+}
+
+/// The rule's name.
+template <class E, std::size_t N>
+[[nodiscard]] constexpr std::string_view rule_name(E rule, const std::array<std::string_view, N>& names) {
+  return names[static_cast<std::size_t>(rule)];
+}
+
+/// The rule named by a valid parameter value (set_param has checked it; anything else: the first).
+template <class E, std::size_t N>
+[[nodiscard]] constexpr E rule_of(std::string_view text, const std::array<std::string_view, N>& names) {
+  E out{};
+  return parse_rule(text, names, out) ? out : E{};
+}
+
+}  // namespace swarmbuild::world
