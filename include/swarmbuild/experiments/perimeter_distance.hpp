@@ -12,24 +12,35 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/lattice/cell.hpp"
+#include "swarmbuild/shape/shape.hpp"
 #include "swarmbuild/sim/observer.hpp"
+#include "swarmbuild/world/rules.hpp"
 #include "swarmbuild/world/scenario.hpp"
 #include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::experiments {
 
-/// The path a robot takes from its entry point toward the marker, for the D(n) experiment.
-enum class Approach : std::uint8_t {
-  /// The simulator's own approach (sim/step.cpp): a digital straight line toward the marker.
-  line,
-  /// Along the x axis until level with the marker, then along y (an alternative kept to study
-  /// how much D(n) depends on the approach; docs/reproduce.md).
-  axis_first,
-};
+/// The path a robot takes from its entry point toward the marker, for the D(n) experiment: the
+/// run parameter approach_path's rules (world/rules.hpp), so the robots of Fig. 10 and 11 can
+/// take the same paths.
+using Approach = world::ApproachPath;
 [[nodiscard]] const char* to_string(Approach a);
-/// Parses "line" or "axis_first"; false on anything else.
+/// Parses "line", "axis_first", "larger_first" or "random_manhattan"; false on anything else.
 [[nodiscard]] bool parse_approach(std::string_view text, Approach& out);
+
+/// The D(n) experiment's target: unbounded growth, or a finite shape for communicative blocks
+/// (inert structures always grow without bound, as in the paper).
+struct DnTarget {
+  /// As given: "unbounded", "square:S", "disc:R" or a shape file's path.
+  std::string text = "unbounded";
+  shape::Shape shape = shape::Shape::unbounded();
+};
+/// Reads `text` into `out`: "unbounded", "square:S" (S odd, 3..4095), "disc:R" (the cells within
+/// R of the marker, R 1..2000) or a shape file read by `load` (nullptr: files refused). Returns the
+/// problem, without the option's name, or "".
+[[nodiscard]] std::string parse_dn_target(const std::string& text, const ShapeLoader& load, DnTarget& out);
 
 /// The conditions of one D(n) run.
 struct DnOptions {
@@ -39,13 +50,18 @@ struct DnOptions {
   /// Radius of the entry circle (clamped up to just beyond the structure, as in the simulator).
   double radius = 1e6;
   Approach approach = Approach::line;
+  /// The communicative structure's target (inert blocks grow without bound whatever it is); D is
+  /// measured while the structure is not complete, so at most for n = 1 .. target size - 1.
+  shape::Shape target = shape::Shape::unbounded();
   /// Steps per block-to-block message hop (communicative blocks).
   int message_delay = 1;
-  /// Really walk the robot in from the circle through sim::step (slow for a large radius;
-  /// only Approach::line). Otherwise the empty-space approach is fast-forwarded: the robot is
-  /// put on its own path at the first cell that touches the structure, after the messages in
-  /// flight have been delivered (they would be, long before a robot from a large circle
-  /// arrives). Both give the same D for a radius larger than the structure's rows.
+  /// Really walk the robot in from the circle through sim::step, on the path of run parameter
+  /// approach_path (slow for a large radius). Otherwise the empty-space approach is
+  /// fast-forwarded: the robot is put on its own path at the first cell that touches the
+  /// structure, after the messages in flight have been delivered (they would be, long before a
+  /// robot from a large circle arrives). Both give the same D for a radius larger than the
+  /// structure's rows: run for run for the deterministic paths, in distribution for
+  /// random_manhattan (whose draws come from another stream when fast-forwarded).
   bool walk = false;
 };
 
@@ -66,7 +82,16 @@ struct DnSample {
 
 /// The first cell of the approach from `entry` toward the marker that touches the structure
 /// of `w` (a block on one of its four sides). Precondition: `entry` holds no block and lies
-/// outside the structure's bounding box grown by one.
-[[nodiscard]] lattice::Cell approach_contact(const world::World& w, lattice::Cell entry, Approach approach);
+/// outside the structure's bounding box grown by one. The deterministic paths jump along their
+/// closed form (approach_cell_after) to the last cell outside the box of cells that could touch
+/// the structure, then move as the engine does (algorithms::approach_moves); random_manhattan
+/// jumps by binomial draws from `rng` (exact in distribution: each move is x or y with
+/// probability 1/2 while both reduce the distance), then moves as the engine does.
+[[nodiscard]] lattice::Cell approach_contact(const world::World& w, lattice::Cell entry, Approach approach,
+                                             world::Rng* rng = nullptr);
+
+/// The cell a deterministic approach path (line, axis_first, larger_first) from `origin` occupies
+/// after `k` moves, 0 <= k <= |origin.x| + |origin.y|: the path's closed form.
+[[nodiscard]] lattice::Cell approach_cell_after(lattice::Cell origin, std::int64_t k, Approach approach);
 
 }  // namespace swarmbuild::experiments
