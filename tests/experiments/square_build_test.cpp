@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <string_view>
+
+#include "swarmbuild/experiments/invariants.hpp"
 #include "swarmbuild/experiments/square_build.hpp"
 
 namespace swarmbuild {
@@ -84,6 +88,74 @@ TEST(SquareBuild, CommunicativeBlocksOpenMoreSitesThanInertOnes) {
     mean[std::string_view(a) == "inert" ? 0 : 1] = total / count;
   }
   EXPECT_GT(mean[1], 1.5 * mean[0]);
+}
+
+TEST(SquareBuild, EveryApproachPathGiveUpRuleFenceRuleAndApproachCostBuildsTheSquareWithTheInvariantsHeld) {
+  // the rules the paper leaves unstated (world/rules.hpp), each against the default's others
+  struct Case {
+    const char* path;
+    const char* give_up;
+    const char* fence;
+    bool free;
+  };
+  const Case cases[] = {{"line", "linear", "passed", false},         {"axis_first", "linear", "passed", false},
+                        {"larger_first", "linear", "passed", false}, {"random_manhattan", "linear", "passed", false},
+                        {"line", "fixed", "passed", false},          {"line", "ahead_blocked", "passed", false},
+                        {"line", "linear", "ignored", false},        {"line", "linear", "passed", true},
+                        {"axis_first", "fixed", "passed", true}};
+  for (const Case& c : cases)
+    for (const auto a : {"inert", "communicative"}) {
+      SquareBuild b;
+      b.algorithm = a;
+      b.robots = 12;
+      b.side = 11;
+      b.approach_path = c.path;
+      b.give_up_rule = c.give_up;
+      b.inert_fence = c.fence;
+      b.free_approach = c.free;
+      b.stall_steps = 3000;
+      experiments::InvariantChecker invariants;
+      sim::Observer* observers[] = {&invariants};
+      const auto r = experiments::run_square_build(b, 5, observers);
+      const std::string what =
+          std::string(a) + " " + c.path + " " + c.give_up + " " + c.fence + (c.free ? " free" : "");
+      EXPECT_TRUE(invariants.violations().empty()) << what << ": " << invariants.violations().front();
+      // the inert fence ignored may stall a robot alone at the square (docs/reproduce.md); the rest finish
+      if (std::string_view(c.fence) == "passed") EXPECT_TRUE(r.summary.completed) << what;
+    }
+}
+
+TEST(SquareBuild, AFreeApproachTakesFewerStepsThanAWalkedOne) {
+  SquareBuild b;
+  b.algorithm = "communicative";
+  b.robots = 1;
+  b.side = 11;
+  const auto walked = experiments::run_square_build(b, 2);
+  b.free_approach = true;
+  const auto free = experiments::run_square_build(b, 2);
+  ASSERT_TRUE(walked.summary.completed);
+  ASSERT_TRUE(free.summary.completed);
+  EXPECT_LT(free.summary.steps, walked.summary.steps);
+  EXPECT_LT(free.summary.robot_moves, walked.summary.robot_moves);
+}
+
+TEST(SquareBuild, TheSiteCountsAgreeOnEmptyStructuresAndSegmentsNeverExceedSites) {
+  for (const auto a : {"inert", "communicative"}) {
+    SquareBuild b;
+    b.algorithm = a;
+    b.robots = 20;
+    b.side = 11;
+    experiments::SitesRecorder rec(5);
+    sim::Observer* observers[] = {&rec};
+    (void)experiments::run_square_build(b, 9, observers);
+    ASSERT_EQ(rec.counts().size(), rec.samples().size());
+    for (const auto& c : rec.counts()) {
+      EXPECT_LE(c.segments, c.granted);
+      EXPECT_GE(c.occupied, 0);
+      EXPECT_LE(c.occupied, 20);
+    }
+    EXPECT_EQ(rec.counts().back().granted, 0);  // the square is done
+  }
 }
 
 }  // namespace

@@ -26,6 +26,15 @@ struct SquareBuild {
   double give_up_steps = 50.0;
   /// No attachment for this many steps: gridlocked (§6.2 used 12000).
   std::int64_t stall_steps = 12000;
+  /// The run parameters of the rules the paper leaves unstated (world/rules.hpp), by name.
+  std::string approach_path = "line";
+  std::string give_up_rule = "linear";
+  std::string inert_fence = "passed";
+  /// Fig. 10's approach cost: false (counted) the walk from the entry circle takes a step a
+  /// cell; true (free) a robot that has just entered is moved along its approach path at once,
+  /// at no cost in steps, until it touches the structure or the next cell holds a robot (the
+  /// entering step itself remains), as the paper's t = n(L + D + A) with L = 0 suggests.
+  bool free_approach = false;
 };
 
 /// The scenario of a square build with the run seed `seed` (through sim::square_scenario).
@@ -35,6 +44,18 @@ struct SquareBuild {
 /// (algorithms::inert::permissible_sites) or those the communicative blocks would grant.
 [[nodiscard]] std::int64_t available_sites(const world::Scenario& sc, const world::World& w);
 
+/// Fig. 11's count under the three definitions a reader could mean (docs/reproduce.md).
+struct SiteCounts {
+  /// Sites where a block would be granted now (available_sites; the default).
+  std::int64_t granted = 0;
+  /// Sites a robot is at or consulting on: the distinct cells of robots attaching, of robots
+  /// following with a block at a granted site, and of robots following with a block that stayed
+  /// put last step without being blocked (waiting for their row's answer).
+  std::int64_t occupied = 0;
+  /// Open row segments: the granted sites grouped into maximal runs of adjacent cells in a row.
+  std::int64_t segments = 0;
+};
+
 /// Records the number of available sites at step 0 and every `every` steps (Fig. 11).
 class SitesRecorder final : public sim::Observer {
  public:
@@ -43,10 +64,16 @@ class SitesRecorder final : public sim::Observer {
   void on_step(const world::Scenario& sc, const world::World& w) override;
   /// (step, sites) pairs in step order.
   [[nodiscard]] const std::vector<std::pair<std::int64_t, std::int64_t>>& samples() const { return samples_; }
+  /// The three counts at each sample, in the same order.
+  [[nodiscard]] const std::vector<SiteCounts>& counts() const { return counts_; }
 
  private:
+  void sample(const world::Scenario& sc, const world::World& w);
   std::int64_t every_;
   std::vector<std::pair<std::int64_t, std::int64_t>> samples_;
+  std::vector<SiteCounts> counts_;
+  /// Each robot's cell at the end of the previous step (to tell a waiting robot).
+  std::vector<lattice::Cell> last_pos_;
 };
 
 /// The outcome of one square build.
