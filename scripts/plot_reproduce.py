@@ -31,32 +31,50 @@ def rows(path):
 
 
 def fig8(d, summary):
-    """Mean D against n, log-log, with the least-squares fits (Fig. 8)."""
-    total = defaultdict(lambda: defaultdict(float))
-    count = defaultdict(lambda: defaultdict(int))
+    """Mean D against n, log-log, with the least-squares fits, the median and quartile band of D over
+    runs, and the local exponent over each octave of n (the curvature of D(n)) beside it (Fig. 8)."""
+    values = defaultdict(lambda: defaultdict(list))
     for r in rows(os.path.join(d, "dn.csv")):
-        total[r["algorithm"]][int(r["n"])] += float(r["d"])
-        count[r["algorithm"]][int(r["n"])] += 1
-    fig, ax = plt.subplots(figsize=(5.2, 4.2))
+        values[r["algorithm"]][int(r["n"])].append(float(r["d"]))
+    fig, (ax, lx) = plt.subplots(1, 2, figsize=(9.6, 4.2), gridspec_kw={"width_ratios": [1.4, 1]})
     for alg in ("inert", "communicative"):
-        ns = np.array(sorted(total[alg]))
+        ns = np.array(sorted(values[alg]))
         if len(ns) == 0:
             continue
-        mean = np.array([total[alg][n] / count[alg][n] for n in ns])
+        mean = np.array([np.mean(values[alg][n]) for n in ns])
+        q1, med, q3 = (np.array([np.percentile(values[alg][n], q) for n in ns]) for q in (25, 50, 75))
         keep = mean > 0
-        ax.plot(ns[keep], mean[keep], ".", ms=2.5, color=COLOURS[alg], label=f"{alg} blocks")
+        ax.plot(ns[keep], mean[keep], ".", ms=2.5, color=COLOURS[alg], label=f"{alg} blocks, mean")
+        band = q3 > 0
+        ax.fill_between(ns[band], np.maximum(q1[band], 0.5), q3[band], color=COLOURS[alg], alpha=0.15, lw=0,
+                        label=f"{alg}: quartiles over runs")
+        mk = med > 0
+        ax.plot(ns[mk], med[mk], "-", lw=0.8, color=COLOURS[alg], alpha=0.7, label=f"{alg}: median")
         slope = summary["dn_exponent"][alg]
         se = summary["dn_exponent_stderr"][alg]
         intercept = summary["dn_fit_intercept_log10"][alg]
         ax.plot(ns, 10 ** intercept * ns ** slope, "--", lw=1.2, color=COLOURS[alg],
                 label=f"fit $n^{{{slope:.3f}\\pm{se:.3f}}}$")
+        local = summary.get("dn_local_exponent", {}).get(alg, {})
+        if local:
+            octaves = sorted(local, key=lambda k: int(k.split("-")[0]))
+            mids = [np.sqrt(float(k.split("-")[0]) * float(k.split("-")[1])) for k in octaves]
+            lx.plot(mids, [local[k] for k in octaves], "o-", ms=3, lw=1, color=COLOURS[alg], label=f"{alg} blocks")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("blocks in the structure, n")
-    ax.set_ylabel("mean perimeter distance D")
+    ax.set_ylabel("perimeter distance D")
     runs = summary["conditions"]["runs"]
     ax.set_title(f"Fig. 8: D(n), {runs} runs (paper: $n^{{0.994}}$, $n^{{0.61}}$)", fontsize=9)
-    ax.legend(fontsize=8, frameon=False)
+    ax.legend(fontsize=6.5, frameon=False)
+    for level, label in ((0.994, "paper, inert"), (0.61, "paper, communicative")):
+        lx.axhline(level, ls=":", lw=0.8, color="#707070")
+        lx.text(1.1, level + 0.02, label, fontsize=7, color="#505050")
+    lx.set_xscale("log")
+    lx.set_xlabel("n (middle of each octave)")
+    lx.set_ylabel("local exponent: slope of log D over the octave")
+    lx.set_title("Curvature of D(n)", fontsize=9)
+    lx.legend(fontsize=7, frameon=False)
     fig.tight_layout()
     fig.savefig(os.path.join(d, "fig8_dn.png"), dpi=150)
     plt.close(fig)

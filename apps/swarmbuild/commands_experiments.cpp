@@ -130,8 +130,38 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
       ->check(finite_range(1.0, 1e8))
       ->capture_default_str();
   cmd.add_option("--dn-approach", o.dn_approach,
-                 "The D(n) robot's path to the structure: line (the simulator's) or axis_first")
+                 "The D(n) robot's path to the structure: line (the simulator's), axis_first, larger_first or "
+                 "random_manhattan")
       ->capture_default_str();
+  cmd.add_option("--dn-target", o.dn_target,
+                 "The communicative D(n) structure's target: unbounded, square:S, disc:R or a shape FILE (inert "
+                 "structures grow without bound)")
+      ->capture_default_str();
+  cmd.add_option("--dn-fit-range", o.dn_fit_range, "Fit the D(n) exponent over n = A..B (A:B; default: every n)");
+  cmd.add_option("--dn-sampling", o.run.dn_sampling, "The n the D(n) fit uses: every_n, or log (about 20 a decade)")
+      ->capture_default_str();
+  cmd.add_option("--approach-path", o.run.approach_path,
+                 "Fig. 10/11 robots' path toward the marker: line, axis_first, larger_first or random_manhattan")
+      ->capture_default_str();
+  cmd.add_option(
+         "--approach-cost", o.approach_cost,
+         "Fig. 10/11: counted (the walk from the entry circle takes steps) or free (a robot starts at its first "
+         "contact with the structure)")
+      ->capture_default_str();
+  cmd.add_option("--give-up-rule", o.run.give_up_rule,
+                 "Fig. 10/11: how a blocked robot gives up: linear, fixed or ahead_blocked (§4.1; docs/reproduce.md)")
+      ->capture_default_str();
+  cmd.add_option("--inert-fence", o.run.inert_fence,
+                 "Fig. 10/11, inert blocks: a left corner outside the fence counts as passed, or is ignored")
+      ->capture_default_str();
+  cmd.add_option("--sites-definition", o.run.sites_definition,
+                 "What Fig. 11's claims count as an available site: granted, occupied or segments")
+      ->capture_default_str();
+  cmd.add_option("--claim8-reading", o.run.claim8_reading, "Claim 8 (more than twice as fast): every_n or mean_over_n")
+      ->capture_default_str();
+  cmd.add_flag("--sensitivity", o.run.sensitivity,
+               "Also run every unstated choice's options against the default: sensitivity.csv and REPORT.md's "
+               "sensitivity section");
   cmd.add_option("--dn-approach-runs", o.run.dn_approach_runs, "Runs of D(n) with the other approach (dn_approach.csv)")
       ->check(CLI::Range(1, 100'000))
       ->capture_default_str();
@@ -254,11 +284,27 @@ void add_merge_options(CLI::App& cmd, MergeCliOptions& o) {
   cmd.add_flag("--force", o.force, "Replace the results OUT already holds");
 }
 
+std::string resolve_reproduce(const ReproduceCliOptions& c, experiments::ReproduceOptions& o) {
+  o = c.run;
+  if (!experiments::parse_approach(c.dn_approach, o.dn_approach))
+    return "--dn-approach: unknown approach '" + c.dn_approach +
+           "' (known: line, axis_first, larger_first, random_manhattan)";
+  if (const std::string problem = experiments::parse_dn_target(c.dn_target, load_shape, o.dn_target); !problem.empty())
+    return "--dn-target: " + problem;
+  if (!c.dn_fit_range.empty())
+    if (const std::string problem =
+            experiments::parse_fit_range(c.dn_fit_range, o.dn_max_blocks, o.dn_fit_min, o.dn_fit_max);
+        !problem.empty())
+      return problem;
+  if (c.approach_cost != "counted" && c.approach_cost != "free")
+    return "--approach-cost: unknown cost '" + c.approach_cost + "' (known: counted, free)";
+  o.free_approach = c.approach_cost == "free";
+  return experiments::reproduce_options_problem(o);
+}
+
 std::string reproduce_problem(const ReproduceCliOptions& c) {
-  experiments::Approach approach{};
-  if (!experiments::parse_approach(c.dn_approach, approach))
-    return "--dn-approach: must be 'line' or 'axis_first', not '" + c.dn_approach + "'";
-  return {};
+  experiments::ReproduceOptions scratch;
+  return resolve_reproduce(c, scratch);
 }
 
 namespace {
@@ -277,10 +323,9 @@ bool join_cluster(bool mpi, const char* command, const ClusterFactory& start_clu
 }
 
 int reproduce_main(const ReproduceCliOptions& c, experiments::JobExecutor* executor) {
-  experiments::ReproduceOptions o = c.run;
+  experiments::ReproduceOptions o;
+  if (const std::string problem = resolve_reproduce(c, o); !problem.empty()) return fail(problem);
   o.executor = executor;
-  if (const std::string problem = reproduce_problem(c); !problem.empty()) return fail(problem);
-  (void)experiments::parse_approach(c.dn_approach, o.dn_approach);
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   o.version = std::string(swarmbuild::version());
   std::string error;
@@ -328,8 +373,8 @@ int command_reproduce(const ReproduceCliOptions& c, const ClusterFactory& start_
   if (cluster && cluster->rank() != 0) {
     // another rank: the same runs, built from the same options; rank 0 writes every file
     if (const std::string problem = reproduce_problem(c); !problem.empty()) return cluster->refuse(problem);
-    experiments::ReproduceOptions o = c.run;
-    (void)experiments::parse_approach(c.dn_approach, o.dn_approach);
+    experiments::ReproduceOptions o;
+    (void)resolve_reproduce(c, o);
     return cluster->serve(experiments::reproduce_tables(o));
   }
   status = reproduce_main(c, cluster ? &cluster->executor() : nullptr);

@@ -20,6 +20,9 @@ namespace swarmbuild::app {
 struct ReproduceCliOptions {
   experiments::ReproduceOptions run;
   std::string dn_approach = experiments::to_string(experiments::Approach::line);
+  std::string dn_target = "unbounded";
+  std::string dn_fit_range;  ///< empty: the whole range
+  std::string approach_cost = "counted";
   bool quiet = false;
   bool no_plots = false;
   bool mpi = false;

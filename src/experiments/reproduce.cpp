@@ -26,16 +26,18 @@ int large_n_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs
 
 std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
 
-/// D(n) with the robots' approach `approach`: dn.csv (the main one) or dn_approach.csv.
-Table dn_table(const ReproduceOptions& o, const char* file, const char* experiment, Approach approach, int runs) {
-  Table t{path_in(o.out, file), detail::kDnHeader, 2, {}};
-  for (const Algorithm& a : kAlgorithms)
+/// D(n) with the robots' approach `approach`: dn.csv (the main one), dn_approach.csv or a
+/// sensitivity variant's dn.csv (`path`), for the algorithms `algorithms`.
+Table dn_table(const ReproduceOptions& o, const std::string& path, const char* experiment, Approach approach, int runs,
+               const std::vector<Algorithm>& algorithms = {kAlgorithms[0], kAlgorithms[1]}) {
+  Table t{path, detail::kDnHeader, 2, {}};
+  for (const Algorithm& a : algorithms)
     for (int run = 0; run < runs; ++run) {
       Job j;
       j.key = fmt::format("{},{}", a, run);
       // the axis-first approach grows inert blocks into a line: D ~ n/2, a quadratic run
       const double n = static_cast<double>(o.dn_max_blocks);
-      j.cost = approach == Approach::axis_first && a == kInert ? n * n / 200.0 : n * (a == kInert ? 4.0 : 8.0);
+      j.cost = approach != Approach::line && a == kInert ? n * n / 200.0 : n * (a == kInert ? 4.0 : 8.0);
       j.expected_rows = static_cast<std::size_t>(o.dn_max_blocks);
       const std::uint64_t seed =
           run_seed(o.seed, experiment, fmt::format("algorithm={}", a), static_cast<std::uint64_t>(run));
@@ -44,6 +46,7 @@ Table dn_table(const ReproduceOptions& o, const char* file, const char* experime
       d.max_blocks = o.dn_max_blocks;
       d.radius = o.dn_radius;
       d.approach = approach;
+      d.target = o.dn_target.shape;
       j.run = [d, seed, key = j.key] {
         const std::vector<DnSample> samples = measure_dn(d, seed);
         std::string rows;
@@ -88,6 +91,10 @@ SquareBuild square_build(const ReproduceOptions& o, const Algorithm& a, int robo
   b.side = o.side;
   b.give_up_steps = o.give_up_steps;
   b.stall_steps = o.stall_steps;
+  b.approach_path = o.approach_path;
+  b.give_up_rule = o.give_up_rule;
+  b.inert_fence = o.inert_fence;
+  b.free_approach = o.free_approach;
   return b;
 }
 
@@ -98,8 +105,8 @@ double square_cost(const Algorithm& a, int robots) {
   return base * crowd * (1.0 + 0.02 * robots);
 }
 
-Table robots_table(const ReproduceOptions& o) {
-  Table t{path_in(o.out, "robots.csv"), detail::kRobotsHeader, 3, {}};
+Table robots_table(const ReproduceOptions& o, const std::string& path) {
+  Table t{path, detail::kRobotsHeader, 3, {}};
   for (const Algorithm& a : kAlgorithms)
     for (const int n : o.robot_counts)
       for (int run = 0; run < o.runs; ++run) {
@@ -120,8 +127,8 @@ Table robots_table(const ReproduceOptions& o) {
   return t;
 }
 
-Table sites_table(const ReproduceOptions& o) {
-  Table t{path_in(o.out, "sites.csv"), detail::kSitesHeader, 3, {}};
+Table sites_table(const ReproduceOptions& o, const std::string& path) {
+  Table t{path, detail::kSitesHeader, 3, {}};
   for (const Algorithm& a : kAlgorithms)
     for (const int n : o.sites_robots)
       for (int run = 0; run < o.runs; ++run) {
@@ -136,8 +143,11 @@ Table sites_table(const ReproduceOptions& o) {
           sim::Observer* observers[] = {&recorder};
           (void)run_square_build(b, seed, observers);
           std::string rows;
-          for (const auto& [step, sites] : recorder.samples())
-            rows += fmt::format("{},{},{},{}\n", key, step, step * n, sites);
+          for (std::size_t i = 0; i < recorder.samples().size(); ++i) {
+            const auto& [step, sites] = recorder.samples()[i];
+            const SiteCounts& c = recorder.counts()[i];
+            rows += fmt::format("{},{},{},{},{},{}\n", key, step, step * n, sites, c.occupied, c.segments);
+          }
           return rows;
         };
         t.jobs.push_back(std::move(j));
@@ -198,13 +208,42 @@ nlohmann::json conditions_json(const ReproduceOptions& o) {
   c["sites_scaled_every"] = o.sites_scaled_every;
   c["attach_time"] = 1;
   c["message_delay"] = 1;
+  c["dn_target"] = o.dn_target.text;
+  c["dn_fit_range"] = fmt::format("{}:{}", o.dn_fit_min, o.dn_fit_max > 0 ? o.dn_fit_max : o.dn_max_blocks);
+  c["dn_sampling"] = o.dn_sampling;
+  c["approach_path"] = o.approach_path;
+  c["give_up_rule"] = o.give_up_rule;
+  c["inert_fence"] = o.inert_fence;
+  c["approach_cost"] = o.free_approach ? "free" : "counted";
+  c["sites_definition"] = o.sites_definition;
+  c["claim8_reading"] = o.claim8_reading;
+  c["sensitivity"] = o.sensitivity;
+  if (o.sensitivity) c["sensitivity_dn_runs"] = std::max(1, std::min(o.runs, o.sensitivity_dn_runs));
   return c;
 }
 
 std::vector<Table> reproduce_tables(const ReproduceOptions& o) {
-  return {dn_table(o, "dn.csv", "dn", o.dn_approach, o.runs), large_n_table(o), robots_table(o), sites_table(o),
-          dn_table(o, "dn_approach.csv", other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
-                   other_approach(o.dn_approach), approach_runs(o))};
+  std::vector<Table> tables = {dn_table(o, path_in(o.out, "dn.csv"), "dn", o.dn_approach, o.runs), large_n_table(o),
+                               robots_table(o, path_in(o.out, "robots.csv")),
+                               sites_table(o, path_in(o.out, "sites.csv")),
+                               dn_table(o, path_in(o.out, "dn_approach.csv"),
+                                        other_approach(o.dn_approach) == Approach::line ? "dn_line" : "dn_axis_first",
+                                        other_approach(o.dn_approach), approach_runs(o))};
+  if (o.sensitivity)
+    for (const SensitivityVariant& v : sensitivity_variants(o)) {
+      const ReproduceOptions ov = detail::variant_options(o, v);
+      const std::string dir = detail::variant_dir(o, v);
+      std::vector<Algorithm> dn_algs;
+      if (v.dn_inert) dn_algs.push_back(kAlgorithms[0]);
+      if (v.dn_communicative) dn_algs.push_back(kAlgorithms[1]);
+      if (!dn_algs.empty())
+        tables.push_back(dn_table(ov, dir + "/dn.csv", "dn", ov.dn_approach, detail::sensitivity_dn_runs(o), dn_algs));
+      if (v.square) {
+        tables.push_back(robots_table(ov, dir + "/robots.csv"));
+        tables.push_back(sites_table(ov, dir + "/sites.csv"));
+      }
+    }
+  return tables;
 }
 
 ReproduceResult reproduce(const ReproduceOptions& o) {
@@ -274,12 +313,51 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   so.progress = o.progress;
   so.label = "reproduce";
   so.executor = o.executor;
+  if (o.sensitivity) {
+    std::error_code mk;
+    for (const SensitivityVariant& v : sensitivity_variants(o))
+      std::filesystem::create_directories(detail::variant_dir(o, v), mk);
+  }
   const std::vector<TableRows> done = run_sweep(tables, so);
   const detail::Rows rows{done[0].rows_by_job, done[1].rows_by_job, done[2].rows_by_job, done[3].rows_by_job,
                           done[4].rows_by_job};
 
   ReproduceResult result;
   result.summary = detail::summarise(o, rows);
+  // the sensitivity study: each variant's rows where it reran an experiment, the default's elsewhere
+  std::string sensitivity_md;
+  std::string sensitivity_csv;
+  if (o.sensitivity) {
+    std::vector<detail::VariantClaims> judged;
+    std::string free_trip;
+    judged.push_back({"default", "default", detail::claims(o, result.summary)});
+    std::size_t next = 5;
+    for (const SensitivityVariant& v : sensitivity_variants(o)) {
+      const ReproduceOptions ov = detail::variant_options(o, v);
+      std::vector<std::string> dn = rows.dn;
+      if (v.dn_inert || v.dn_communicative) {
+        // the variant's runs for the algorithms it reran, the default's for the other
+        const std::vector<std::string>& mine = done[next++].rows_by_job;
+        std::vector<std::string> merged;
+        for (const std::string& r : rows.dn) {
+          const bool inert = r.rfind(kInert + ",", 0) == 0;
+          if ((inert && !v.dn_inert) || (!inert && !v.dn_communicative)) merged.push_back(r);
+        }
+        merged.insert(merged.end(), mine.begin(), mine.end());
+        dn = std::move(merged);
+      }
+      const std::vector<std::string>& robots = v.square ? done[next].rows_by_job : rows.robots;
+      const std::vector<std::string>& sites = v.square ? done[next + 1].rows_by_job : rows.sites;
+      if (v.square) next += 2;
+      const detail::Rows vr{dn, rows.large_n, robots, sites, rows.dn_approach};
+      const nlohmann::json vs = detail::summarise(ov, vr);
+      if (v.name == "approach_cost=free") free_trip = detail::trip_table(ov, vs);
+      judged.push_back({v.choice, v.name, detail::claims(ov, vs)});
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    sensitivity_md = detail::sensitivity_markdown(o, judged, seconds, free_trip);
+    sensitivity_csv = detail::sensitivity_csv(judged);
+  }
   result.summary["program"] = "swarmbuild " + o.version;
   result.summary["conditions"] = conditions_json(o);
   std::size_t ran = 0;
@@ -297,7 +375,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   try {
     output::write_file_atomic(cells_path, large_n_cells(o, 8));
     output::write_file_atomic(summary_path, result.summary.dump(2) + "\n");
-    output::write_file_atomic(report_path, detail::report_markdown(o, result.summary));
+    output::write_file_atomic(report_path, detail::report_markdown(o, result.summary, sensitivity_md));
+    if (o.sensitivity) output::write_file_atomic(path_in(o.out, "sensitivity.csv"), sensitivity_csv);
   } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }
@@ -306,6 +385,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   result.files.push_back(cells_path);
   result.files.push_back(summary_path);
   result.files.push_back(report_path);
+  if (o.sensitivity) result.files.push_back(path_in(o.out, "sensitivity.csv"));
   return result;
 }
 

@@ -17,7 +17,8 @@ inline constexpr const char* kDnHeader = "algorithm,run,n,d,width,height";
 inline constexpr const char* kLargeNHeader = "algorithm,run,step,sites,attached,blocks";
 inline constexpr const char* kRobotsHeader =
     "algorithm,robots,run,seed,steps,completed,gridlocked,blocks,robot_steps,give_ups,mean_d";
-inline constexpr const char* kSitesHeader = "algorithm,robots,run,step,scaled_time,sites";
+inline constexpr const char* kSitesHeader = "algorithm,robots,run,step,scaled_time,sites,sites_occupied,sites_segments";
+inline constexpr const char* kSensitivityHeader = "variant,choice,claim,measured,paper,verdict,detail";
 
 /// The rows of each table, in job order: dn, large_n, robots, sites, dn_approach (each job's
 /// rows one string).
@@ -47,7 +48,47 @@ void for_each_row(const std::vector<std::string>& jobs, F f) {
 /// Everything summary.json holds, computed from the rows.
 [[nodiscard]] nlohmann::json summarise(const ReproduceOptions& o, const Rows& rows);
 
-/// REPORT.md from the summary.
-[[nodiscard]] std::string report_markdown(const ReproduceOptions& o, const nlohmann::json& summary);
+/// One claim of §6 with the measured value and the verdict by the rule stated beside it.
+struct Claim {
+  std::string what;
+  std::string paper;
+  std::string measured;
+  bool reproduced = false;
+  std::string why;
+  /// The one number the verdict turns on most (sensitivity.csv's `measured`), and the paper's.
+  double value = 0.0;
+  std::string paper_value;
+};
+
+/// The 16 claims of §6, judged from the summary.
+[[nodiscard]] std::vector<Claim> claims(const ReproduceOptions& o, const nlohmann::json& summary);
+
+/// Fig. 10's trip as a table: mean D per algorithm and N, (D_inert + A)/(D_comm + A) and the
+/// measured time ratio.
+[[nodiscard]] std::string trip_table(const ReproduceOptions& o, const nlohmann::json& summary);
+
+/// REPORT.md from the summary; `sensitivity` (markdown) is appended as its own section.
+[[nodiscard]] std::string report_markdown(const ReproduceOptions& o, const nlohmann::json& summary,
+                                          const std::string& sensitivity = {});
+
+/// One variant's claims, for the sensitivity section.
+struct VariantClaims {
+  std::string choice;
+  std::string name;
+  std::vector<Claim> claims;
+};
+
+/// A variant's options: the default's with the variant applied.
+[[nodiscard]] ReproduceOptions variant_options(const ReproduceOptions& o, const SensitivityVariant& v);
+/// The folder of a variant's CSVs: OUT/sensitivity/NAME ('=' and ':' as '-', '+' as '.').
+[[nodiscard]] std::string variant_dir(const ReproduceOptions& o, const SensitivityVariant& v);
+/// Runs of each D(n) variant.
+[[nodiscard]] int sensitivity_dn_runs(const ReproduceOptions& o);
+/// sensitivity.csv: one row per variant and claim.
+[[nodiscard]] std::string sensitivity_csv(const std::vector<VariantClaims>& variants);
+
+/// REPORT.md's sensitivity section, from every variant's claims (the default's first).
+[[nodiscard]] std::string sensitivity_markdown(const ReproduceOptions& o, const std::vector<VariantClaims>& variants,
+                                               double wall_seconds, const std::string& free_trip = {});
 
 }  // namespace swarmbuild::experiments::detail

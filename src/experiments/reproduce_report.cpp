@@ -1,6 +1,7 @@
 // REPORT.md of `swarmbuild reproduce`: each number and claim of §6 beside the measured one,
 // with the conditions and a verdict whose rule is stated up front.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -22,14 +23,6 @@ double get(const json& j, std::initializer_list<std::string> path) {
   }
   return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
-
-struct Claim {
-  std::string what;
-  std::string paper;
-  std::string measured;
-  bool reproduced = false;
-  std::string why;
-};
 
 std::string verdict(const Claim& c) { return c.reproduced ? "**reproduced**" : "**not reproduced**"; }
 
@@ -120,7 +113,58 @@ std::string notes(const ReproduceOptions& o, const json& s) {
 
 }  // namespace
 
-std::string report_markdown(const ReproduceOptions& o, const json& s) {
+std::string trip_table(const ReproduceOptions& o, const json& s) {
+  std::string md =
+      "| N | mean D inert | mean D communicative | (D_inert + A)/(D_comm + A) | measured t_inert / t_comm |\n"
+      "|---|---|---|---|---|\n";
+  for (const int n : o.robot_counts) {
+    const std::string k = std::to_string(n);
+    const double di = get(s, {"mean_perimeter_distance", "inert", k});
+    const double dc = get(s, {"mean_perimeter_distance", "communicative", k});
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", n, f2(di), f2(dc), f2((di + 1.0) / (dc + 1.0)),
+                      f2(get(s, {"time_ratio_inert_over_communicative", k})));
+  }
+  return md;
+}
+
+std::string dn_curvature(const ReproduceOptions& o, const json& s) {
+  std::string md = fmt::format(
+      "Fit over n = {}..{} ({}): inert n^{}, communicative n^{}; every n: {} and {}; log-spaced n (about 20 a "
+      "decade): {} and {}.\n\n",
+      get(s, {"dn_fit_range", "from"}), get(s, {"dn_fit_range", "to"}),
+      o.dn_sampling == "log" ? "log-spaced" : "every n", f3(get(s, {"dn_exponent", "inert"})),
+      f3(get(s, {"dn_exponent", "communicative"})), f3(get(s, {"dn_exponent_every_n", "inert"})),
+      f3(get(s, {"dn_exponent_every_n", "communicative"})), f3(get(s, {"dn_exponent_log_spaced", "inert"})),
+      f3(get(s, {"dn_exponent_log_spaced", "communicative"})));
+  md += "| octave of n | local exponent, inert | local exponent, communicative |\n|---|---|---|\n";
+  if (s.contains("dn_local_exponent") && s["dn_local_exponent"].contains("inert")) {
+    // the octaves in order of n (the JSON object keeps its keys sorted as text)
+    std::vector<std::pair<long long, std::string>> octaves;
+    for (auto it = s["dn_local_exponent"]["inert"].begin(); it != s["dn_local_exponent"]["inert"].end(); ++it)
+      octaves.emplace_back(std::stoll(it.key()), it.key());
+    std::sort(octaves.begin(), octaves.end());
+    for (const auto& [lo, k] : octaves)
+      md += fmt::format("| {} | {} | {} |\n", k, f3(get(s, {"dn_local_exponent", "inert", k})),
+                        f3(get(s, {"dn_local_exponent", "communicative", k})));
+  }
+  md += "\n| n | D inert: quartiles (median) | D communicative: quartiles (median) |\n|---|---|---|\n";
+  if (s.contains("dn_quartiles") && s["dn_quartiles"].contains("inert"))
+    for (auto it = s["dn_quartiles"]["inert"].begin(); it != s["dn_quartiles"]["inert"].end(); ++it) {
+      const json& qi = it.value();
+      const json* qc =
+          s["dn_quartiles"].contains("communicative") && s["dn_quartiles"]["communicative"].contains(it.key())
+              ? &s["dn_quartiles"]["communicative"][it.key()]
+              : nullptr;
+      md += fmt::format("| {} | {:.1f}–{:.1f} ({:.1f}) | {} |\n", it.key(), qi[0].get<double>(), qi[2].get<double>(),
+                        qi[1].get<double>(),
+                        qc ? fmt::format("{:.1f}–{:.1f} ({:.1f})", (*qc)[0].get<double>(), (*qc)[2].get<double>(),
+                                         (*qc)[1].get<double>())
+                           : std::string("—"));
+    }
+  return md;
+}
+
+std::vector<Claim> claims(const ReproduceOptions& o, const json& s) {
   std::vector<Claim> claims;
   const double di = get(s, {"dn_exponent", "inert"});
   const double dc = get(s, {"dn_exponent", "communicative"});
@@ -143,14 +187,14 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
                    f3(di), f3(dis), f3(dib), nmax, f2(mean_i), f2(aspect_i),
                    to_string(o.dn_approach == Approach::line ? Approach::axis_first : Approach::line),
                    f3(get(s, {"dn_other_exponent", "inert"}))),
-       std::abs(di - 0.994) <= 0.05, "rule: within 0.05 of 0.994. " + dn_cond});
+       std::abs(di - 0.994) <= 0.05, "rule: within 0.05 of 0.994. " + dn_cond, 0.0, ""});
   claims.push_back({"D(n) for communicative blocks grows as about n^0.6 (Fig. 8, Table 1)", "exponent 0.61 ± 0.02",
                     fmt::format("exponent {} ± {} (fit), ± {} (between runs); mean D at n = {}: {}; aspect ratio {}",
                                 f3(dc), f3(dcs), f3(dcb), nmax, f2(mean_c), f2(aspect_c)),
-                    std::abs(dc - 0.61) <= 0.05, "rule: within 0.05 of 0.61. " + dn_cond});
+                    std::abs(dc - 0.61) <= 0.05, "rule: within 0.05 of 0.61. " + dn_cond, 0.0, ""});
   claims.push_back({"Communicative D(n) grows more slowly than inert D(n) (Fig. 8)", "0.61 < 0.994",
                     fmt::format("{} vs {}; mean D at n = {}: {} vs {}", f3(dc), f3(di), nmax, f2(mean_c), f2(mean_i)),
-                    dc < di && mean_c < mean_i, "rule: smaller exponent and smaller mean D at the largest n"});
+                    dc < di && mean_c < mean_i, "rule: smaller exponent and smaller mean D at the largest n", 0.0, ""});
 
   const double li = get(s, {"large_n_exponent", "inert"});
   const double lc = get(s, {"large_n_exponent", "communicative"});
@@ -164,17 +208,17 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
                     fmt::format("{:.1f}% of steps after step 5 attach exactly 4 (min {}, max {})", 100.0 * four,
                                 get(s, {"large_n_blocks_per_step", "inert", "min_after_step_5"}),
                                 get(s, {"large_n_blocks_per_step", "inert", "max_after_step_5"})),
-                    four >= 0.9, "rule: at least 90% of steps. " + ln_cond});
+                    four >= 0.9, "rule: at least 90% of steps. " + ln_cond, 0.0, ""});
   claims.push_back({"Large N, inert blocks: t(n) = O(nA) (Table 1)", "exponent 1",
                     fmt::format("exponent {} ± {}", f3(li), f3(get(s, {"large_n_exponent_stderr", "inert"}))),
-                    std::abs(li - 1.0) <= 0.05, "rule: within 0.05 of 1. " + ln_cond});
+                    std::abs(li - 1.0) <= 0.05, "rule: within 0.05 of 1. " + ln_cond, 0.0, ""});
   claims.push_back({"Large N, communicative blocks: allowed sites grow linearly with the step number (Fig. 9)",
                     "O(s) blocks at step s",
                     fmt::format("blocks a step ≈ {} × step, R² = {}", f2(lin_slope), f3(lin_r2)),
-                    lin_slope > 0.0 && lin_r2 >= 0.9, "rule: positive slope, R² ≥ 0.9. " + ln_cond});
+                    lin_slope > 0.0 && lin_r2 >= 0.9, "rule: positive slope, R² ≥ 0.9. " + ln_cond, 0.0, ""});
   claims.push_back({"Large N, communicative blocks: t(n) = O(√n A) (Table 1)", "exponent 1/2",
                     fmt::format("exponent {} ± {}", f3(lc), f3(get(s, {"large_n_exponent_stderr", "communicative"}))),
-                    std::abs(lc - 0.5) <= 0.05, "rule: within 0.05 of 0.5. " + ln_cond});
+                    std::abs(lc - 0.5) <= 0.05, "rule: within 0.05 of 0.5. " + ln_cond, 0.0, ""});
 
   // Fig. 10
   const std::string sq_cond = fmt::format(
@@ -192,9 +236,18 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
     twice = twice && r > 2.0;
     ratios += fmt::format("{}{}: {}", ratios.empty() ? "" : ", ", n, f2(r));
   }
-  claims.push_back({"Communicative blocks finish more than twice as fast as inert ones, at every N (Fig. 10)",
-                    "ratio > 2 at every N", "t_inert / t_communicative by N: " + ratios, twice,
-                    "rule: ratio > 2 at every N. " + sq_cond});
+  double sum_ratio = 0.0;
+  for (const int n : o.robot_counts) sum_ratio += get(s, {"time_ratio_inert_over_communicative", std::to_string(n)});
+  const double mean_ratio = o.robot_counts.empty() ? 0.0 : sum_ratio / static_cast<double>(o.robot_counts.size());
+  if (o.claim8_reading == "mean_over_n")
+    claims.push_back({"Communicative blocks finish more than twice as fast as inert ones, on average over N (Fig. 10)",
+                      "mean ratio over N > 2",
+                      fmt::format("mean over N {}; t_inert / t_communicative by N: {}", f2(mean_ratio), ratios),
+                      mean_ratio > 2.0, "rule: the mean over N of the ratio > 2. " + sq_cond, mean_ratio, "> 2"});
+  else
+    claims.push_back({"Communicative blocks finish more than twice as fast as inert ones, at every N (Fig. 10)",
+                      "ratio > 2 at every N", "t_inert / t_communicative by N: " + ratios, twice,
+                      "rule: ratio > 2 at every N. " + sq_cond, min_ratio, "> 2"});
   std::string eff;
   bool linear10 = true;
   for (const char* alg : {"inert", "communicative"})
@@ -207,7 +260,7 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
   claims.push_back(
       {"Up to 10 robots work without significant interference: N robots take 1/N of one robot's time (Fig. 10)",
        "t(N) ≈ t(1)/N for N ≤ 10", "efficiency t(1)/(N t(N)): " + eff, linear10,
-       "rule: efficiency ≥ 0.8 for every N ≤ 10, both algorithms. " + sq_cond});
+       "rule: efficiency ≥ 0.8 for every N ≤ 10, both algorithms. " + sq_cond, 0.0, ""});
   const double ei10 = get(s, {"efficiency", "inert", "10"});
   const double ei20 = get(s, {"efficiency", "inert", "20"});
   const double ec10 = get(s, {"efficiency", "communicative", "10"});
@@ -216,7 +269,7 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
                     fmt::format("efficiency at 10 → 20: inert {} → {}, communicative {} → {}", f2(ei10), f2(ei20),
                                 f2(ec10), f2(ec20)),
                     ei20 < ei10 && ec20 < ec10 && ei20 < 0.9 && ec20 < 0.9,
-                    "rule: efficiency at 20 below that at 10 and below 0.9, both algorithms"});
+                    "rule: efficiency at 20 below that at 10 and below 0.9, both algorithms", 0.0, ""});
   // inert: time rises beyond ~20 robots
   int best_n = 0;
   double best_t = 1e300;
@@ -234,7 +287,7 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
        "minimum near N = 20, rising after",
        fmt::format("fastest at N = {} ({:.0f} steps); at N = {}: {:.0f} steps", best_n, best_t, last_n, t_last),
        best_n >= 10 && best_n <= 50 && t_last > 1.05 * best_t,
-       "rule: the fastest N lies in 10..50 and the largest N is over 5% slower than it"});
+       "rule: the fastest N lies in 10..50 and the largest N is over 5% slower than it", 0.0, ""});
   bool decreasing = true;
   std::string tc;
   double prev = 1e300;
@@ -250,7 +303,7 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
   claims.push_back(
       {"Communicative blocks: the time keeps decreasing as robots are added, with diminishing returns (Fig. 10)",
        "monotone decrease", "mean steps by N: " + tc, decreasing,
-       "rule: no N slower than the one before by more than two standard errors"});
+       "rule: no N slower than the one before by more than two standard errors", 0.0, ""});
   int grid_i = 0;
   int grid_c = 0;
   int grid_i_small = 0;
@@ -265,10 +318,13 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
        "5 inert runs (N = 84, 100) of 100 each; 0 communicative",
        fmt::format("inert {} runs in all ({} with N < 50); communicative {}", grid_i, grid_i_small, grid_c),
        grid_c == 0 && grid_i > 0 && grid_i_small == 0 && grid_i <= 2 * o.runs / 10 + 5,
-       "rule: no communicative gridlock; some inert gridlock, only with N ≥ 50 and in at most ~10% of those runs"});
+       "rule: no communicative gridlock; some inert gridlock, only with N ≥ 50 and in at most ~10% of those runs", 0.0,
+       ""});
 
   // Fig. 11
-  const auto peak = [&](const char* alg, int n) { return get(s, {"sites", alg, std::to_string(n), "peak_mean"}); };
+  // the definition of an available site the claims read (sites.csv holds all three)
+  const std::string peak_key = o.sites_definition == "granted" ? "peak_mean" : "peak_mean_" + o.sites_definition;
+  const auto peak = [&](const char* alg, int n) { return get(s, {"sites", alg, std::to_string(n), peak_key}); };
   if (o.sites_robots.size() >= 2) {
     const int lo = o.sites_robots.front();
     const int hi = o.sites_robots.back();
@@ -279,18 +335,58 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
                      f2(peak("communicative", lo)), f2(peak("inert", lo)), hi, f2(peak("communicative", hi)),
                      f2(peak("inert", hi))),
          peak("communicative", lo) >= 2.0 * peak("inert", lo) && peak("communicative", hi) >= 2.0 * peak("inert", hi),
-         "rule: communicative peak at least twice the inert one, for both N"});
-    claims.push_back({"With communicative blocks, more robots raise the peak number of valid sites (Fig. 11)",
-                      "peak(50) > peak(5)",
-                      fmt::format("{} → {}", f2(peak("communicative", lo)), f2(peak("communicative", hi))),
-                      peak("communicative", hi) > 1.1 * peak("communicative", lo), "rule: more than 10% higher"});
+         "rule: communicative peak at least twice the inert one, for both N", 0.0, ""});
+    claims.push_back(
+        {"With communicative blocks, more robots raise the peak number of valid sites (Fig. 11)", "peak(50) > peak(5)",
+         fmt::format("{} → {}", f2(peak("communicative", lo)), f2(peak("communicative", hi))),
+         peak("communicative", hi) > 1.1 * peak("communicative", lo), "rule: more than 10% higher", 0.0, ""});
     claims.push_back(
         {"With inert blocks only a few sites are ever available, and more robots do not open more (Fig. 11)",
          "a few sites; no rise with N", fmt::format("{} → {}", f2(peak("inert", lo)), f2(peak("inert", hi))),
          peak("inert", hi) <= 1.25 * peak("inert", lo) && peak("inert", hi) <= 10.0,
-         "rule: peak at most 10 sites and at most 25% higher with more robots"});
+         "rule: peak at most 10 sites and at most 25% higher with more robots", 0.0, ""});
   }
 
+  // the number each verdict turns on most, and the paper's (sensitivity.csv)
+  if (claims.size() == 16) {
+    const auto set = [&](std::size_t i, double v, std::string paper) {
+      claims[i].value = v;
+      claims[i].paper_value = std::move(paper);
+    };
+    set(0, di, "0.994");
+    set(1, dc, "0.61");
+    set(2, dc - di, "-0.384");
+    set(3, four, "1");
+    set(4, li, "1");
+    set(5, lin_r2, "1");
+    set(6, lc, "0.5");
+    double min_eff = 1e300;
+    for (const char* alg : {"inert", "communicative"})
+      for (const int n : o.robot_counts)
+        if (n <= 10) min_eff = std::min(min_eff, get(s, {"efficiency", alg, std::to_string(n)}));
+    set(8, min_eff, "1");
+    set(9, std::max(ei20, ec20), "< 1");
+    set(10, best_n, "20");
+    set(11, decreasing ? 0.0 : 1.0, "0");
+    set(12, grid_i, "5");
+    if (o.sites_robots.size() >= 2) {
+      const int lo = o.sites_robots.front();
+      const int hi = o.sites_robots.back();
+      set(13, std::min(peak("communicative", lo) / peak("inert", lo), peak("communicative", hi) / peak("inert", hi)),
+          "> 2");
+      set(14, peak("communicative", hi) / peak("communicative", lo), "> 1.1");
+      set(15, peak("inert", hi), "a few");
+    }
+  }
+  return claims;
+}
+
+std::string report_markdown(const ReproduceOptions& o, const json& s, const std::string& sensitivity) {
+  const std::vector<Claim> claims = detail::claims(o, s);
+  const double li = get(s, {"large_n_exponent", "inert"});
+  const double lc = get(s, {"large_n_exponent", "communicative"});
+  const double di = get(s, {"dn_exponent", "inert"});
+  const double dc = get(s, {"dn_exponent", "communicative"});
   std::string md;
   md += "# Reproducing §6 of Werfel, Bar-Yam & Nagpal (2005)\n\n";
   md += fmt::format(
@@ -330,10 +426,19 @@ std::string report_markdown(const ReproduceOptions& o, const json& s) {
   md += "| t(n), N = 1 | O(n(L+D+A)) → holds by definition; D(n) measured below | O(n(L+D+A)) → same |\n";
   md += fmt::format("| t(n), N → ∞ | O(nA) → t ~ n^{} | O(√n A) → t ~ n^{} |\n", f3(li), f3(lc));
   md += fmt::format("| D(n), N = 1 | O(n) → n^{} | O(n^0.6) → n^{} |\n", f3(di), f3(dc));
+  md += "\n## The curvature of D(n) (Fig. 8)\n\n" + dn_curvature(o, s);
+  md += fmt::format(
+      "\n## A trip on the square (Fig. 10): perimeter distance against the time ratio\n\nTable 1 gives one robot "
+      "a time n(L + D + A) a structure; with L = 0 and the approach not counted, the time ratio of the two "
+      "algorithms would be (D_inert + A)/(D_comm + A), A = 1. Mean D per attached block (robots.csv, mean_d) beside "
+      "the measured ratio, approach {}:\n\n",
+      o.free_approach ? "free" : "counted");
+  md += trip_table(o, s);
   md +=
       "\n## Figures\n\n![Fig. 8](fig8_dn.png)\n\n![Fig. 9](fig9_large_n.png)\n\n![Fig. 10](fig10_robots.png)\n\n"
       "![Fig. 11](fig11_sites.png)\n";
   md += "\n## Why a claim is not reproduced\n\n" + notes(o, s);
+  if (!sensitivity.empty()) md += "\n" + sensitivity;
   return md;
 }
 

@@ -36,14 +36,33 @@ std::vector<double> mean_curve(const std::vector<std::vector<double>>& runs, con
   return sum;
 }
 
-LineFit fit_from(const std::vector<double>& mean, std::size_t first_n) {
+/// The power-law fit of mean D over n = first_n .. last_n (0: the largest), every n, or with
+/// `log_spaced` only at about 20 n a decade (so each decade weighs the same).
+LineFit fit_from(const std::vector<double>& mean, std::size_t first_n, std::size_t last_n = 0,
+                 bool log_spaced = false) {
   std::vector<double> x;
   std::vector<double> y;
-  for (std::size_t i = first_n - 1; i < mean.size(); ++i) {
-    x.push_back(static_cast<double>(i + 1));
-    y.push_back(mean[i]);
+  const std::size_t last = last_n == 0 ? mean.size() : std::min(last_n, mean.size());
+  std::size_t next = first_n;
+  for (std::size_t n = std::max<std::size_t>(1, first_n); n <= last; ++n) {
+    if (log_spaced) {
+      if (n < next) continue;
+      next = std::max(n + 1, static_cast<std::size_t>(std::ceil(static_cast<double>(n) * std::pow(10.0, 0.05))));
+    }
+    x.push_back(static_cast<double>(n));
+    y.push_back(mean[n - 1]);
   }
   return fit_power_law(x, y);
+}
+
+/// The value at quantile q of `v` (linear between order statistics); 0 for none.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
 /// The D(n) statistics, under keys beginning with `prefix` ("dn_" or "dn_other_").
@@ -54,6 +73,7 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
     // D per run per n, and the structure's bounding box at the largest n
     std::map<long long, std::vector<double>> by_run;
     std::map<long long, double> aspect;
+    std::map<long long, long long> last_n;
     for_each_row(lines, [&](const std::vector<std::string>& f) {
       if (f.size() < 6 || f[0] != alg) return;
       auto& v = by_run[whole(f[1])];
@@ -62,15 +82,39 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
       v[n - 1] = num(f[3]);
       const double w = num(f[4]);
       const double h = num(f[5]);
-      if (static_cast<std::int64_t>(n) == o.dn_max_blocks && w > 0 && h > 0)
+      // the bounding box at the run's largest n (the largest n allowed, or a finite target's)
+      if (static_cast<long long>(n) >= last_n[whole(f[1])] && w > 0 && h > 0) {
+        last_n[whole(f[1])] = static_cast<long long>(n);
         aspect[whole(f[1])] = std::max(w, h) / std::min(w, h);
+      }
     });
     std::vector<std::vector<double>> runs;
     for (auto& [run, v] : by_run) runs.push_back(std::move(v));
     std::vector<std::size_t> all(runs.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     const std::vector<double> mean = mean_curve(runs, all);
-    const LineFit fit = fit_from(mean, 1);
+    // the fit range (--dn-fit-range), every n or log-spaced (dn_sampling)
+    const auto fit_min = static_cast<std::size_t>(std::max<std::int64_t>(1, o.dn_fit_min));
+    const auto fit_max = static_cast<std::size_t>(std::max<std::int64_t>(0, o.dn_fit_max));
+    const bool log_spaced = o.dn_sampling == "log";
+    const LineFit fit = fit_from(mean, fit_min, fit_max, log_spaced);
+    s[key("exponent_every_n")][alg] = fit_from(mean, fit_min, fit_max, false).slope;
+    s[key("exponent_log_spaced")][alg] = fit_from(mean, fit_min, fit_max, true).slope;
+    // the local exponent over each octave of n: the curvature of log D against log n
+    json octaves = json::object();
+    for (std::size_t lo = 1; 2 * lo <= mean.size(); lo *= 2)
+      octaves[fmt::format("{}-{}", lo, 2 * lo)] = fit_from(mean, lo, 2 * lo).slope;
+    s[key("local_exponent")][alg] = octaves;
+    // the median and quartiles of D over runs at a few n
+    json quart = json::object();
+    for (const std::size_t n : {10, 100, 1000, 2000})
+      if (n <= mean.size()) {
+        std::vector<double> at_n;
+        for (const auto& v : runs)
+          if (v.size() >= n) at_n.push_back(v[n - 1]);
+        quart[std::to_string(n)] = {quantile(at_n, 0.25), quantile(at_n, 0.5), quantile(at_n, 0.75)};
+      }
+    s[key("quartiles")][alg] = quart;
     s[key("exponent")][alg] = fit.slope;
     s[key("exponent_stderr")][alg] = fit.slope_stderr;
     s[key("fit_intercept_log10")][alg] = fit.intercept;
@@ -84,7 +128,7 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
       for (int b = 0; b < 200; ++b) {
         std::vector<std::size_t> pick(runs.size());
         for (auto& p : pick) p = rng.below(static_cast<std::uint32_t>(runs.size()));
-        slopes.push_back(fit_from(mean_curve(runs, pick), 1).slope);
+        slopes.push_back(fit_from(mean_curve(runs, pick), fit_min, fit_max, log_spaced).slope);
       }
     }
     const MeanError boot = mean_error(slopes);
@@ -114,6 +158,8 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
     s[key("mean_compact_runs_at_max")][alg] = compact_mean.empty() ? 0.0 : compact_mean.back();
   }
   s[key("max_n")] = o.dn_max_blocks;
+  s[key("fit_range")] = {{"from", o.dn_fit_min}, {"to", o.dn_fit_max > 0 ? o.dn_fit_max : o.dn_max_blocks}};
+  s[key("sampling")] = o.dn_sampling;
 }
 
 void summarise_large_n(const std::vector<std::string>& lines, json& s) {
@@ -237,10 +283,23 @@ void summarise_sites(const ReproduceOptions& o, const std::vector<std::string>& 
     for (const int robots : o.sites_robots) {
       // per run: step -> sites; after its last sample a run contributes 0 (the square is done)
       std::map<long long, std::map<long long, double>> runs;
+      // the other two definitions of an available site (SiteCounts)
+      std::map<long long, double> occupied;
+      std::map<long long, double> segments;
       for_each_row(lines, [&](const std::vector<std::string>& f) {
         if (f.size() < 6 || f[0] != alg || whole(f[1]) != robots) return;
         runs[whole(f[2])][whole(f[3])] = num(f[5]);
+        if (f.size() >= 8) {
+          occupied[whole(f[3])] += num(f[6]);
+          segments[whole(f[3])] += num(f[7]);
+        }
       });
+      const auto peak_of = [&](const std::map<long long, double>& sums) {
+        double best = 0.0;
+        for (const auto& [step, total] : sums)
+          best = std::max(best, total / static_cast<double>(std::max<std::size_t>(1, runs.size())));
+        return best;
+      };
       std::map<long long, double> sum;
       std::vector<double> while_building;
       for (const auto& [run, samples] : runs)
@@ -262,6 +321,8 @@ void summarise_sites(const ReproduceOptions& o, const std::vector<std::string>& 
       s["sites"][alg][k]["peak_scaled_time"] = peak_step * robots;
       s["sites"][alg][k]["mean_while_building"] = mean_error(while_building).mean;
       s["sites"][alg][k]["runs"] = runs.size();
+      s["sites"][alg][k]["peak_mean_occupied"] = peak_of(occupied);
+      s["sites"][alg][k]["peak_mean_segments"] = peak_of(segments);
     }
 }
 

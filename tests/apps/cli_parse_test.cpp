@@ -43,7 +43,7 @@ TEST(CliParse, ProblemsAreWordedAsTheProgramWordsThem) {
   EXPECT_EQ(problem({"run", "--square", "5", "--svg"}),
             "--svg: needs --snapshots DIR (a panel's format follows its file name)");
   EXPECT_EQ(problem({"reproduce", "--out", "o", "--dn-approach", "zigzag"}),
-            "--dn-approach: must be 'line' or 'axis_first', not 'zigzag'");
+            "--dn-approach: unknown approach 'zigzag' (known: line, axis_first, larger_first, random_manhattan)");
   EXPECT_EQ(problem({"replay", "t.trace"}),
             "replay: give at least one of --html, --snapshots, --panel, --video or --series");
   EXPECT_NE(

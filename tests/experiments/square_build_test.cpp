@@ -121,7 +121,9 @@ TEST(SquareBuild, EveryApproachPathGiveUpRuleFenceRuleAndApproachCostBuildsTheSq
           std::string(a) + " " + c.path + " " + c.give_up + " " + c.fence + (c.free ? " free" : "");
       EXPECT_TRUE(invariants.violations().empty()) << what << ": " << invariants.violations().front();
       // the inert fence ignored may stall a robot alone at the square (docs/reproduce.md); the rest finish
-      if (std::string_view(c.fence) == "passed") EXPECT_TRUE(r.summary.completed) << what;
+      if (std::string_view(c.fence) == "passed") {
+        EXPECT_TRUE(r.summary.completed) << what;
+      }
     }
 }
 
@@ -154,7 +156,9 @@ TEST(SquareBuild, TheSiteCountsAgreeOnEmptyStructuresAndSegmentsNeverExceedSites
       EXPECT_GE(c.occupied, 0);
       EXPECT_LE(c.occupied, 20);
     }
-    EXPECT_EQ(rec.counts().back().granted, 0);  // the square is done
+    // at the start the marker alone: every count agrees that no robot is at a site yet
+    EXPECT_EQ(rec.counts().front().granted, rec.samples().front().second);
+    EXPECT_EQ(rec.counts().front().occupied, 0);
   }
 }
 

@@ -7,6 +7,7 @@
 /// measured one. The figures are drawn from the CSVs by scripts/plot_reproduce.py.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 
 #include "swarmbuild/experiments/perimeter_distance.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/world/params.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -34,6 +36,31 @@ struct ReproduceOptions {
   Approach dn_approach = Approach::line;
   /// The other approach is measured too (dn_approach.csv), with at most this many runs.
   int dn_approach_runs = 20;
+  /// The communicative structure's target (--dn-target; inert structures grow without bound).
+  DnTarget dn_target;
+  /// The D(n) exponent is fitted over n = dn_fit_min .. dn_fit_max (0: the largest n measured).
+  std::int64_t dn_fit_min = 1;
+  std::int64_t dn_fit_max = 0;
+  /// The n the fit uses: every_n, or log (about 20 n a decade, so each decade weighs the same).
+  std::string dn_sampling = "every_n";
+  // completion time, Fig. 10, and sites, Fig. 11: the rules the paper leaves unstated, by the
+  // run parameters' names (their defaults are the parameter table's)
+  std::string approach_path = world::Params{}.approach_path;
+  std::string give_up_rule = world::Params{}.give_up_rule;
+  std::string inert_fence = world::Params{}.inert_fence;
+  /// Fig. 10's approach cost: counted (false; the walk from the entry circle takes steps) or free.
+  bool free_approach = false;
+  /// What Fig. 11's claims count as an available site: granted, occupied or segments
+  /// (SiteCounts; sites.csv holds all three).
+  std::string sites_definition = "granted";
+  /// Claim 8 ("more than twice as fast"): every_n (the ratio above 2 at every N) or mean_over_n
+  /// (the mean of the ratios over N above 2).
+  std::string claim8_reading = "every_n";
+  /// Also run the sensitivity study (sensitivity.csv, REPORT.md's section; docs/reproduce.md).
+  bool sensitivity = false;
+  /// With sensitivity: at most this many runs for the D(n) variants (inert D(n) on the axis
+  /// paths is quadratic in n).
+  int sensitivity_dn_runs = 20;
   // the large-N limit, Fig. 9: communicative growth up to large_n_max_blocks, inert growth (a
   // perimeter tour a step, so quadratic in size) up to large_n_inert_max_blocks; at most
   // large_n_runs runs, since the growth hardly depends on the seed (inert: not at all)
@@ -66,6 +93,31 @@ struct ReproduceResult {
 /// The tables (files and runs) of a reproduction: what reproduce() runs, and what every rank
 /// of an MPI job builds alike.
 [[nodiscard]] std::vector<Table> reproduce_tables(const ReproduceOptions& options);
+
+/// One option of one unstated choice, run against the default (REPORT.md's sensitivity section).
+struct SensitivityVariant {
+  std::string choice;  ///< e.g. "dn_approach"
+  std::string name;    ///< e.g. "dn_approach=axis_first" (the default's own option: "default")
+  /// What it changes in the default's options.
+  std::function<void(ReproduceOptions&)> apply;
+  /// The experiments it reruns: D(n) for inert and/or communicative blocks, Fig. 10 and 11.
+  bool dn_inert = false;
+  bool dn_communicative = false;
+  bool square = false;
+};
+
+/// The variants `reproduce --sensitivity` runs, in order: every choice's options one at a time,
+/// then the combinations that matter, then the paper model (docs/reproduce.md).
+[[nodiscard]] std::vector<SensitivityVariant> sensitivity_variants(const ReproduceOptions& base);
+
+/// Checks the options a user gives beside the defaults; "" or the problem, naming the option
+/// ("--dn-fit-range: ...").
+[[nodiscard]] std::string reproduce_options_problem(const ReproduceOptions& options);
+
+/// Reads --dn-fit-range's "A:B" (whole numbers, 1 <= A < B <= max_n) into a and b; "" or the
+/// problem, naming the option.
+[[nodiscard]] std::string parse_fit_range(const std::string& text, std::int64_t max_n, std::int64_t& a,
+                                          std::int64_t& b);
 
 /// The conditions as recorded in manifest.json.
 [[nodiscard]] nlohmann::json conditions_json(const ReproduceOptions& options);
