@@ -350,7 +350,10 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       const std::vector<std::string>& sites = v.square ? done[next + 1].rows_by_job : rows.sites;
       if (v.square) next += 2;
       const detail::Rows vr{dn, rows.large_n, robots, sites, rows.dn_approach};
-      const nlohmann::json vs = detail::summarise(ov, vr);
+      // only what the variant changes is summarised again
+      const bool dn_changed =
+          v.dn_inert || v.dn_communicative || v.choice == "dn_fit_range" || v.choice == "dn_sampling";
+      const nlohmann::json vs = detail::summarise_variant(ov, vr, result.summary, dn_changed, v.square);
       if (v.name == "approach_cost=free") free_trip = detail::trip_table(ov, vs);
       judged.push_back({v.choice, v.name, detail::claims(ov, vs)});
     }

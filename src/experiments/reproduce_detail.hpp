@@ -48,6 +48,11 @@ void for_each_row(const std::vector<std::string>& jobs, F f) {
 /// Everything summary.json holds, computed from the rows.
 [[nodiscard]] nlohmann::json summarise(const ReproduceOptions& o, const Rows& rows);
 
+/// A sensitivity variant's summary: the default's `base`, with D(n) (without the bootstrap) and/or
+/// Fig. 10 and 11 recomputed from `rows` under the variant's options `o`.
+[[nodiscard]] nlohmann::json summarise_variant(const ReproduceOptions& o, const Rows& rows, const nlohmann::json& base,
+                                               bool dn, bool square);
+
 /// One claim of §6 with the measured value and the verdict by the rule stated beside it.
 struct Claim {
   std::string what;

@@ -66,8 +66,8 @@ double quantile(std::vector<double> v, double q) {
 }
 
 /// The D(n) statistics, under keys beginning with `prefix` ("dn_" or "dn_other_").
-void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lines, const std::string& prefix,
-                  json& s) {
+void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lines, const std::string& prefix, json& s,
+                  bool bootstrap = true) {
   const auto key = [&prefix](const char* k) { return prefix + k; };
   for (const char* alg : kAlgorithmNames) {
     // D per run per n, and the structure's bounding box at the largest n
@@ -124,7 +124,11 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
     // the spread between runs: bootstrap over whole runs (200 resamples, fixed seed)
     world::Rng rng(20050101);
     std::vector<double> slopes;
-    if (runs.size() > 1) {
+    if (!bootstrap) {
+      // a sensitivity variant: the spread between runs is the default's business
+      if (s.contains(key("exponent_bootstrap_stderr")) && s[key("exponent_bootstrap_stderr")].is_object())
+        s[key("exponent_bootstrap_stderr")].erase(alg);
+    } else if (runs.size() > 1) {
       for (int b = 0; b < 200; ++b) {
         std::vector<std::size_t> pick(runs.size());
         for (auto& p : pick) p = rng.below(static_cast<std::uint32_t>(runs.size()));
@@ -132,8 +136,9 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
       }
     }
     const MeanError boot = mean_error(slopes);
-    s[key("exponent_bootstrap_stderr")][alg] =
-        boot.stderr_ * std::sqrt(static_cast<double>(std::max<std::size_t>(1, boot.count)));
+    if (bootstrap)
+      s[key("exponent_bootstrap_stderr")][alg] =
+          boot.stderr_ * std::sqrt(static_cast<double>(std::max<std::size_t>(1, boot.count)));
     json at = json::object();
     for (const std::size_t n : {1, 10, 100, 1000, 2000, 5000, 10000})
       if (n <= mean.size()) at[std::to_string(n)] = mean[n - 1];
@@ -327,6 +332,16 @@ void summarise_sites(const ReproduceOptions& o, const std::vector<std::string>& 
 }
 
 }  // namespace
+
+json summarise_variant(const ReproduceOptions& o, const Rows& rows, const json& base, bool dn, bool square) {
+  json s = base;
+  if (dn) summarise_dn(o, rows.dn, "dn_", s, false);
+  if (square) {
+    summarise_robots(o, rows.robots, s);
+    summarise_sites(o, rows.sites, s);
+  }
+  return s;
+}
 
 json summarise(const ReproduceOptions& o, const Rows& rows) {
   json s = json::object();
