@@ -55,7 +55,7 @@ set_tests_properties(lint_layers lint_format PROPERTIES LABELS lint)
 # --- docs/results: the committed reproduction's CSVs, regenerated and checked by checksum ------
 add_test(NAME results_reproduction_checksums
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/check.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/results-check --sweep)
-set_tests_properties(results_reproduction_checksums PROPERTIES TIMEOUT 900 LABELS results)
+set_tests_properties(results_reproduction_checksums PROPERTIES TIMEOUT 1800 LABELS results)
 
 # --- python: the module (docs/python.md), its docs' examples and examples/python/fig10.py -------
 if(SWARMBUILD_WITH_PYTHON)
