@@ -125,6 +125,9 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
   const double radius = entry_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
   w.reserve(lattice::Box{{-reach, -reach}, {reach, reach}});
+  // a finite structure's blocks: room for all of them at once (a doubling array would briefly
+  // hold two copies, half again its final size past the need)
+  if (sc.target.bounded()) w.reserve_blocks(static_cast<std::size_t>(std::max<std::int64_t>(1, sc.goal_blocks())));
   // the marker is the seed block of the structure
   const world::BlockId marker = w.add_block(Cell{0, 0});
   alg.on_attached(sc, w, marker);

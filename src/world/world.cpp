@@ -116,6 +116,13 @@ BlockId World::add_block(Cell c) {
   return id;
 }
 
+void World::reserve_blocks(std::size_t n) {
+  block_cells_.reserve(n);
+  placed_steps_.reserve(n);
+  removed_steps_.reserve(n);
+  sides.reserve(n);
+}
+
 void World::remove_block(BlockId b) {
   assert(b.valid() && !removed(b));
   const Cell c = block_cells_[b.value];

@@ -153,5 +153,23 @@ TEST(StepBound, ARunStopsUnfinishedAtMaxSteps) {
   EXPECT_EQ(r.summary.steps, 50);
 }
 
+TEST(Memory, AFiniteStructuresBlocksAreStoredWithoutReallocating) {
+  // the per-block arrays are sized once for the whole target, so a large structure never holds
+  // two copies of them while one grows (docs/performance.md, "Worlds of ten million blocks")
+  world::Params p;
+  p.robots = 40;
+  p.seed = 3;
+  const world::Scenario sc = sim::square_scenario(31, p);
+  world::World w = sim::make_world(sc);
+  ASSERT_GE(w.block_cells().capacity(), static_cast<std::size_t>(sc.goal_blocks()));
+  ASSERT_GE(w.sides.capacity(), static_cast<std::size_t>(sc.goal_blocks()));
+  const lattice::Cell* cells = w.block_cells().data();
+  const auto* sides = w.sides.data();
+  const auto s = experiments::run(sc, w);
+  EXPECT_TRUE(s.completed);
+  EXPECT_EQ(w.block_cells().data(), cells);
+  EXPECT_EQ(w.sides.data(), sides);
+}
+
 }  // namespace
 }  // namespace swarmbuild

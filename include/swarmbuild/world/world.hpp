@@ -275,6 +275,9 @@ class World {
   [[nodiscard]] std::size_t removed_count() const { return block_cells_.size() - block_count_; }
   /// Puts a block at `c` (no rule is checked here; see sim::try_attach) and returns its id.
   BlockId add_block(Cell c);
+  /// Makes room for `n` blocks in the per-block arrays up front, so that a structure known to
+  /// reach `n` blocks never holds two copies of them while an array grows.
+  void reserve_blocks(std::size_t n);
   /// Takes block `b` out of the structure (no rule is checked here; the engine checks §7.1's
   /// physics). Its id stays taken: ids are never reused, so events and traces stay in order.
   void remove_block(BlockId b);
