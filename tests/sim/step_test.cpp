@@ -171,5 +171,16 @@ TEST(Memory, AFiniteStructuresBlocksAreStoredWithoutReallocating) {
   EXPECT_EQ(w.sides.data(), sides);
 }
 
+TEST(Crowds, ADenseCrowdOfThousandsKeepsEveryInvariant) {
+  // many more robots than the engine looks ahead in its turn order (engine.hpp, kPrefetchTurns),
+  // jostling round a small square: the structure is checked whole on a sample of steps
+  world::Params p;
+  p.robots = 3000;
+  p.seed = 11;
+  const auto r = testing::run_checked(sim::square_scenario(61, p), 97);
+  EXPECT_TRUE(r.summary.completed);
+  EXPECT_TRUE(r.violations.empty()) << r.violations.front();
+}
+
 }  // namespace
 }  // namespace swarmbuild

@@ -543,6 +543,10 @@ class StepRunner {
 
 }  // namespace engine_detail
 
+/// How many turns ahead engine_step asks for the cells around a robot (and twice as many for
+/// the robot's own memory).
+inline constexpr std::uint32_t kPrefetchTurns = 8;
+
 /// Advances the world by one step with algorithm `alg` (of class A; see the file comment).
 template <class A>
 void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Observer* const> observers) {
@@ -558,16 +562,25 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
   StepRunner<A> runner(sc, alg, w, observers);
+  // robots taken in random order miss the processor's caches once there are many of them: ask
+  // for a robot's memory a few turns ahead, and for the cells around it a few turns after that
+  // (hints only, which change nothing; docs/performance.md, "Worlds of ten million blocks")
+  const auto prefetch = [&w, n](std::uint32_t k) {
+    if (k + 2 * kPrefetchTurns < n) w.prefetch_robot(RobotId{order[k + 2 * kPrefetchTurns]});
+    if (k + kPrefetchTurns < n) w.prefetch_surroundings(RobotId{order[k + kPrefetchTurns]});
+  };
   if (!sc.disassemble) {
     const std::int64_t goal = sc.goal_blocks();
-    for (const std::uint32_t i : order) {
+    for (std::uint32_t k = 0; k < n; ++k) {
       if (static_cast<std::int64_t>(w.block_count()) >= goal && !w.repairing()) break;  // complete(sc, w)
-      runner.act(RobotId{i});
+      prefetch(k);
+      runner.act(RobotId{order[k]});
     }
   } else {
-    for (const std::uint32_t i : order) {
+    for (std::uint32_t k = 0; k < n; ++k) {
       if (w.block_count() == 0) break;  // complete(sc, w)
-      runner.act(RobotId{i});
+      prefetch(k);
+      runner.act(RobotId{order[k]});
     }
   }
   // deliver the block-to-block messages due this step

@@ -83,6 +83,13 @@ class Grid {
                           static_cast<int>(static_cast<std::uint64_t>(ly) < static_cast<std::uint64_t>(height_)));
     return inside ? ly * width_ + lx : -1;
   }
+  /// Asks the processor to bring the three storage rows of the 3x3 block around storage index
+  /// `i` into its cache (a hint: it changes nothing, and an index off the storage is ignored).
+  void prefetch3x3(std::int64_t i) const {
+    const std::int64_t size = static_cast<std::int64_t>(data_.size());
+    for (const std::int64_t j : {i - width_ - 1, i - 1, i + width_ - 1})
+      if (j >= 0 && j < size) __builtin_prefetch(data_.data() + j);
+  }
   /// The value at a storage index from index() (not -1).
   [[nodiscard]] T& at_index(std::int64_t i) { return data_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] T at_index(std::int64_t i) const { return data_[static_cast<std::size_t>(i)]; }

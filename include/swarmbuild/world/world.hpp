@@ -344,6 +344,19 @@ class World {
     occupancy_.at_index(j) |= kRobotFlag;
     return true;
   }
+  /// Asks the processor to bring robot `r`'s memory into its cache (a hint: it changes nothing).
+  void prefetch_robot(RobotId r) const {
+    // a robot may straddle two cache lines: ask for both
+    const auto* p = reinterpret_cast<const char*>(robots.data() + r.value);
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + sizeof(Robot) - 1);
+  }
+  /// Asks the processor to bring the occupancy of robot `r`'s 3x3 neighbourhood into its cache,
+  /// if it stands on the grid (a hint: it changes nothing).
+  void prefetch_surroundings(RobotId r) const {
+    const Robot& robot = robots[r.value];
+    if (robot.slot >= 0) occupancy_.prefetch3x3(robot.slot);
+  }
   /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
   [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
     return BlockId{static_cast<std::uint32_t>(block_grid_.at_index(r.slot + slot_step_[lattice::index(d)]))};
