@@ -49,6 +49,33 @@ void BM_RobotStep(benchmark::State& state) {
 }
 BENCHMARK(BM_RobotStep)->ArgNames({"algorithm", "robots"})->Args({1, 100})->Args({0, 100})->Args({1, 10});
 
+/// sim::step in a world far larger than the processor's caches: the first steps of the
+/// 3163 x 3163 square (10^7 blocks) with `robots` robots walking in from the entry circle, per
+/// robot turn (docs/performance.md, "Worlds of ten million blocks": the engine prefetches
+/// robots and their cells ahead of their turns). The world is rebuilt (untimed) every 400 steps.
+void BM_CrowdWalkIn(benchmark::State& state) {
+  world::Params p;
+  p.robots = static_cast<int>(state.range(0));
+  p.seed = 7;
+  const world::Scenario sc = sim::square_scenario(3163, p);
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(p.algorithm);
+  world::World w = sim::make_world(sc);
+  std::int64_t turns = 0;
+  for (auto _ : state) {
+    if (w.step == 400) {
+      state.PauseTiming();
+      w = sim::make_world(sc);
+      state.ResumeTiming();
+    }
+    const std::int64_t before = w.counters.robot_steps;
+    sim::step(sc, alg, w);
+    turns += w.counters.robot_steps - before;
+  }
+  state.SetItemsProcessed(turns);
+  state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(turns), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CrowdWalkIn)->ArgNames({"robots"})->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 /// One perimeter move of a lone robot going round a fixed 21x21 structure: look, the corner
 /// rule of Algorithm 1, the left-hand move.
 void BM_PerimeterMove(benchmark::State& state) {
