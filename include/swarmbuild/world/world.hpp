@@ -275,6 +275,9 @@ class World {
   [[nodiscard]] std::size_t removed_count() const { return block_cells_.size() - block_count_; }
   /// Puts a block at `c` (no rule is checked here; see sim::try_attach) and returns its id.
   BlockId add_block(Cell c);
+  /// Makes room for `n` blocks in the per-block arrays up front, so that a structure known to
+  /// reach `n` blocks never holds two copies of them while an array grows.
+  void reserve_blocks(std::size_t n);
   /// Takes block `b` out of the structure (no rule is checked here; the engine checks §7.1's
   /// physics). Its id stays taken: ids are never reused, so events and traces stay in order.
   void remove_block(BlockId b);
@@ -340,6 +343,19 @@ class World {
     robot.slot = j;
     occupancy_.at_index(j) |= kRobotFlag;
     return true;
+  }
+  /// Asks the processor to bring robot `r`'s memory into its cache (a hint: it changes nothing).
+  void prefetch_robot(RobotId r) const {
+    // a robot may straddle two cache lines: ask for both
+    const auto* p = reinterpret_cast<const char*>(robots.data() + r.value);
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + sizeof(Robot) - 1);
+  }
+  /// Asks the processor to bring the occupancy of robot `r`'s 3x3 neighbourhood into its cache,
+  /// if it stands on the grid (a hint: it changes nothing).
+  void prefetch_surroundings(RobotId r) const {
+    const Robot& robot = robots[r.value];
+    if (robot.slot >= 0) occupancy_.prefetch3x3(robot.slot);
   }
   /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
   [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
