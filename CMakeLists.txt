@@ -11,6 +11,7 @@ endif()
 include(GNUInstallDirs)
 
 option(SWARMBUILD_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(SWARMBUILD_TEST_CLI "With the tests, build tests/apps: the command line run as a user runs it (the sanitizer stage leaves them to the Release stage and the CLI fuzzer)" ON)
 option(SWARMBUILD_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(SWARMBUILD_WERROR "Treat warnings as errors" OFF)
 option(SWARMBUILD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)

@@ -30,6 +30,9 @@ endfunction()
 
 file(GLOB_RECURSE SWARMBUILD_TEST_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(f ${SWARMBUILD_TEST_FILES})
+  if(NOT SWARMBUILD_TEST_CLI AND f MATCHES "^apps/")
+    continue()
+  endif()
   swarmbuild_test(${f})
 endforeach()
 
