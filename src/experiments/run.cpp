@@ -1,5 +1,7 @@
 #include "swarmbuild/experiments/run.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 
@@ -55,6 +57,13 @@ std::string result_csv(const Summary& s) {
   return out;
 }
 
+std::int64_t stall_window(const Scenario& sc, const World& w) {
+  // a robot crosses the workspace and back (entry circle or cache to the structure) in about 4R
+  // steps: quiet steps shorter than that may be a walk in, which more steps would end
+  const double crossing = 4.0 * std::ceil(world::entry_radius(sc, w));
+  return std::max(sc.params.stall_steps, static_cast<std::int64_t>(crossing));
+}
+
 bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
   if (!w.faults.fatal.empty() && !sim::complete(sc, w)) {
     if (reason) *reason = w.faults.fatal;
@@ -62,10 +71,13 @@ bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
   }
   const std::int64_t idle = w.step - w.counters.last_attach_step;
   if (sc.params.stall_steps > 0 && w.counters.quiet_steps > sc.params.stall_steps) {
-    if (reason)
-      *reason = std::string(sc.disassemble ? "no block removed for " : "no block attached for ") +
-                std::to_string(sc.params.stall_steps) + " steps with no message in flight";
-    return true;
+    const std::int64_t window = stall_window(sc, w);
+    if (w.counters.quiet_steps > window) {
+      if (reason)
+        *reason = std::string(sc.disassemble ? "no block removed for " : "no block attached for ") +
+                  std::to_string(window) + " steps with no message in flight";
+      return true;
+    }
   }
   // a disassembly has no sites to grant: only the stall clock can tell
   if (sc.disassemble || idle < 64 || sim::complete(sc, w)) return false;

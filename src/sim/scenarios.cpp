@@ -1,8 +1,11 @@
 #include "swarmbuild/sim/scenarios.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "swarmbuild/algorithms/registry.hpp"
+#include "swarmbuild/world/physics.hpp"
+#include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::sim {
 
@@ -96,8 +99,10 @@ world::Scenario shape_scenario(shape::Shape target, world::Params params) {
 
 std::int64_t default_max_steps(const world::Scenario& sc) {
   const std::int64_t n = std::max<std::int64_t>(1, sc.goal_blocks());
-  // generous: a lone robot on an elongated inert structure needs about n^2 / 2 steps
-  return 100'000 + 4'000 * n + std::min<std::int64_t>(n * n, 50'000'000);
+  // generous: a lone robot on an elongated inert structure needs about n^2 / 2 steps; and each
+  // block at least one crossing of the workspace and back (4R: a large --entry-radius)
+  const auto crossing = static_cast<std::int64_t>(4.0 * std::ceil(world::entry_radius(sc, world::World{})));
+  return 100'000 + std::max<std::int64_t>(4'000, crossing) * n + std::min<std::int64_t>(n * n, 50'000'000);
 }
 
 }  // namespace swarmbuild::sim

@@ -49,11 +49,6 @@ Cell random_workspace_cell(World& w, double radius, lattice::Box keep_out) {
 
 namespace {
 
-/// What one cell of the world's layers takes (the block id and the occupancy flags), and the
-/// most the layers may take.
-constexpr double kWorldBytesPerCell = 5.0;
-constexpr double kMaxWorldBytes = 4.0 * 1073741824.0;
-
 /// The cells of the disc of radius `r` round the marker that lie outside the box `keep_out`,
 /// counted row by row (random_workspace_cell draws from exactly these).
 double free_workspace_cells(double r, lattice::Box keep_out) {
@@ -91,15 +86,6 @@ std::string workspace_problem(const Scenario& sc) {
                              r.cell.x, r.cell.y);
   }
   const double radius = world::entry_radius(sc, World{});
-  // the world's layers cover the entry circle (robots walk in from it): bound what that takes
-  const double side = 2.0 * (std::ceil(radius) + 3.0) + 1.0;
-  const double bytes = side * side * kWorldBytesPerCell;
-  if (bytes > kMaxWorldBytes)
-    return fmt::format(
-        "entry_radius: an entry circle of radius {:.0f} needs {:.1f} GiB for the world's layers, more than the "
-        "limit of {:.0f} GiB; the largest radius is about {:.0f}",
-        radius, bytes / 1073741824.0, kMaxWorldBytes / 1073741824.0,
-        (std::sqrt(kMaxWorldBytes / kWorldBytesPerCell) - 1.0) / 2.0 - 3.0);
   if (sc.params.caches <= 0) return {};
   const lattice::Box keep_out = cache_keep_out(sc);
   // caches and robots take at most half the free cells, so random placement stays quick
@@ -115,8 +101,11 @@ std::string workspace_problem(const Scenario& sc) {
 
 World make_world(const Scenario& sc) { return make_world(sc, algorithms::algorithm_named(sc.params.algorithm)); }
 
-World make_world(const Scenario& sc, const Algorithm& alg) {
+World make_world(const Scenario& sc, const Algorithm& alg) { return make_world(sc, alg, World::kLayersFloorCells); }
+
+World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_floor_cells) {
   World w;
+  w.layers_floor_cells = layers_floor_cells;
   w.rng.reseed(sc.params.seed);
   // faults (§8) have their own random streams; with none configured the world holds none
   if (world::any_fault(sc.params)) world::init_faults(sc, w);
@@ -124,7 +113,11 @@ World make_world(const Scenario& sc, const Algorithm& alg) {
   if (!sc.params.replace.empty()) (void)world::parse_replacements(sc.params.replace, &w.repairs.pending);
   const double radius = entry_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
-  w.reserve(lattice::Box{{-reach, -reach}, {reach, reach}});
+  // the layers cover the target (the core) and, where that is not out of proportion to it, the
+  // entry disc; robots beyond are kept by their cells (World::layers_budget_cells)
+  w.include_in_core(sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}});
+  const lattice::Box disc{{-reach, -reach}, {reach, reach}};
+  if (disc.width() * disc.height() <= w.layers_budget_cells()) w.reserve(disc);
   // a finite structure's blocks: room for all of them at once (a doubling array would briefly
   // hold two copies, half again its final size past the need)
   if (sc.target.bounded()) w.reserve_blocks(static_cast<std::size_t>(std::max<std::int64_t>(1, sc.goal_blocks())));

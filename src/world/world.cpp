@@ -109,7 +109,8 @@ BlockId World::add_block(Cell c) {
   removed_steps_.push_back(-1);
   ++block_count_;
   sides.emplace_back();
-  const std::int64_t i = slot(c);
+  include_in_core(Box{c, c});
+  const std::int64_t i = occupancy_.index(c);
   block_grid_.at_index(i) = static_cast<std::int32_t>(id.value);
   occupancy_.at_index(i) |= kBlockFlag;
   structure_bounds_.include(c);
@@ -142,15 +143,30 @@ std::vector<Cell> World::structure_cells() const {
   return out;
 }
 
-std::int64_t World::grow_to_hold(Cell c) {
-  reserve(lattice::Grid<std::uint8_t>::grown_to_hold(occupancy_.allocated(), c));
-  return occupancy_.index(c);
+void World::include_in_core(Box box) {
+  const Box want = box.grown(kCoreMargin);
+  if (core_.empty()) {
+    core_ = want;
+  } else {
+    core_.include(want.min);
+    core_.include(want.max);
+  }
+  // the core lies inside the edge ring; grown by the grids' own policy, so that a structure
+  // growing a cell at a time does not copy the layers at every block
+  Box b = occupancy_.allocated();
+  for (const Cell corner : {Cell{core_.min.x - 1, core_.min.y - 1}, Cell{core_.max.x + 1, core_.max.y + 1}})
+    if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+  reserve(b);
 }
 
-void World::add_cache(Cell c) {
-  caches.push_back(c);
-  occupancy_.at_index(slot(c)) |= kCacheFlag;
+std::int64_t World::layers_budget_cells() const {
+  const std::int64_t core = core_.width() * core_.height();
+  return std::max(layers_floor_cells, kLayersPerCoreCell * core);
 }
+
+namespace {
+std::int64_t cells_of(const Box& b) { return b.width() * b.height(); }
+}  // namespace
 
 std::int64_t World::grow_around(Cell c) {
   // by the grids' own policy (by half a side), so a robot walking out along the edge does not
@@ -158,8 +174,68 @@ std::int64_t World::grow_around(Cell c) {
   Box b = occupancy_.allocated();
   for (const Cell corner : {Cell{c.x - 1, c.y - 1}, Cell{c.x + 1, c.y + 1}})
     if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+  // past the budget the robot is kept by its cell instead: the layers follow what the world
+  // holds, not how far out its robots walk
+  if (cells_of(b) > layers_budget_cells()) return -1;
   reserve(b);
   return occupancy_.index(c);
+}
+
+void World::add_cache(Cell c) {
+  caches.push_back(c);
+  if (occupancy_.index(c) < 0) {
+    Box b = occupancy_.allocated();
+    for (const Cell corner : {Cell{c.x - 1, c.y - 1}, Cell{c.x + 1, c.y + 1}})
+      if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+    if (cells_of(b) <= layers_budget_cells()) reserve(b);
+  }
+  set_flag(c, kCacheFlag);
+}
+
+std::uint8_t World::far_flags(Cell c) const {
+  const auto it = far_.find(far_key(c));
+  return it == far_.end() ? std::uint8_t{0} : it->second;
+}
+
+void World::set_flag(Cell c, std::uint8_t f) {
+  const std::int64_t i = occupancy_.index(c);
+  if (i >= 0)
+    occupancy_.at_index(i) |= f;
+  else
+    far_[far_key(c)] |= f;
+}
+
+void World::clear_flag(Cell c, std::uint8_t f) {
+  const std::int64_t i = occupancy_.index(c);
+  if (i >= 0) {
+    occupancy_.at_index(i) &= static_cast<std::uint8_t>(~f);
+    return;
+  }
+  const auto it = far_.find(far_key(c));
+  if (it == far_.end()) return;
+  it->second &= static_cast<std::uint8_t>(~f);
+  if (it->second == 0) far_.erase(it);
+}
+
+std::uint32_t World::packed3x3_anywhere(Cell c) const {
+  std::uint32_t packed = 0;
+  for (int oy = -1; oy <= 1; ++oy)
+    for (int ox = -1; ox <= 1; ++ox)
+      packed |= (static_cast<std::uint32_t>(flags(Cell{c.x + ox, c.y + oy})) & 7U) << (3 * ((ox + 1) + 3 * (oy + 1)));
+  return packed;
+}
+
+bool World::try_move_far(Robot& robot, Dir d) {
+  const Cell to = lattice::neighbour(robot.pos, d);
+  if ((flags(to) & kOccupiedFlags) != 0) return false;
+  clear_flag(robot.pos, kRobotFlag);
+  robot.pos = to;
+  robot.slot = interior_slot(to);
+  if (robot.slot >= 0)
+    occupancy_.at_index(robot.slot) |= kRobotFlag;
+  else
+    set_flag(to, kRobotFlag);
+  return true;
 }
 
 void World::reserve(Box box) {
@@ -168,17 +244,31 @@ void World::reserve(Box box) {
   occupancy_.reserve(box);
   const Box after = occupancy_.allocated();
   if (!before.empty() && before.min == after.min && before.max == after.max) return;
-  // a new layout: mark its edge ring afresh, and tell every robot on the grid its new slot
+  // a new layout: mark its edge ring afresh, take in what was kept off the old layers, and tell
+  // every robot on the grid its new slot
   for (std::int32_t y = after.min.y; y <= after.max.y; ++y)
     for (std::int32_t x = after.min.x; x <= after.max.x; ++x) {
       const bool edge = x == after.min.x || x == after.max.x || y == after.min.y || y == after.max.y;
       std::uint8_t& f = occupancy_.at_index(occupancy_.index(Cell{x, y}));
       f = static_cast<std::uint8_t>(edge ? (f | kEdgeFlag) : (f & ~kEdgeFlag));
     }
+  for (auto it = far_.begin(); it != far_.end();) {
+    const Cell c{static_cast<std::int32_t>(it->first >> 32), static_cast<std::int32_t>(it->first & 0xffffffffU)};
+    const std::int64_t i = occupancy_.index(c);
+    if (i < 0) {
+      ++it;
+      continue;
+    }
+    occupancy_.at_index(i) |= it->second;
+    it = far_.erase(it);
+  }
   const std::int64_t width = after.width();
   slot_step_ = {1, width, -1, -width};
-  for (Robot& r : robots)
-    if (r.on_grid) r.slot = occupancy_.index(r.pos);
+  for (Robot& r : robots) {
+    if (!r.on_grid) continue;
+    const std::int64_t i = occupancy_.index(r.pos);
+    r.slot = i >= 0 && (occupancy_.at_index(i) & kEdgeFlag) == 0 ? i : -1;
+  }
 }
 
 double entry_radius(const Scenario& sc, const World& w) {

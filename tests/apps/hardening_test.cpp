@@ -335,17 +335,22 @@ constexpr bool kSanitized = false;
 #endif
 
 TEST_F(Hardening, WhatAnInputMayMakeTheProgramAllocateIsBoundedFirst) {
-  // an entry circle whose world would not fit: refused, not a bad_alloc
-  expect_refused("run --square 5 --entry-radius 100000",
-                 "error: --entry-radius: an entry circle of radius 100000 needs");
+  const std::string limit = kSanitized ? "" : "ulimit -v 1500000; ";
+  // the largest entry circle: the world's memory follows what it holds (25 blocks, 10 robots),
+  // not the circle (it took 1.9 GB at a tenth of this radius), and the robots' long walk in is
+  // not taken for a stall: the run completes
+  Result r = swarmbuild::testing::run_shell("cd '" + dir_.string() + "' && (" + limit + std::string(SWARMBUILD_BINARY) +
+                                                " run --square 5 --entry-radius 100000 --json out.json)",
+                                            dir_);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_file(dir_ / "out.json").find("\"completed\": true"), std::string::npos) << r.err;
   // 400 points of a million-cell square share one copy of it
   std::ofstream(dir_ / "big.toml") << "[target]\nsquare = 1000\n[grid]\nrobots = [" << [] {
     std::string list;
     for (int i = 1; i <= 400; ++i) list += (i > 1 ? ", " : "") + std::to_string(i);
     return list;
   }() << "]\n";
-  const std::string limit = kSanitized ? "" : "ulimit -v 1500000; ";
-  Result r = swarmbuild::testing::run_shell(
+  r = swarmbuild::testing::run_shell(
       "cd '" + dir_.string() + "' && (" + limit + std::string(SWARMBUILD_BINARY) + " sweep big.toml --dry-run)", dir_);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("400 points x 1 runs = 400 runs"), std::string::npos);

@@ -8,6 +8,7 @@
 
 #include "golden_values.hpp"
 #include "support/test_support.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 
 namespace swarmbuild {
@@ -88,6 +89,48 @@ TEST(Determinism, GoldenHashesOfReferenceRunsAreUnchanged) {
     EXPECT_TRUE(s.completed);
     EXPECT_EQ(s.steps, g.steps) << g.algorithm << " robots=" << g.robots;
     EXPECT_EQ(world_hash(w), g.hash) << g.algorithm << " robots=" << g.robots;
+  }
+}
+
+TEST(Determinism, RobotsKeptOffTheLayersMakeTheSameRun) {
+  // where the layers stop (World::layers_budget_cells) is storage, not simulation: with the floor
+  // at 0 the layers cover 16 x the target's box only, and robots walking in from an entry circle
+  // of radius 60 spend most of their walk off them; every step must be the same as with the
+  // layers covering the whole disc
+  struct Case {
+    const char* algorithm;
+    int robots;
+    int caches;
+  };
+  for (const Case& c : {Case{"communicative", 12, 0}, Case{"inert", 6, 0}, Case{"communicative", 8, 3}}) {
+    world::Params p;
+    p.algorithm = c.algorithm;
+    p.robots = c.robots;
+    p.caches = c.caches;
+    p.seed = 7;
+    p.entry_radius = 60.0;
+    p.message_delay = 1;
+    const world::Scenario sc = sim::square_scenario(5, p);
+    const algorithms::Algorithm& alg = algorithms::algorithm_named(c.algorithm);
+    world::World dense = sim::make_world(sc, alg);
+    world::World sparse = sim::make_world(sc, alg, 0);
+    std::size_t far_steps = 0;
+    while (!sim::complete(sc, dense) && dense.step < 200000) {
+      sim::step(sc, alg, dense);
+      sim::step(sc, alg, sparse);
+      ASSERT_EQ(dense.robots.size(), sparse.robots.size());
+      for (std::size_t i = 0; i < dense.robots.size(); ++i) {
+        ASSERT_EQ(dense.robots[i].pos, sparse.robots[i].pos) << c.algorithm << " step " << dense.step;
+        ASSERT_EQ(dense.robots[i].phase, sparse.robots[i].phase) << c.algorithm << " step " << dense.step;
+      }
+      if (sparse.far_cells() > 0) ++far_steps;
+    }
+    EXPECT_TRUE(sim::complete(sc, sparse)) << c.algorithm;
+    EXPECT_EQ(world_hash(dense), world_hash(sparse)) << c.algorithm;
+    EXPECT_GT(far_steps, 100U) << c.algorithm;
+    EXPECT_EQ(dense.far_cells(), 0U);
+    const lattice::Box a = sparse.occupancy().allocated();
+    EXPECT_LE(a.width() * a.height(), world::World::kLayersPerCoreCell * 13 * 13) << c.algorithm;
   }
 }
 

@@ -1,9 +1,13 @@
-// The world's layers: one index serves both, robots keep their slot through every growth, and
-// a robot's 3x3 view read from its slot always equals the bounds-checked view of its cell.
+// The world's layers: one index serves both, robots keep their slot through every growth, a
+// robot's 3x3 view read from its slot always equals the bounds-checked view of its cell, and past
+// the layers' budget robots and caches are kept by their cells and seen the same.
 
 #include "swarmbuild/world/world.hpp"
 
 #include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
 
 #include "swarmbuild/algorithms/local_view.hpp"
 #include "swarmbuild/world/rng.hpp"
@@ -14,16 +18,21 @@ namespace {
 using lattice::Cell;
 using lattice::Dir;
 
-/// Every on-grid robot's slot indexes its cell, lies off the edge ring, and its view from the
-/// slot matches the view from its cell.
+/// Every on-grid robot with a slot: the slot indexes its cell, off the edge ring; one without
+/// (kept by its cell, past the layers' budget) stands where its 3x3 is not all in storage. Both
+/// see from their slot what the bounds-checked view of their cell shows.
 void expect_consistent(const Scenario& sc, const World& w) {
+  const lattice::Box inner = w.occupancy().allocated().grown(-1);
   for (const Robot& r : w.robots) {
     if (!r.on_grid) continue;
-    ASSERT_EQ(r.slot, w.occupancy().index(r.pos));
     ASSERT_TRUE(w.has_robot(r.pos));
-    ASSERT_EQ(w.occupancy().get(r.pos) & World::kEdgeFlag, 0);
-    const lattice::Box inner = w.occupancy().allocated().grown(-1);
-    ASSERT_TRUE(inner.contains(r.pos)) << lattice::to_string(r.pos);
+    if (r.slot >= 0) {
+      ASSERT_EQ(r.slot, w.occupancy().index(r.pos));
+      ASSERT_EQ(w.occupancy().get(r.pos) & World::kEdgeFlag, 0);
+      ASSERT_TRUE(inner.contains(r.pos)) << lattice::to_string(r.pos);
+    } else {
+      ASSERT_FALSE(inner.contains(r.pos)) << lattice::to_string(r.pos);
+    }
     const algorithms::LocalView a = algorithms::look(sc, w, r, false);
     const algorithms::LocalView b = algorithms::look(sc, w, r.pos, false);
     for (int oy = -1; oy <= 1; ++oy)
@@ -80,6 +89,91 @@ TEST(World, TryMoveRefusesBlocksRobotsAndCaches) {
   EXPECT_EQ(w.robot_at(Cell{0, -1}).value, 0U);
   EXPECT_FALSE(w.has_robot(Cell{0, 0}));
   expect_consistent(sc, w);
+}
+
+TEST(World, PastTheBudgetRobotsAndCachesAreKeptByTheirCellsAndSeenTheSame) {
+  // a budget of 16 x the core (the 9 x 9 box round the marker), so robots walking out leave the
+  // layers; a plain model of every robot, cache and block says what each cell holds
+  Scenario sc;
+  World w;
+  w.layers_floor_cells = 0;
+  (void)w.add_block(Cell{0, 0});
+  const std::int64_t budget = w.layers_budget_cells();
+  EXPECT_EQ(budget, World::kLayersPerCoreCell * 81);
+  std::set<std::pair<int, int>> robots_at;
+  std::set<std::pair<int, int>> blocks_at{{0, 0}};
+  std::set<std::pair<int, int>> caches_at;
+  const auto key = [](Cell c) { return std::pair<int, int>{c.x, c.y}; };
+  for (const Cell c : {Cell{300, 5}, Cell{-200, -200}, Cell{2, 3}}) {
+    w.add_cache(c);
+    caches_at.insert(key(c));
+  }
+  EXPECT_EQ(w.far_cells(), 2U);  // the two far caches; (2, 3) lies on the layers
+  w.robots.resize(6);
+  const Cell starts[] = {{2, 0}, {0, 2}, {-2, -2}, {-401, 4}, {-400, 3}, {299, 5}};
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    w.put_robot(RobotId{i}, starts[i]);
+    robots_at.insert(key(starts[i]));
+  }
+  expect_consistent(sc, w);
+  Rng rng(11);
+  bool saw_far = false;
+  bool saw_near = false;
+  for (int step = 0; step < 20000; ++step) {
+    const auto id = RobotId{rng.below(6)};
+    Robot& r = w.robots[id.value];
+    // a walk biased outward for the first three robots and inward for the others
+    const bool out = id.value < 3 ? rng.below(4) != 0 : rng.below(4) == 0;
+    Dir d = lattice::dir_from_index(static_cast<int>(rng.below(4)));
+    if (rng.below(2) == 0) {
+      const bool east = (r.pos.x >= 0) == out;
+      const bool north = (r.pos.y >= 0) == out;
+      d = rng.below(2) == 0 ? (east ? Dir::east : Dir::west) : (north ? Dir::north : Dir::south);
+    }
+    const Cell to = lattice::neighbour(r.pos, d);
+    const bool free = !blocks_at.contains(key(to)) && !robots_at.contains(key(to)) && !caches_at.contains(key(to));
+    const Cell from = r.pos;
+    ASSERT_EQ(w.try_move_robot(id, d), free) << step;
+    if (free) {
+      robots_at.erase(key(from));
+      robots_at.insert(key(to));
+    }
+    saw_far = saw_far || r.slot < 0;
+    saw_near = saw_near || (id.value >= 3 && r.slot >= 0);
+    // now and then a block beside the structure, which grows the core and may take robots in
+    if (step % 500 == 0) {
+      const Cell b{static_cast<std::int32_t>(rng.below(40)) - 20, static_cast<std::int32_t>(rng.below(40)) - 20};
+      if (!blocks_at.contains(key(b)) && !robots_at.contains(key(b)) && !caches_at.contains(key(b))) {
+        (void)w.add_block(b);
+        blocks_at.insert(key(b));
+      }
+    }
+    // and now and then a robot lifted off and put back where it stood
+    if (step % 777 == 0) {
+      w.lift_robot(id);
+      ASSERT_FALSE(w.has_robot(r.pos));
+      w.put_robot(id, r.pos);
+    }
+    ASSERT_LE(w.occupancy().allocated().width() * w.occupancy().allocated().height(), w.layers_budget_cells());
+    expect_consistent(sc, w);
+    for (const Robot& other : w.robots) {
+      const algorithms::LocalView view = algorithms::look(sc, w, other, false);
+      for (int oy = -1; oy <= 1; ++oy)
+        for (int ox = -1; ox <= 1; ++ox) {
+          const Cell c{other.pos.x + ox, other.pos.y + oy};
+          ASSERT_EQ(w.has_robot(c), robots_at.contains(key(c))) << step;
+          ASSERT_EQ(w.has_block(c), blocks_at.contains(key(c))) << step;
+          ASSERT_EQ(w.is_cache(c), caches_at.contains(key(c))) << step;
+          ASSERT_EQ(view.block(ox, oy), blocks_at.contains(key(c))) << step;
+          if (ox != 0 || oy != 0) {
+            ASSERT_EQ(view.robot(ox, oy), robots_at.contains(key(c)) || caches_at.contains(key(c))) << step;
+          }
+        }
+    }
+  }
+  EXPECT_TRUE(saw_far);
+  EXPECT_TRUE(saw_near);
+  for (const auto& [x, y] : caches_at) EXPECT_TRUE(w.is_cache(Cell{x, y}));
 }
 
 }  // namespace

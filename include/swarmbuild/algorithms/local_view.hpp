@@ -87,16 +87,16 @@ void add_fence(const world::Scenario& sc, Cell p, LocalView& v);
                                                            bool sense_target) {
   // the 3x3 block of the occupancy layer, three flag bits a cell, in one read without branches
   static_assert(world::World::kBlockFlag == 1 && world::World::kRobotFlag == 2 && world::World::kCacheFlag == 4);
-  LocalView v = LocalView::from_packed(w.occupancy().packed3x3(p));
+  LocalView v = LocalView::from_packed(w.packed3x3(p));
   if (sense_target) detail::add_fence(sc, p, v);
   return v;
 }
 
-/// look() for a robot on the grid, from its slot: the world keeps every robot's 3x3 in storage,
-/// so no index is worked out and no bound is checked.
+/// look() for a robot on the grid, from its slot: the world keeps the 3x3 of every robot with a
+/// slot in storage, so no index is worked out and no bound is checked.
 [[nodiscard]] [[gnu::always_inline]] inline LocalView look(const world::Scenario& sc, const world::World& w,
                                                            const world::Robot& r, bool sense_target) {
-  LocalView v = LocalView::from_packed(w.occupancy().packed3x3_at(r.slot));
+  LocalView v = LocalView::from_packed(w.packed3x3(r));
   if (sense_target) detail::add_fence(sc, r.pos, v);
   return v;
 }

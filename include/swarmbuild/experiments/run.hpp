@@ -121,10 +121,13 @@ class RunLoop {
 
 /// Is the run stuck? Faults have made it unfinishable (w.faults.fatal: every robot has failed,
 /// or a frozen robot stands on a cell still to be built; run() checks this after every step);
-/// or no attachment for stall_steps steps in which no message was in flight
+/// or no attachment for stall_window() steps in which no message was in flight
 /// (World's quiet_steps: steps spent waiting for messages do not count); or, when no attachment was made for
 /// 64 steps, nothing is in flight, no robot is attaching and the algorithm says it cannot
 /// progress (Algorithm::may_progress: for communicative blocks, no site can be granted).
 [[nodiscard]] bool detect_stuck(const Scenario& sc, const World& w, std::string* reason = nullptr);
+/// The quiet steps after which a run is called stuck: stall_steps, or, when the entry circle is
+/// so large that walking across the workspace and back (4 x its radius) takes longer, that.
+[[nodiscard]] std::int64_t stall_window(const Scenario& sc, const World& w);
 
 }  // namespace swarmbuild::experiments

@@ -8,6 +8,7 @@
 /// once. A robot whose next cell holds another robot waits. Then block-to-block messages due
 /// this step are delivered, then observers record the step.
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ namespace swarmbuild::sim {
 [[nodiscard]] World make_world(const Scenario& sc);
 /// make_world() with the algorithm given.
 [[nodiscard]] World make_world(const Scenario& sc, const algorithms::Algorithm& alg);
+/// make_world() with the floor of the layers' budget given (World::layers_floor_cells): tests
+/// lower it to keep robots off the layers and check that the run is the same.
+[[nodiscard]] World make_world(const Scenario& sc, const algorithms::Algorithm& alg, std::int64_t layers_floor_cells);
 
 /// The rules of world/physics.hpp, under their usual names.
 using world::attachment_legal;

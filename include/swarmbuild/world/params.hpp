@@ -40,7 +40,7 @@
     "Gridlock give-up (§4.1): a robot unable to move for k steps leaves with probability min(1, k/this) each step; " \
     "0 never gives up")                                                                                               \
   X(std::int64_t, stall_steps, 12'000, 1, 1e12, "steps",                                                              \
-    "Report the run stuck after this many steps without an attachment, not counting steps with a message in flight (§6.2 used 12000)")                            \
+    "Report the run stuck after this many steps without an attachment, not counting steps with a message in flight (§6.2 used 12000), or 4 x the entry radius if longer")                            \
   X(bool, literal_rules, false, 0, 0, "",                                                                             \
     "Communicative blocks exactly as the paper states them: whole rows, across cells outside the target (fails on "  \
     "many compound shapes; docs/decisions/0002)")                                                                    \

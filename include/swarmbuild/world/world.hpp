@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "swarmbuild/lattice/cell.hpp"
@@ -132,7 +133,8 @@ enum class RobotHealth : std::uint8_t {
 /// One robot's body and memory. Controllers read only the memory and a local view.
 struct Robot {
   Cell pos{0, 0};
-  /// The storage index of `pos` in the world's layers while on the grid (World keeps it).
+  /// The storage index of `pos` in the world's layers while on the grid with its 3x3 in storage,
+  /// else -1 (World keeps it).
   std::int64_t slot = -1;
   /// Where the current straight-line leg began (entry point, cache, or wall leave point); while
   /// removing a block (phase removing), that block's cell.
@@ -304,7 +306,7 @@ class World {
       if (robots[i].on_grid && robots[i].pos == c) return RobotId{static_cast<std::uint32_t>(i)};
     return RobotId{};
   }
-  [[nodiscard]] bool has_robot(Cell c) const { return (occupancy_.get(c) & kRobotFlag) != 0; }
+  [[nodiscard]] bool has_robot(Cell c) const { return (flags(c) & kRobotFlag) != 0; }
   /// Places robot `r` on the grid at `c` (must be free).
   void put_robot(RobotId r, Cell c) {
     assert(!has_robot(c) && !has_block(c) && !robots[r.value].on_grid);
@@ -312,14 +314,20 @@ class World {
     robot.pos = c;
     robot.on_grid = true;
     robot.slot = interior_slot(c);
-    occupancy_.at_index(robot.slot) |= kRobotFlag;
+    if (robot.slot >= 0)
+      occupancy_.at_index(robot.slot) |= kRobotFlag;
+    else
+      set_flag(c, kRobotFlag);
   }
   /// Takes robot `r` off the grid.
   void lift_robot(RobotId r) {
     assert(robots[r.value].on_grid);
     Robot& robot = robots[r.value];
     robot.on_grid = false;
-    occupancy_.at_index(robot.slot) &= static_cast<std::uint8_t>(~kRobotFlag);
+    if (robot.slot >= 0)
+      occupancy_.at_index(robot.slot) &= static_cast<std::uint8_t>(~kRobotFlag);
+    else
+      clear_flag(robot.pos, kRobotFlag);
     robot.slot = -1;
   }
   /// Moves robot `r` one cell (destination must be free).
@@ -332,16 +340,22 @@ class World {
   /// false otherwise. From the robot's slot, without working out any index.
   [[nodiscard]] bool try_move_robot(RobotId r, Dir d) {
     Robot& robot = robots[r.value];
+    if (robot.slot < 0) [[unlikely]]
+      return try_move_far(robot, d);
     std::int64_t j = robot.slot + slot_step_[lattice::index(d)];
-    const std::uint8_t flags = occupancy_.at_index(j);
-    if ((flags & kOccupiedFlags) != 0) return false;
+    const std::uint8_t there = occupancy_.at_index(j);
+    if ((there & kOccupiedFlags) != 0) return false;
     const Cell to = lattice::neighbour(robot.pos, d);
     occupancy_.at_index(robot.slot) &= static_cast<std::uint8_t>(~kRobotFlag);
     // onto the layers' edge ring: grow them first, so every robot keeps its 3x3 in storage
-    if ((flags & kEdgeFlag) != 0) j = interior_slot(to);
+    // (or, past what the layers may cover, the robot is kept by its cell: see far_cells())
+    if ((there & kEdgeFlag) != 0) j = interior_slot(to);
     robot.pos = to;
     robot.slot = j;
-    occupancy_.at_index(j) |= kRobotFlag;
+    if (j >= 0)
+      occupancy_.at_index(j) |= kRobotFlag;
+    else
+      set_flag(to, kRobotFlag);
     return true;
   }
   /// Asks the processor to bring robot `r`'s memory into its cache (a hint: it changes nothing).
@@ -359,12 +373,14 @@ class World {
   }
   /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
   [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
+    if (r.slot < 0) [[unlikely]]
+      return block_at(lattice::neighbour(r.pos, d));
     return BlockId{static_cast<std::uint32_t>(block_grid_.at_index(r.slot + slot_step_[lattice::index(d)]))};
   }
 
   // --- caches (§3)
   std::vector<Cell> caches;
-  [[nodiscard]] bool is_cache(Cell c) const { return (occupancy_.get(c) & kCacheFlag) != 0; }
+  [[nodiscard]] bool is_cache(Cell c) const { return (flags(c) & kCacheFlag) != 0; }
   void add_cache(Cell c);
 
   // --- block-to-block messages in flight, in delivery order
@@ -383,6 +399,42 @@ class World {
   /// first), so a robot's 3x3 neighbourhood is always in storage and read without bounds checks.
   static constexpr std::uint8_t kEdgeFlag = 8;
   [[nodiscard]] const lattice::Grid<std::uint8_t>& occupancy() const { return occupancy_; }
+  /// The flags of cell `c` (the layers' edge ring flag aside), wherever it lies.
+  [[nodiscard]] std::uint8_t flags(Cell c) const {
+    const std::int64_t i = occupancy_.index(c);
+    if (i >= 0) return occupancy_.at_index(i);
+    return far_.empty() ? std::uint8_t{0} : far_flags(c);
+  }
+  /// The low three flag bits of the 3x3 block around `c`, packed as lattice::Grid::packed3x3
+  /// does, wherever `c` lies.
+  [[nodiscard]] std::uint32_t packed3x3(Cell c) const {
+    return far_.empty() ? occupancy_.packed3x3(c) : packed3x3_anywhere(c);
+  }
+  /// packed3x3 around robot `r`'s cell, from its slot when it has one.
+  [[nodiscard]] std::uint32_t packed3x3(const Robot& r) const {
+    if (r.slot >= 0) [[likely]]
+      return occupancy_.packed3x3_at(r.slot);
+    return packed3x3_anywhere(r.pos);
+  }
+
+  // --- memory (docs/performance.md, "Memory that follows what the world holds")
+  /// The layers always cover the *core*: every block's cell and the target's box, each with
+  /// this margin, whatever that costs (it is what the world holds).
+  static constexpr std::int32_t kCoreMargin = 4;
+  /// Beyond the core, the layers grow (to hold robots and caches, as the entry disc) only while
+  /// they cover at most max(kLayersFloorCells, kLayersPerCoreCell x the core's cells) cells.
+  static constexpr std::int64_t kLayersFloorCells = std::int64_t{1} << 24;
+  static constexpr std::int64_t kLayersPerCoreCell = 16;
+  /// The floor of the budget in use (kLayersFloorCells unless a test lowers it).
+  std::int64_t layers_floor_cells = kLayersFloorCells;
+  /// Bytes the layers take per cell they cover.
+  static constexpr std::int64_t kLayerBytesPerCell = sizeof(std::int32_t) + sizeof(std::uint8_t);
+  /// Makes `box` (grown by kCoreMargin) part of the core, which the layers always cover.
+  void include_in_core(Box box);
+  /// The most cells the layers may cover now.
+  [[nodiscard]] std::int64_t layers_budget_cells() const;
+  /// Robots and caches off the layers, kept one by one by their cell (beyond the budget).
+  [[nodiscard]] std::size_t far_cells() const { return far_.size(); }
   /// Set when the run can no longer progress.
   bool stuck = false;
   /// Faults (§8): their configuration, random streams and counts.
@@ -391,24 +443,31 @@ class World {
   void reserve(Box box);
 
  private:
-  /// The storage index of `c` in both layers, growing them when `c` lies outside: the layers
-  /// always share one allocated box, so one index serves both.
-  std::int64_t slot(Cell c) {
-    const std::int64_t i = occupancy_.index(c);
-    return i >= 0 ? i : grow_to_hold(c);
-  }
-  std::int64_t grow_to_hold(Cell c);
-  /// slot() for a robot's cell: the layers grow until `c` lies off their edge ring.
+  /// The storage index of robot cell `c` off the layers' edge ring, so that its 3x3 is in
+  /// storage: the layers grow to make it so, or, where that would take them past
+  /// layers_budget_cells(), -1 (the robot is then kept by its cell). The layers always share
+  /// one allocated box, so one index serves both.
   std::int64_t interior_slot(Cell c) {
-    const std::int64_t i = slot(c);
-    return (occupancy_.at_index(i) & kEdgeFlag) == 0 ? i : grow_around(c);
+    const std::int64_t i = occupancy_.index(c);
+    return i >= 0 && (occupancy_.at_index(i) & kEdgeFlag) == 0 ? i : grow_around(c);
   }
   std::int64_t grow_around(Cell c);
+  [[gnu::noinline]] bool try_move_far(Robot& robot, Dir d);
+  [[nodiscard]] std::uint8_t far_flags(Cell c) const;
+  [[gnu::noinline]] std::uint32_t packed3x3_anywhere(Cell c) const;
+  void set_flag(Cell c, std::uint8_t f);
+  void clear_flag(Cell c, std::uint8_t f);
+  [[nodiscard]] static std::uint64_t far_key(Cell c) {
+    return (std::uint64_t{static_cast<std::uint32_t>(c.x)} << 32) | static_cast<std::uint32_t>(c.y);
+  }
   /// Index steps east, north, west and south in the current layout.
   std::array<std::int64_t, 4> slot_step_{};
 
   lattice::Grid<std::int32_t> block_grid_{-1};
   lattice::Grid<std::uint8_t> occupancy_{0};
+  /// Flags of the cells outside the layers that hold a robot or a cache (never a block).
+  std::unordered_map<std::uint64_t, std::uint8_t> far_;
+  Box core_;
   std::vector<Cell> block_cells_;
   std::vector<std::int64_t> placed_steps_;
   std::vector<std::int64_t> removed_steps_;
