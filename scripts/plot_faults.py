@@ -26,6 +26,7 @@ LABELS = {
     "robot_failure_rate": "robot failure rate (per robot and step)",
     "message_loss": "message loss (per transmission)",
     "message_jitter": "message jitter (extra steps per hop, at most)",
+    "block_failure_rate": "block failure rate (per block and step; silent blocks replaced)",
 }
 STYLES = [("#202020", "o", "-"), ("#7a7a7a", "s", "--")]
 
@@ -42,7 +43,7 @@ def main():
         curves[p["fault"]][p["shape"]].append(p)
     for fault, shapes in curves.items():
         fig, (top, bottom) = plt.subplots(2, 1, figsize=(5.6, 6.0), sharex=True)
-        log_x = fault == "robot_failure_rate"
+        log_x = fault in ("robot_failure_rate", "block_failure_rate")
         # the square first, then the compound shape
         ordered = sorted(shapes.items(), key=lambda kv: not kv[0].startswith("square"))
         for (shape, points), (colour, marker, line) in zip(ordered, STYLES):

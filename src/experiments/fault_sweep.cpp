@@ -51,6 +51,10 @@ enum Column : std::size_t {
   kColumns
 };
 
+/// The step bound of a run with silent blocks (block_failure_rate), about 30 times the fault-free
+/// completion time of the 21 x 21 square.
+constexpr std::int64_t kBlockFailureMaxSteps = 30'000;
+
 /// A target of the sweep: its name, its shape, and the step at which the robot faults that act
 /// once strike (about half its fault-free completion time with 10 robots).
 struct Target {
@@ -77,6 +81,8 @@ world::Params point_params(const FaultSweepOptions& o, const FaultAxis& axis, do
   world::Params p;
   p.robots = o.robots;
   if (rate == 0.0) return p;
+  // silent blocks keep coming while repairs run: past some rate a run never ends, so it stops here
+  if (axis.param == "block_failure_rate") p.max_steps = kBlockFailureMaxSteps;
   world::ParamValue v;
   if (axis.param == "lose_robots" || axis.param == "freeze_robots")
     v = fmt::format("{}@{}", rate, t.mid_step);
@@ -254,6 +260,7 @@ const std::vector<FaultAxis>& fault_axes() {
       {"robot_failure_rate", "robot_failure_rate", {0, 1e-5, 3e-5, 1e-4, 3e-4, 1e-3}},
       {"message_loss", "message_loss", {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9}},
       {"message_jitter", "message_jitter", {0, 1, 2, 4, 8, 16, 32, 64, 128}},
+      {"block_failure_rate", "block_failure_rate", {0, 1e-6, 3e-6, 1e-5, 3e-5, 1e-4}},
   };
   return axes;
 }
@@ -309,7 +316,8 @@ FaultSweepResult run_fault_sweep(const FaultSweepOptions& o) {
           j.key = fmt::format("{},{},{},{}", axis.name, t.name, rate, r);
           j.expected_rows = 1;
           // slow links and lost robots make runs longer
-          j.cost = static_cast<double>(t.shape.size()) * (1.0 + 4.0 * p.message_loss + 0.1 * p.message_jitter);
+          j.cost = static_cast<double>(t.shape.size()) *
+                   (1.0 + 4.0 * p.message_loss + 0.1 * p.message_jitter + 1e5 * p.block_failure_rate);
           const std::uint64_t seed = seed_of(o, t, r);
           const std::string param =
               rate == 0.0 ? std::string("none")
@@ -391,6 +399,7 @@ std::string fault_report_markdown(const nlohmann::json& s) {
     const nlohmann::json& fail = curve("robot_failure_rate", sh);
     const nlohmann::json& loss = curve("message_loss", sh);
     const nlohmann::json& jitter = curve("message_jitter", sh);
+    const nlohmann::json& silent = curve("block_failure_rate", sh);
     out += fmt::format("* `{}` (fault-free mean {:.0f} steps):\n", sh, lose["baseline_steps"].get<double>());
     out += fmt::format(
         "  * **losing robots** mid-build: every run finished with up to a fraction **{}** of the robots lost at "
@@ -418,6 +427,14 @@ std::string fault_report_markdown(const nlohmann::json& s) {
         "steps (at {} it is {}x).\n",
         all_finished_text(jitter), rate_text(jitter["rate_time_doubles"], "(beyond the largest)"),
         rate_text(jitter["largest_rate"]), rate_text(jitter["time_ratio_at_largest_rate"], "?"));
+    out += fmt::format(
+        "  * **silent blocks** (each attached block but the marker stops answering with this probability a step "
+        "and is replaced by error correction; runs stop at {} steps): {}; half the runs fail at about **{}**; "
+        "completion time doubles at a rate of **{}** (at {} it is {}x).\n",
+        kBlockFailureMaxSteps, all_finished_text(silent),
+        rate_text(silent["rate_half_completed"], "(more than the largest measured)"),
+        rate_text(silent["rate_time_doubles"], "(beyond the largest)"), rate_text(silent["largest_rate"]),
+        rate_text(silent["time_ratio_at_largest_rate"], "?"));
   }
   out += "\n";
   // one table per fault

@@ -158,6 +158,7 @@ void RunLoop::fill(Summary& s) const {
   s.transmissions = w_.faults.transmissions;
   s.messages_lost = w_.faults.messages_lost;
   s.retransmissions = w_.faults.retransmissions;
+  s.blocks_failed = w_.faults.blocks_failed;
   s.params = sc_.params;
   s.block_limit = sc_.block_limit;
   s.disassembly = sc_.disassemble;

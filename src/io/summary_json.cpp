@@ -41,7 +41,7 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
     j["remaining_blocks"] = s.remaining_blocks;
     j["refused_removals"] = s.refused_removals;
   }
-  if (!s.params.replace.empty()) {
+  if (!s.params.replace.empty() || s.params.block_failure_rate > 0.0) {
     j["replaced_blocks"] = s.replaced_blocks;
     j["removed_blocks"] = s.removed_blocks;
     j["rebuilt_blocks"] = s.rebuilt_blocks;
@@ -51,6 +51,7 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
                    {"transmissions", s.transmissions},
                    {"messages_lost", s.messages_lost},
                    {"retransmissions", s.retransmissions}};
+  if (s.params.block_failure_rate > 0.0) j["faults"]["failed_blocks"] = s.blocks_failed;
   params_to_json(s.params, j);
   if (spec) target_to_json(*spec, j);
   j["target"] = target;

@@ -58,6 +58,17 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
     if (t.blocks > 0) return "replace: error correction needs a finite target (square or shape), not blocks N";
     if (p.literal_rules) return "replace: error correction keeps the segment-scoped rules; drop literal_rules";
   }
+  // a silent block is replaced through error correction (docs/faults.md, "Silent blocks")
+  if (p.block_failure_rate > 0.0) {
+    if (!alg->repairs())
+      return "block_failure_rate: algorithm " + p.algorithm +
+             " cannot replace a silent block; error correction needs communicative blocks (§7.2: with inert blocks "
+             "there is no straightforward way)";
+    if (t.blocks > 0)
+      return "block_failure_rate: replacing silent blocks needs a finite target (square or shape), not blocks N";
+    if (p.literal_rules)
+      return "block_failure_rate: error correction keeps the segment-scoped rules; drop literal_rules";
+  }
   if (!t.shape.empty() && !alg->builds_shapes())
     return "algorithm " + p.algorithm + ": " + std::string(alg->name()) +
            " blocks cannot build a user-specified shape (paper §4.1); use blocks N for an unbounded sheet or square N "
@@ -74,6 +85,8 @@ std::string disassembly_problem(const TargetSpec& t, const world::Params& p) {
   // every fault of §8 is modelled (docs/disassembly.md): a failing robot lets go of the block it
   // pulls, and late or lost messages leave the pins safe
   if (!p.replace.empty()) return "replace: a disassembly takes every block away; replace is for run";
+  if (p.block_failure_rate > 0.0)
+    return "block_failure_rate: a disassembly takes every block away; silent blocks are replaced in run only";
   return {};
 }
 

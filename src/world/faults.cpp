@@ -131,7 +131,7 @@ std::string text_param_problem(std::string_view name, std::string_view value) {
 
 bool any_fault(const Params& p) {
   return !p.lose_robots.empty() || !p.freeze_robots.empty() || p.robot_failure_rate > 0.0 || p.message_loss > 0.0 ||
-         p.message_jitter > 0;
+         p.message_jitter > 0 || p.block_failure_rate > 0.0;
 }
 
 std::uint64_t fault_seed(std::uint64_t seed, std::uint64_t stream) {
@@ -160,6 +160,8 @@ void init_faults(const Scenario& sc, World& w) {
   f.links = p.message_loss > 0.0 || p.message_jitter > 0;
   f.robot_rng.reseed(fault_seed(p.seed, 0));
   f.link_rng.reseed(fault_seed(p.seed, 1));
+  f.blocks = p.block_failure_rate > 0.0;
+  f.block_rng.reseed(fault_seed(p.seed, 2));
 }
 
 void fail_robot(const Scenario& sc, World& w, std::size_t i, RobotHealth how) {
@@ -209,6 +211,56 @@ void apply_robot_faults(const Scenario& sc, World& w) {
     any_working = true;
   }
   if (!any_working && f.fatal.empty()) f.fatal = "every robot has failed";
+}
+
+}  // namespace swarmbuild::world
+
+namespace swarmbuild::world {
+
+std::int64_t silence_timeout(const Scenario& sc) {
+  return 2 * (std::int64_t{sc.params.message_delay} + sc.params.message_jitter) + 1;
+}
+
+bool silent_unnoticed(const Scenario& sc, const World& w, BlockId b) {
+  return is_silent(w, b) && w.step < w.faults.silent_since[b.value] + silence_timeout(sc);
+}
+
+void apply_block_faults(const Scenario& sc, World& w) {
+  FaultState& f = w.faults;
+  const std::size_t placed = w.block_cells().size();
+  if (f.silent_since.size() < placed) f.silent_since.resize(placed, -1);
+  // the neighbours of a block silent for the time-out find out; it is queued for its repair,
+  // unless it is the very block a repair is replacing now
+  const std::int64_t timeout = silence_timeout(sc);
+  std::size_t kept = 0;
+  for (const BlockId b : f.undetected) {
+    if (w.step < f.silent_since[b.value] + timeout) {
+      f.undetected[kept++] = b;
+      continue;
+    }
+    if (w.removed(b)) continue;
+    if (w.survey.stage != Survey::Stage::idle && w.survey.faulty == b) continue;
+    f.to_replace.push_back(b);
+  }
+  f.undetected.resize(kept);
+  // each attached block that still answers falls silent with probability P (the marker never:
+  // its block cannot be replaced, §7.1's criterion 3)
+  const double rate = sc.params.block_failure_rate;
+  for (std::size_t i = 0; i < placed; ++i) {
+    const BlockId b{static_cast<std::uint32_t>(i)};
+    if (w.removed(b) || f.silent_since[i] >= 0) continue;
+    if (f.block_rng.uniform() >= rate) continue;
+    if (w.block_cell(b) == Cell{0, 0}) continue;
+    f.silent_since[i] = w.step;
+    f.undetected.push_back(b);
+    ++f.silent_left;
+    ++f.blocks_failed;
+  }
+}
+
+void on_block_removed(World& w, BlockId b) {
+  FaultState& f = w.faults;
+  if (b.value < f.silent_since.size() && f.silent_since[b.value] >= 0) --f.silent_left;
 }
 
 }  // namespace swarmbuild::world

@@ -131,6 +131,23 @@ TEST(Repair, RobotsLostWhilePullingBlocksOutLetGoAndTheRepairFinishes) {
   }
 }
 
+TEST(Repair, ARepairOverLossyLinksFinishes) {
+  // a quadrant's block taken out while its last round message to a neighbour was still being
+  // retransmitted took the message with it; before the fix two of these eight runs stalled
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    world::Params p;
+    p.robots = 30;
+    p.message_delay = 2;
+    p.message_loss = 0.2;
+    p.message_jitter = 2;
+    p.replace = at({0, -1}, 50);
+    p.seed = seed;
+    const world::Scenario sc = sim::square_scenario(15, p);
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    expect_exact(run_repair(sc), sc, 1);
+  }
+}
+
 TEST(Repair, IsDeterministic) {
   world::Params p;
   p.robots = 12;

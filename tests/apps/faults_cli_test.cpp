@@ -36,6 +36,34 @@ TEST_F(FaultsCli, BadValuesOfEveryFaultOptionAreRefusedWithTheirName) {
     expect_refused(std::string("run --square 5 --message-loss '") + bad + "'", "error: --message-loss: ");
   for (const char* bad : {"nan", "-1", "1.5", "100001", "x"})
     expect_refused(std::string("run --square 5 --message-jitter '") + bad + "'", "error: --message-jitter: ");
+  for (const char* bad : {"-1", "nan", "2", "inf", "-0.001", "x", ""})
+    expect_refused(std::string("run --square 5 --block-failure-rate '") + bad + "'", "error: --block-failure-rate: ");
+  // silent blocks are replaced by error correction, which inert blocks cannot do (§7.2)
+  expect_refused("run --square 5 --algorithm inert --block-failure-rate 0.001", "error: ");
+  EXPECT_NE(run("run --square 5 --algorithm inert --block-failure-rate 0.001").err.find("communicative"),
+            std::string::npos);
+  expect_refused("run --blocks 20 --block-failure-rate 0.001", "error: ");
+  expect_refused("disassemble --square 5 --block-failure-rate 0.001", "error: ");
+  write("bf.toml", "[target]\nsquare = 5\n[grid]\nblock_failure_rate = [0.0, 2.0]\n");
+  const Result r = run("sweep bf.toml --dry-run");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bf.toml:4:"), std::string::npos) << r.err;
+}
+
+TEST_F(FaultsCli, SilentBlocksAreCountedAndReplacedAndTheRunEndsWithTheTarget) {
+  const Result r = run("run --square 9 --block-failure-rate 0.0005 --seed 2 --json s.json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "s.json"));
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_EQ(j["structure_blocks"], 81);
+  EXPECT_GT(j["faults"]["failed_blocks"].get<int>(), 0);
+  EXPECT_GT(j["replaced_blocks"].get<int>(), 0);
+  EXPECT_LE(j["replaced_blocks"].get<int>(), j["faults"]["failed_blocks"].get<int>());
+  EXPECT_EQ(j["rebuilt_blocks"], j["removed_blocks"]);
+  // the summary runs again as a config, with the same result
+  const Result again = run("run --config s.json --json t.json --quiet");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "t.json"))["steps"], j["steps"]);
 }
 
 TEST_F(FaultsCli, BadValuesInRunAndSweepConfigsAreRefusedWithTheirPlace) {

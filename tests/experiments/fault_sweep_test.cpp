@@ -62,8 +62,9 @@ TEST(FaultSweep, WritesTheRunsTheSummaryAndTheReportTheSameWithOneAndTwoThreads)
     }
   }
   const std::string report = read_file(a / "REPORT.md");
-  for (const char* s : {"## Findings", "**losing robots** mid-build", "completion time doubles", "## message_loss",
-                        "fig_message_jitter.png"})
+  for (const char* s :
+       {"## Findings", "**losing robots** mid-build", "completion time doubles", "## message_loss",
+        "fig_message_jitter.png", "**silent blocks**", "## block_failure_rate", "fig_block_failure_rate.png"})
     EXPECT_NE(report.find(s), std::string::npos) << s;
   EXPECT_FALSE(read_file(a / "manifest.json").empty());
   fs::remove_all(a);

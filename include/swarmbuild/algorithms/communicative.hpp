@@ -13,6 +13,7 @@
 
 #include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/world/faults.hpp"
 #include "swarmbuild/world/world.hpp"
 
 namespace swarmbuild::algorithms::communicative {
@@ -47,6 +48,9 @@ enum class Answer : std::uint8_t {
 /// its cell checks that once). Inline: robots ask at every perimeter cell.
 [[nodiscard]] inline Answer peek_in_target(const World& w, BlockId b, Dir side) {
   if (survey_holds(w, b)) return Answer::no;
+  // a silent block (block_failure_rate) does not answer, and no answer is a refusal
+  if (w.faults.blocks && world::is_silent(w, b)) [[unlikely]]
+    return Answer::no;
   const world::BlockSide& s = w.sides[b.value][lattice::index(side)];
   switch (s.state) {
     case world::SideState::done:

@@ -594,6 +594,9 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // faults: robots due to leave, freeze or fail do so before anyone acts (their own stream)
   if (w.faults.robots) [[unlikely]]
     world::apply_robot_faults(sc, w);
+  // blocks that fall silent, and those whose neighbours find out (their own stream)
+  if (w.faults.blocks) [[unlikely]]
+    world::apply_block_faults(sc, w);
   // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
   const auto n = static_cast<std::uint32_t>(w.robots.size());
   thread_local std::vector<std::uint32_t> order;
@@ -627,7 +630,7 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // the stall clock runs only while nothing is attached and nothing is in flight
   if (w.counters.last_attach_step == w.step || w.counters.last_remove_step == w.step)
     w.counters.quiet_steps = 0;
-  else if (w.messages.empty() && w.immediate.empty() &&
+  else if (w.messages.empty() && w.immediate.empty() && w.faults.held.empty() &&
            (w.repairs.pending.empty() || w.repairs.pending.front().step <= w.step))  // not waiting for a repair's step
     ++w.counters.quiet_steps;
   // record

@@ -50,6 +50,7 @@ struct Summary {
   std::int64_t transmissions = 0;  ///< link transmissions, data and acknowledgements
   std::int64_t messages_lost = 0;  ///< transmissions lost
   std::int64_t retransmissions = 0;
+  std::int64_t blocks_failed = 0;  ///< blocks that fell silent (block_failure_rate)
   world::Params params;
   std::int64_t block_limit = 0;  ///< the scenario's, for an unbounded target
   // a disassembly (§7.1, Scenario::disassemble): the blocks at the start, taken out, left

@@ -58,4 +58,27 @@ void apply_robot_faults(const Scenario& sc, World& w);
 /// Takes robot `i` out of the run for good, as `how` (lost or frozen).
 void fail_robot(const Scenario& sc, World& w, std::size_t i, RobotHealth how);
 
+// --- silent blocks (block_failure_rate; docs/faults.md, "Silent blocks")
+
+/// Steps after a block falls silent at which its neighbours find out: the longest round trip of
+/// one hop, 2 (message_delay + message_jitter) + 1, the time-out of the links of docs/faults.md.
+[[nodiscard]] std::int64_t silence_timeout(const Scenario& sc);
+
+/// Block `b` has stopped answering (and is still in the structure).
+[[nodiscard]] inline bool is_silent(const World& w, BlockId b) {
+  return b.value < w.faults.silent_since.size() && w.faults.silent_since[b.value] >= 0 && !w.removed(b);
+}
+
+/// Block `b` is silent and its neighbours have not found out yet.
+[[nodiscard]] bool silent_unnoticed(const Scenario& sc, const World& w, BlockId b);
+
+/// The block faults due at the start of step w.step: every attached block but the marker that
+/// still answers falls silent with probability block_failure_rate (from its own stream), and the
+/// silent blocks whose time-out has passed are found out and queued for replacement (unless one
+/// is already the block being replaced). Precondition: w.faults.blocks.
+void apply_block_faults(const Scenario& sc, World& w);
+
+/// Block `b` has been taken out of the structure: if it was silent, one fewer is left.
+void on_block_removed(World& w, BlockId b);
+
 }  // namespace swarmbuild::world

@@ -73,7 +73,10 @@
     "in the way is blocked too)")                                                                                     \
   X(std::string, inert_fence, "passed", 0, 0, "",                                                                     \
     "Algorithm 1 on a fenced target: a left corner outside the fence counts as passed (passed) or is ignored "      \
-    "(ignored; docs/reproduce.md)")
+    "(ignored; docs/reproduce.md)")                                                                                  \
+  X(double, block_failure_rate, 0.0, 0, 1, "per block-step",                                                          \
+    "Each attached block but the marker stops answering with this probability a step; its neighbours find out and "  \
+    "it is replaced by error correction (§7.2, §8; docs/faults.md)")
 // clang-format on
 
 namespace swarmbuild::world {

@@ -245,6 +245,22 @@ struct FaultState {
   std::int64_t acks = 0;
   /// Indexed by block * 4 + the sending direction.
   std::vector<LinkState> link_states;
+  // silent blocks (block_failure_rate; docs/faults.md, "Silent blocks")
+  /// Blocks may fall silent (block_failure_rate > 0).
+  bool blocks = false;
+  Rng block_rng{0};
+  /// Per block id: the step it fell silent, or -1 (sized as blocks are placed).
+  std::vector<std::int64_t> silent_since;
+  /// Silent blocks whose neighbours have not yet found out, in the order they fell silent.
+  std::vector<BlockId> undetected;
+  /// Silent blocks found out and waiting for their repair, in the order found (one repair at a time).
+  std::deque<BlockId> to_replace;
+  /// Silent blocks still in the structure: the run is not over while there are any.
+  std::int64_t silent_left = 0;
+  std::int64_t blocks_failed = 0;
+  /// Repair messages (survey and pins) that reached a silent block before it was found out: its
+  /// proxy handles them once it is (their senders retransmit until then).
+  std::vector<Message> held;
 };
 
 /// The mutable world. Construct through sim::make_world().
@@ -288,7 +304,9 @@ class World {
   /// The run's replacements and what they did (§7.2).
   Repairs repairs;
   /// A repair is under way or still to come: the run is not over even if every cell is filled.
-  [[nodiscard]] bool repairing() const { return survey.stage != Survey::Stage::idle || !repairs.pending.empty(); }
+  [[nodiscard]] bool repairing() const {
+    return survey.stage != Survey::Stage::idle || !repairs.pending.empty() || faults.silent_left > 0;
+  }
   /// Side states of communicative blocks, indexed by block then Dir.
   std::vector<std::array<BlockSide, 4>> sides;
   /// The box holding every block.

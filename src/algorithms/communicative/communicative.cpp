@@ -221,8 +221,21 @@ void handle(const Scenario& sc, World& w, const Message& m) {
   }
 }
 
+/// A message reaching a silent block (block_failure_rate; docs/faults.md, "Silent blocks") before
+/// its neighbours have found it out waits (its sender would retransmit until then): true if it
+/// goes no further now. Once the block has been found out, its proxy handles what it is sent.
+bool stopped_by_silence(const Scenario& sc, World& w, const Message& m) {
+  // a link's timer belongs to the hop's sender, everything else to the block it reaches
+  const BlockId owner = m.link == world::LinkRole::retransmit ? link_sender(w, m) : m.to;
+  if (!owner.valid() || !world::silent_unnoticed(sc, w, owner)) return false;
+  w.faults.held.push_back(m);
+  return true;
+}
+
 /// A message taken from a queue: handled, or first through its link (faults, docs/faults.md).
 void arrive(const Scenario& sc, World& w, const Message& m) {
+  if (w.faults.blocks && stopped_by_silence(sc, w, m)) [[unlikely]]
+    return;
   if (m.link == world::LinkRole::plain) {
     handle(sc, w, m);
     return;
@@ -308,6 +321,24 @@ void on_attached(const Scenario& sc, World& w, BlockId nb) {
 }
 
 void deliver_due(const Scenario& sc, World& w) {
+  if (w.faults.blocks) [[unlikely]] {
+    // the repair messages held at silent blocks now found out go to their proxies, in the order
+    // they arrived
+    if (!w.faults.held.empty()) {
+      std::vector<Message> ready;
+      std::size_t kept = 0;
+      for (const Message& m : w.faults.held) {
+        const BlockId owner = m.link == world::LinkRole::retransmit ? link_sender(w, m) : m.to;
+        if (owner.valid() && world::silent_unnoticed(sc, w, owner))
+          w.faults.held[kept++] = m;
+        else
+          ready.push_back(m);
+      }
+      w.faults.held.resize(kept);
+      for (const Message& m : ready) arrive(sc, w, m);
+    }
+    if (!w.faults.to_replace.empty()) start_due_repair(sc, w);
+  }
   if (!w.repairs.pending.empty()) start_due_repair(sc, w);
   drain_immediate(sc, w);
   while (!w.messages.empty() && w.messages.front().due <= w.step) {
@@ -486,10 +517,11 @@ class Communicative final : public Algorithm {
   }
 
   [[nodiscard]] bool still_accepts(const Scenario& /*sc*/, const World& w, Cell c) const override {
-    if (w.survey.stage == world::Survey::Stage::idle) return true;
+    // a block that has fallen silent since it said yes no longer answers: no answer is a refusal
+    if (w.survey.stage == world::Survey::Stage::idle && !w.faults.blocks) return true;
     for (const Dir d : lattice::kAllDirs) {
       const BlockId b = w.block_at(neighbour(c, d));
-      if (b.valid() && survey_holds(w, b)) return false;
+      if (b.valid() && (survey_holds(w, b) || (w.faults.blocks && world::is_silent(w, b)))) return false;
     }
     return true;
   }

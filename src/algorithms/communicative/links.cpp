@@ -12,12 +12,23 @@ using world::LinkState;
 using world::Message;
 using world::World;
 
-namespace {
-
-/// The block that sent `m` over this hop: one step back along its travel from its receiver.
-BlockId sender(const World& w, const Message& m) {
+BlockId link_sender(const World& w, const Message& m) {
   return w.block_at(neighbour(w.block_cell(m.to), opposite(m.travel)));
 }
+
+void link_forget_sender(World& w, BlockId b) {
+  const lattice::Cell c = w.block_cell(b);
+  const auto from_b = [&](const Message& m) {
+    return m.link != LinkRole::plain && neighbour(w.block_cell(m.to), opposite(m.travel)) == c;
+  };
+  std::erase_if(w.messages, from_b);
+  std::erase_if(w.immediate, from_b);
+  std::erase_if(w.faults.held, from_b);
+}
+
+namespace {
+
+BlockId sender(const World& w, const Message& m) { return link_sender(w, m); }
 
 /// The state of the link from block `from` in direction `d`.
 LinkState& link_of(World& w, BlockId from, lattice::Dir d) {

@@ -18,6 +18,15 @@ namespace swarmbuild::algorithms::communicative {
 /// its link.
 void link_send(const world::Scenario& sc, world::World& w, world::Message m);
 
+/// The block that sent hop `m`: one step back along its travel from its receiver (invalid if
+/// none is there).
+[[nodiscard]] world::BlockId link_sender(const world::World& w, const world::Message& m);
+
+/// Block `b` has been taken out of the structure: the transmissions and timers of the hops it
+/// was sending on are cut. (A link knows a hop's sender only by its cell, so one still in the
+/// air when a new block fills the cell would count on the new block's link and stall it.)
+void link_forget_sender(world::World& w, world::BlockId b);
+
 /// Takes in `t`, a transmission or timer now due, and appends to `up` the protocol messages it
 /// makes deliverable, in their link's order.
 void link_receive(const world::Scenario& sc, world::World& w, const world::Message& t, std::vector<world::Message>& up);

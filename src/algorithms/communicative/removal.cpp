@@ -75,6 +75,8 @@ std::int64_t pin_lease(const Scenario& sc) {
 }
 
 Answer removal_answer(const Scenario& sc, World& w, BlockId b) {
+  // a silent block not yet found out answers nothing: a refusal (once found out, its proxy answers)
+  if (w.faults.blocks && world::silent_unnoticed(sc, w, b)) return Answer::no;
   RemovalState& s = state_of(w, b);
   if (s.gripped || s.pinned_until >= w.step) return Answer::no;
   const Cell here = w.block_cell(b);
@@ -124,6 +126,7 @@ Answer removal_answer(const Scenario& sc, World& w, BlockId b) {
 }
 
 bool removal_granted(const Scenario& sc, World& w, BlockId b) {
+  if (w.faults.blocks && world::silent_unnoticed(sc, w, b)) return false;
   RemovalState& s = state_of(w, b);
   const LocalView v = around(sc, w, b);
   const Cell here = w.block_cell(b);

@@ -14,6 +14,7 @@
 // Every block the survey reaches refuses attachment until the choice reaches it, so the
 // structure the floods count is the structure the choice is made on.
 
+#include "links.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
 #include "swarmbuild/algorithms/quadrants.hpp"
 
@@ -129,6 +130,15 @@ void begin_rounds(const Scenario& sc, World& w, BlockId b) {
 void advance_rounds(const Scenario& sc, World& w, BlockId b) {
   SurveyNode& n = node(w, b);
   if (!n.decided || n.rounds_done) return;
+  // a neighbour taken away has been heard: only the quadrant's blocks go, each once it has heard
+  // both rounds from this block, so it was in the quadrant, and its last word, lost on a lossy
+  // link with it gone, would only have said so
+  if (const auto gone = static_cast<std::uint8_t>(n.neighbours & ~neighbour_bits(w, b)); gone != 0) {
+    n.heard_member |= gone;
+    n.heard_near |= gone;
+    n.quadrant_next = true;
+    n.quadrant_near = true;
+  }
   // round 2 starts once every neighbour has said whether it is in the quadrant
   if ((n.heard_member & n.neighbours) != n.neighbours) return;
   if ((n.heard_near & 0x80) == 0) {
@@ -352,14 +362,26 @@ void handle_survey_message(const Scenario& sc, World& w, const Message& m) {
 
 void start_due_repair(const Scenario& sc, World& w) {
   world::Repairs& r = w.repairs;
-  if (r.pending.empty() || w.survey.stage != Survey::Stage::idle) return;
-  const world::Replacement& next = r.pending.front();
-  if (next.step > w.step) return;
-  // no block there yet: the one that lands there later is the faulty one
-  const BlockId b = w.block_at(next.cell);
-  if (!b.valid()) return;
-  r.pending.erase(r.pending.begin());
-  start_survey(sc, w, b);
+  if (w.survey.stage != Survey::Stage::idle) return;
+  if (!r.pending.empty() && r.pending.front().step <= w.step) {
+    // no block there yet: the one that lands there later is the faulty one
+    const BlockId b = w.block_at(r.pending.front().cell);
+    if (b.valid()) {
+      r.pending.erase(r.pending.begin());
+      start_survey(sc, w, b);
+      return;
+    }
+  }
+  // silent blocks their neighbours have found out (block_failure_rate), in the order found; one
+  // that went out with an earlier repair's quadrant needs no repair of its own
+  std::deque<BlockId>& silent = w.faults.to_replace;
+  while (!silent.empty()) {
+    const BlockId b = silent.front();
+    silent.pop_front();
+    if (w.removed(b)) continue;
+    start_survey(sc, w, b);
+    return;
+  }
 }
 
 bool repair_wants_removers(const World& w) {
@@ -418,9 +440,19 @@ void relearn_segment(const Scenario& sc, World& w, Cell c, Dir along) {
 
 void on_repair_removal(const Scenario& sc, World& w, BlockId b) {
   world::Repairs& r = w.repairs;
+  if (w.faults.blocks) world::on_block_removed(w, b);
+  if (w.faults.links) link_forget_sender(w, b);
   ++r.removed;
   r.freed.insert(world::Repairs::pack(w.block_cell(b)));
-  if (b != w.survey.faulty) return;
+  if (b != w.survey.faulty) {
+    // its neighbours still in their rounds need not wait for its word any more
+    for (const Dir d : lattice::kAllDirs) {
+      const BlockId n = w.block_at(neighbour(w.block_cell(b), d));
+      if (n.valid() && w.survey.nodes.contains(n.value)) advance_rounds(sc, w, n);
+    }
+    drain_immediate(sc, w);
+    return;
+  }
   ++r.replaced;
   // the faulty block is out: the blocks beside every emptied cell learn its row and column
   // afresh (a block whose side said corner because of a block now gone would otherwise grant a
