@@ -59,8 +59,10 @@ def main():
             # 0 and the powers of ten among the rates
             rates = [p["rate"] for p in next(iter(shapes.values()))]
             ticks = [0.0] + [t for t in rates if t > 0 and abs(math.log10(t) - round(math.log10(t))) < 1e-9]
+            # linear from 0 up to the smallest rate measured, logarithmic beyond
+            smallest = min(t for t in rates if t > 0)
             for ax in (top, bottom):
-                ax.set_xscale("symlog", linthresh=1e-5)
+                ax.set_xscale("symlog", linthresh=smallest)
                 ax.set_xticks(ticks, ["0" if t == 0 else f"{t:g}" for t in ticks])
         top.set_ylabel("runs completed")
         top.set_ylim(-0.05, 1.05)

@@ -102,7 +102,10 @@ RunConfig load_toml(const std::string& path) {
 bool is_summary_key(const std::string& k) {
   for (const ResultInfo& r : result_table())
     if (r.name == k) return true;
-  for (const char* other : {"stuck_reason", "stop_reason", "faults", "target", "version", "git_commit", "wall_seconds"})
+  // and the keys a repair (§7.2) or a disassembly (§7.1) adds to the summary
+  for (const char* other :
+       {"stuck_reason", "stop_reason", "faults", "target", "version", "git_commit", "wall_seconds", "replaced_blocks",
+        "removed_blocks", "rebuilt_blocks", "task", "initial_blocks", "remaining_blocks", "refused_removals"})
     if (k == other) return true;
   return false;
 }

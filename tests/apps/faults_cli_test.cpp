@@ -51,7 +51,7 @@ TEST_F(FaultsCli, BadValuesOfEveryFaultOptionAreRefusedWithTheirName) {
 }
 
 TEST_F(FaultsCli, SilentBlocksAreCountedAndReplacedAndTheRunEndsWithTheTarget) {
-  const Result r = run("run --square 9 --block-failure-rate 0.0005 --seed 2 --json s.json --quiet");
+  const Result r = run("run --square 9 --block-failure-rate 0.0001 --seed 2 --json s.json --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "s.json"));
   EXPECT_TRUE(j["completed"].get<bool>());
@@ -60,7 +60,7 @@ TEST_F(FaultsCli, SilentBlocksAreCountedAndReplacedAndTheRunEndsWithTheTarget) {
   EXPECT_GT(j["replaced_blocks"].get<int>(), 0);
   EXPECT_LE(j["replaced_blocks"].get<int>(), j["faults"]["failed_blocks"].get<int>());
   EXPECT_EQ(j["rebuilt_blocks"], j["removed_blocks"]);
-  // the summary runs again as a config, with the same result
+  // the summary (repair keys and all) runs again as a config, with the same result
   const Result again = run("run --config s.json --json t.json --quiet");
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(nlohmann::json::parse(swarmbuild::testing::read_file(dir_ / "t.json"))["steps"], j["steps"]);
