@@ -124,6 +124,8 @@ std::string text_param_problem(std::string_view name, std::string_view value) {
   if (name == "approach_path") return choice(kApproachPathNames);
   if (name == "give_up_rule") return choice(kGiveUpRuleNames);
   if (name == "inert_fence") return choice(kInertFenceNames);
+  if (name == "reenter") return choice(kReenterNames);
+  if (name == "update_order") return choice(kUpdateOrderNames);
   if (name != "lose_robots" && name != "freeze_robots") return {};
   const std::string problem = parse_fault_at(value);
   return problem.empty() ? problem : fmt::format("{}: {}", name, problem);

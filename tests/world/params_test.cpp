@@ -104,6 +104,23 @@ TEST(ParamTable, TheUnstatedRulesTakeOnlyTheirNamedOptionsAndDefaultToTodaysBeha
             "inert_fence: unknown rule '' (known: passed, ignored)");
 }
 
+TEST(ParamTable, ReentryAndUpdateOrderTakeOnlyTheirNamedOptionsAndDefaultToTodaysBehaviour) {
+  Params p;
+  EXPECT_EQ(p.reenter, "new_point");
+  EXPECT_EQ(p.update_order, "sequential_random");
+  EXPECT_EQ(canonical_text(p).find("reenter"), std::string::npos);
+  EXPECT_EQ(canonical_text(p).find("update_order"), std::string::npos);
+  EXPECT_EQ(set_param(p, "reenter", ParamValue{std::string("same_point")}), "");
+  EXPECT_NE(canonical_text(p).find("reenter=same_point;"), std::string::npos);
+  EXPECT_EQ(set_param(p, "reenter", ParamValue{std::string("anywhere")}),
+            "reenter: unknown rule 'anywhere' (known: new_point, same_point)");
+  EXPECT_EQ(p.reenter, "same_point");
+  EXPECT_EQ(set_param(p, "update_order", ParamValue{std::string("synchronous")}), "");
+  EXPECT_NE(canonical_text(p).find("update_order=synchronous;"), std::string::npos);
+  EXPECT_EQ(set_param(p, "update_order", ParamValue{std::string("parallel")}),
+            "update_order: unknown rule 'parallel' (known: sequential_random, synchronous)");
+}
+
 TEST(ParamTable, RangesPrintExactly) {
   EXPECT_EQ(find_param("robots")->range_text(), "1..100000");
   EXPECT_EQ(find_param("seed")->range_text(), "0..18446744073709551615");

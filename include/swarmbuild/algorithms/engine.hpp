@@ -11,7 +11,10 @@
 /// a fresh seeded random order; each senses its 3x3 neighbourhood as it is at its turn (so it
 /// sees what robots earlier in the order did), decides, and its move or attachment is applied
 /// at once. A robot whose next cell holds another robot waits. Then block-to-block messages due
-/// this step are delivered, then observers record the step.
+/// this step are delivered, then observers record the step. With update_order = synchronous
+/// (world/rules.hpp) robots still take their turns in that order, but each moves only into a cell
+/// free as the step began and not yet taken, and attachments and removals due are made at the end
+/// of the robots' phase (StepRunner::finish_deferred).
 ///
 /// engine_step is a template over the algorithm's class so that an algorithm declared `final`
 /// has its rules inlined into the robots' loop; Algorithm::step's default runs it through the
@@ -22,8 +25,11 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <span>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "swarmbuild/algorithms/algorithm.hpp"
@@ -144,7 +150,55 @@ class StepRunner {
         near_structure_(w.structure_bounds().grown(1)),
         sense_target_(alg.senses_target() && sc.target.bounded()),
         approach_path_(world::rule_of<world::ApproachPath>(sc.params.approach_path, world::kApproachPathNames)),
-        give_up_rule_(world::rule_of<world::GiveUpRule>(sc.params.give_up_rule, world::kGiveUpRuleNames)) {}
+        give_up_rule_(world::rule_of<world::GiveUpRule>(sc.params.give_up_rule, world::kGiveUpRuleNames)),
+        same_point_(world::rule_of<world::Reenter>(sc.params.reenter, world::kReenterNames) ==
+                    world::Reenter::same_point),
+        synchronous_(world::rule_of<world::UpdateOrder>(sc.params.update_order, world::kUpdateOrderNames) ==
+                     world::UpdateOrder::synchronous) {
+    if (same_point_ && w.entry_angles.size() != w.robots.size()) w.entry_angles.assign(w.robots.size(), kNoAngle);
+    // synchronous: the robots' cells as the step starts
+    if (synchronous_)
+      for (std::uint32_t i = 0; i < w.robots.size(); ++i)
+        if (w.robots[i].on_grid) start_robots_.emplace(key(w.robots[i].pos), i);
+  }
+
+  /// Synchronous update: the attachments and removals due this step, made now in the step's
+  /// random order (world/rules.hpp, UpdateOrder::synchronous). An attachment legal as the step
+  /// began (Fig. 2 and the target) that is no longer legal after those before it, or within two
+  /// cells of one made before it (the reach of §4.1's signal, which came too late for a robot
+  /// that decided in the same step), is not made: the robot forgets its left corner, as the
+  /// signal would have it do, and looks again next step.
+  void finish_deferred() {
+    if (deferred_.empty()) return;
+    std::vector<char> legal_at_start(deferred_.size(), 0);
+    for (std::size_t k = 0; k < deferred_.size(); ++k) {
+      const Robot& r = w_.robots[deferred_[k].value];
+      if (r.phase == RobotPhase::attaching)
+        legal_at_start[k] = static_cast<char>(attachment_legal(w_, r.pos) && sc_.target.contains(r.pos));
+    }
+    std::vector<Cell> made;
+    for (std::size_t k = 0; k < deferred_.size(); ++k) {
+      const RobotId id = deferred_[k];
+      Robot& r = w_.robots[id.value];
+      if (r.phase == RobotPhase::removing) {
+        finish_remove(id);
+        continue;
+      }
+      const Cell c = r.pos;
+      const bool near_made =
+          std::any_of(made.begin(), made.end(), [c](Cell m) { return lattice::manhattan(m, c) <= 2; });
+      if (legal_at_start[k] != 0 && (near_made || !attachment_legal(w_, c) || !sc_.target.contains(c))) {
+        r.phase = RobotPhase::follow;
+        r.evaluated_here = false;
+        r.passed_left_corner = false;
+        continue;
+      }
+      const auto before = w_.counters.attachments;
+      finish_attach(id);
+      if (w_.counters.attachments != before) made.push_back(c);
+    }
+    deferred_.clear();
+  }
 
   void act(RobotId id) {
     Robot& r = w_.robots[id.value];
@@ -166,7 +220,7 @@ class StepRunner {
         enter(id);
         return;
       case RobotPhase::attaching:
-        if (--r.timer <= 0) finish_attach(id);
+        if (--r.timer <= 0) finish_or_defer(id);
         return;
       case RobotPhase::picking:
         if (--r.timer <= 0) picked(r);
@@ -179,7 +233,7 @@ class StepRunner {
         seek(id);
         return;
       case RobotPhase::removing:
-        if (--r.timer <= 0) finish_remove(id);
+        if (--r.timer <= 0) finish_or_defer(id);
         return;
       case RobotPhase::approach:
         approach(id);
@@ -191,17 +245,21 @@ class StepRunner {
   }
 
  private:
-  /// Enter from a uniformly random point of the entry circle, if that cell is free.
+  /// Enter from a uniformly random point of the entry circle, if that cell is free (with reenter =
+  /// same_point, a robot that gave up comes back at the point it last entered from).
   [[gnu::noinline]] void enter(RobotId id) {
     Robot& r = w_.robots[id.value];
     // a finite target's circle never changes: work its radius out once a step
     if (!sc_.target.bounded() || bounded_radius_ < 0.0) bounded_radius_ = entry_radius(sc_, w_);
     const double radius = bounded_radius_;
-    const double theta = 2.0 * std::numbers::pi * w_.rng.uniform();
+    const bool again = same_point_ && !std::isnan(w_.entry_angles[id.value]);
+    const double theta = again ? w_.entry_angles[id.value] : 2.0 * std::numbers::pi * w_.rng.uniform();
     const Cell c{static_cast<std::int32_t>(std::lround(radius * std::cos(theta))),
                  static_cast<std::int32_t>(std::lround(radius * std::sin(theta)))};
-    if (!free_cell(w_, c)) return;
+    if (!can_enter(c)) return;
     w_.put_robot(id, c);
+    take(c);
+    if (same_point_) w_.entry_angles[id.value] = theta;
     r.origin = c;
     // builders fetch a block first; in a disassembly robots come empty-handed (and one that
     // gave up holding a removed block takes it to a cache)
@@ -247,7 +305,12 @@ class StepRunner {
     Robot& r = w_.robots[id.value];
     // ahead_blocked: a step counts only when the robot in the way is stuck too
     if (give_up_rule_ == world::GiveUpRule::ahead_blocked) {
-      const RobotId other = w_.robot_at(ahead);
+      RobotId other = w_.robot_at(ahead);
+      if (synchronous_) {
+        // the robot that was in the way as the step began
+        const auto it = start_robots_.find(key(ahead));
+        other = it == start_robots_.end() ? RobotId{} : RobotId{it->second};
+      }
       if (other.valid() && w_.robots[other.value].stuck == 0) return;
     }
     ++r.stuck;
@@ -279,7 +342,13 @@ class StepRunner {
       Dir moves[2]{};
       const int n = approach_moves(approach_path_, r.pos, r.origin, w_.rng, moves);
       for (int i = 0; i < n; ++i) {
-        if (!w_.try_move_robot(id, moves[i])) continue;
+        if (synchronous_) {
+          const SyncMove m = sync_move(id, neighbour(r.pos, moves[i]));
+          if (m == SyncMove::occupied) continue;
+          if (m == SyncMove::lost) break;
+        } else if (!w_.try_move_robot(id, moves[i])) {
+          continue;
+        }
         moved(r);
         return;
       }
@@ -303,6 +372,13 @@ class StepRunner {
     Dir moves[2]{};
     const int n = approach_moves(approach_path_, r.pos, r.origin, w_.rng, moves);
     for (int i = 0; i < n; ++i) {
+      if (synchronous_) {
+        const SyncMove m = sync_move(id, neighbour(r.pos, moves[i]));
+        if (m == SyncMove::occupied) continue;
+        if (m == SyncMove::lost) break;
+        moved(r);
+        return;
+      }
       if (!free_in(view, moves[i])) continue;
       [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, moves[i]);
       assert(moved_there);  // the view said the cell is free, and nothing has moved since
@@ -338,12 +414,19 @@ class StepRunner {
     Robot& r = w_.robots[id.value];
     // the view is still the world around the robot: asking blocks moves nothing
     const Dir d = algorithms::perimeter_move(view, r.heading);
-    if (!free_in(view, d)) {
-      blocked(id, neighbour(r.pos, d));
-      return;
+    if (synchronous_) {
+      if (sync_move(id, neighbour(r.pos, d)) != SyncMove::moved) {
+        blocked(id, neighbour(r.pos, d));
+        return;
+      }
+    } else {
+      if (!free_in(view, d)) {
+        blocked(id, neighbour(r.pos, d));
+        return;
+      }
+      [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, d);
+      assert(moved_there);  // the view said the cell is free, and nothing has moved since
     }
-    [[maybe_unused]] const bool moved_there = w_.try_move_robot(id, d);
-    assert(moved_there);  // the view said the cell is free, and nothing has moved since
     r.heading = d;
     r.evaluated_here = false;
     ++r.perimeter_moves;
@@ -400,7 +483,7 @@ class StepRunner {
     r.origin = c;  // no leg is under way while it removes
     r.phase = RobotPhase::removing;
     r.timer = sc_.params.attach_time - 1;
-    if (r.timer <= 0) finish_remove(id);
+    if (r.timer <= 0) finish_or_defer(id);
   }
 
   [[gnu::noinline]] void finish_remove(RobotId id) {
@@ -427,6 +510,7 @@ class StepRunner {
       w_.lift_robot(id);
       r.carrying = false;
       r.phase = RobotPhase::outside;
+      if (same_point_) w_.entry_angles[id.value] = kNoAngle;  // a new trip: a new point
       return;
     }
     r.carrying = true;
@@ -451,7 +535,7 @@ class StepRunner {
     alg_.signal_attach(sc_, w_, r);
     r.phase = RobotPhase::attaching;
     r.timer = sc_.params.attach_time - 1;
-    if (r.timer <= 0) finish_attach(id);
+    if (r.timer <= 0) finish_or_defer(id);
   }
 
   [[gnu::noinline]] void finish_attach(RobotId id) {
@@ -491,6 +575,7 @@ class StepRunner {
     r.passed_left_corner = false;
     r.stuck = 0;
     r.wall_mode = false;
+    if (same_point_) w_.entry_angles[id.value] = kNoAngle;  // a new trip: a new point
     if (w_.caches.empty()) {
       r.carrying = true;
       r.phase = RobotPhase::outside;
@@ -500,8 +585,9 @@ class StepRunner {
     r.phase = RobotPhase::outside;
     for (const Dir d : lattice::kAllDirs) {
       const Cell to = neighbour(c, d);
-      if (!free_cell(w_, to)) continue;
+      if (!can_enter(to)) continue;
       w_.put_robot(id, to);
+      take(to);
       r.origin = to;
       r.phase = RobotPhase::to_cache;
       r.cache = nearest_cache(w_, to);
@@ -537,10 +623,15 @@ class StepRunner {
           wall = true;
           continue;
         }
-        if (!free_cell(w_, to)) continue;
+        if (synchronous_ ? !free_at_start(to) : !free_cell(w_, to)) continue;
+        if (taken(to)) {
+          blocked(id, to);  // synchronous: another robot won the cell
+          return;
+        }
         if (r.wall_mode) r.origin = r.pos;
         r.wall_mode = false;
         w_.move_robot(id, to);
+        take(to);
         moved(r);
         return;
       }
@@ -557,11 +648,12 @@ class StepRunner {
     }
     const Dir d = algorithms::perimeter_move(view, r.heading);
     const Cell to = neighbour(r.pos, d);
-    if (!free_cell(w_, to)) {
+    if (!can_enter(to)) {
       blocked(id, to);
       return;
     }
     w_.move_robot(id, to);
+    take(to);
     r.heading = d;
     ++r.wall_steps;
     moved(r);
@@ -575,9 +667,57 @@ class StepRunner {
   lattice::Box near_structure_;
   /// Robots sense the target's edge (the algorithm asks for it and the target is finite).
   bool sense_target_;
+  /// No entry point to come back to (world::World::entry_angles).
+  static constexpr double kNoAngle = std::numeric_limits<double>::quiet_NaN();
+  /// A cell as one key (synchronous update).
+  [[nodiscard]] static std::uint64_t key(Cell c) {
+    return (std::uint64_t{static_cast<std::uint32_t>(c.x)} << 32) | std::uint64_t{static_cast<std::uint32_t>(c.y)};
+  }
+  /// Synchronous update: `c` held no block, cache or robot as the step began (blocks change
+  /// only at its end).
+  [[nodiscard]] bool free_at_start(Cell c) const {
+    return !w_.has_block(c) && !w_.is_cache(c) && !start_robots_.contains(key(c));
+  }
+  /// Synchronous update: a robot moved or entered into `c` this step (it won the cell).
+  [[nodiscard]] bool taken(Cell c) const { return synchronous_ && taken_.contains(key(c)); }
+  void take(Cell c) {
+    if (synchronous_) taken_.insert(key(c));
+  }
+  /// A robot may step into `c` now: free (sequential), or free as the step began and not yet
+  /// taken (synchronous).
+  [[nodiscard]] bool can_enter(Cell c) const { return synchronous_ ? free_at_start(c) && !taken(c) : free_cell(w_, c); }
+  /// Synchronous update: what a move decided from the step's starting state comes to.
+  enum class SyncMove : std::uint8_t { moved, occupied, lost };
+  SyncMove sync_move(RobotId id, Cell to) {
+    if (!free_at_start(to)) return SyncMove::occupied;
+    if (taken(to)) return SyncMove::lost;
+    w_.move_robot(id, to);
+    take(to);
+    return SyncMove::moved;
+  }
+  /// An attachment or removal due now: made at once (sequential), or at the step's end
+  /// (synchronous, finish_deferred).
+  void finish_or_defer(RobotId id) {
+    if (synchronous_) {
+      deferred_.push_back(id);
+      return;
+    }
+    if (w_.robots[id.value].phase == RobotPhase::removing)
+      finish_remove(id);
+    else
+      finish_attach(id);
+  }
+
   world::ApproachPath approach_path_;
   world::GiveUpRule give_up_rule_;
+  bool same_point_;
+  bool synchronous_;
   double bounded_radius_ = -1.0;
+  /// Synchronous update: the robot at each occupied cell as the step began, the cells robots
+  /// moved or entered into since, and the attachments and removals due at the step's end.
+  std::unordered_map<std::uint64_t, std::uint32_t> start_robots_;
+  std::unordered_set<std::uint64_t> taken_;
+  std::vector<RobotId> deferred_;
 };
 
 }  // namespace engine_detail
@@ -622,6 +762,8 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
       runner.act(RobotId{order[k]});
     }
   }
+  // synchronous update: the attachments and removals due this step, at its end
+  runner.finish_deferred();
   // deliver the block-to-block messages due this step
   alg.deliver(sc, w);
   // the stall clock runs only while nothing is attached and nothing is in flight

@@ -34,9 +34,9 @@ struct FaultAt {
 [[nodiscard]] std::string parse_replacements(std::string_view text, std::vector<Replacement>* out = nullptr);
 
 /// The problem with text parameter `name` holding `value` ("" when fine): lose_robots and
-/// freeze_robots must be empty or F@T, replace empty or X,Y@T;..., approach_path, give_up_rule and
-/// inert_fence one of their rules (world/rules.hpp). Other text parameters are checked elsewhere (the
-/// algorithm by the registry).
+/// freeze_robots must be empty or F@T, replace empty or X,Y@T;..., approach_path, give_up_rule,
+/// inert_fence, reenter and update_order one of their rules (world/rules.hpp). Other text parameters are checked
+/// elsewhere (the algorithm by the registry).
 [[nodiscard]] std::string text_param_problem(std::string_view name, std::string_view value);
 
 /// Some fault parameter of `p` differs from its default.

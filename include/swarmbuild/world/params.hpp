@@ -73,7 +73,14 @@
     "in the way is blocked too)")                                                                                     \
   X(std::string, inert_fence, "passed", 0, 0, "",                                                                     \
     "Algorithm 1 on a fenced target: a left corner outside the fence counts as passed (passed) or is ignored "      \
-    "(ignored; docs/reproduce.md)")
+    "(ignored; docs/reproduce.md)")                                                                                 \
+  X(std::string, reenter, "new_point", 0, 0, "",                                                                      \
+    "Where a robot that gave up (§4.1) comes back in: new_point (a fresh uniformly random point of the entry "      \
+    "circle) or same_point (the point of the circle it last entered from; docs/reproduce.md)")                      \
+  X(std::string, update_order, "sequential_random", 0, 0, "",                                                         \
+    "How robots act within a step (docs/decisions/0001): sequential_random (one at a time in a fresh random order, " \
+    "each seeing what those before it did) or synchronous (all decide from the step's starting state; a random "   \
+    "winner takes a contested cell, the others wait; blocks appear at the step's end; docs/reproduce.md)")
 // clang-format on
 
 namespace swarmbuild::world {

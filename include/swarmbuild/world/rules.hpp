@@ -2,8 +2,9 @@
 /// \file
 /// The rules the paper leaves unstated, each a text run parameter of the one table (params.hpp)
 /// read here once: how a robot moves toward the marker (approach_path), how a blocked robot gives
-/// up (give_up_rule, §4.1) and what Algorithm 1 makes of a left corner outside the fence
-/// (inert_fence). docs/reproduce.md says what the paper says, or does not, about each.
+/// up (give_up_rule, §4.1), what Algorithm 1 makes of a left corner outside the fence
+/// (inert_fence), where a robot that gave up comes back in (reenter) and how robots act within
+/// a step (update_order). docs/reproduce.md says what the paper says, or does not, about each.
 
 #include <array>
 #include <cstdint>
@@ -44,6 +45,28 @@ enum class InertFence : std::uint8_t {
   ignored,
 };
 inline constexpr std::array<std::string_view, 2> kInertFenceNames = {"passed", "ignored"};
+
+/// Where a robot that gave up (§4.1) comes back in from the entry circle.
+enum class Reenter : std::uint8_t {
+  /// A fresh uniformly random point of the circle, as every entry (the simulator's default).
+  new_point,
+  /// The point of the circle it last entered from (the same angle; the same cell while the circle's radius stays).
+  same_point,
+};
+inline constexpr std::array<std::string_view, 2> kReenterNames = {"new_point", "same_point"};
+
+/// How the robots act within one step (docs/decisions/0001-update-rule.md).
+enum class UpdateOrder : std::uint8_t {
+  /// One at a time in a fresh random order, each sensing what those before it did (the default).
+  sequential_random,
+  /// Every robot decides from the state at the start of the step: it moves only into a cell that was free then,
+  /// and of robots that want the same cell a random one (the first in the step's random order) gets it while the
+  /// others wait; blocks attached or removed this step appear or go at the step's end, in the random order, and an
+  /// attachment that was legal at the start but is not after those before it is not made (the robot stays and
+  /// looks again next step).
+  synchronous,
+};
+inline constexpr std::array<std::string_view, 2> kUpdateOrderNames = {"sequential_random", "synchronous"};
 
 /// Reads `text` as one of `names` into `out` (the enum with those names in order); false if none.
 template <class E, std::size_t N>

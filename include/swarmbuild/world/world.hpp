@@ -296,6 +296,10 @@ class World {
 
   // --- robots
   std::vector<Robot> robots;
+  /// The angle (radians) of the entry circle's point each robot last entered from, by robot
+  /// index: kept only when a robot that gives up comes back at the same point (reenter =
+  /// same_point), empty otherwise.
+  std::vector<double> entry_angles;
   /// The robot standing at `c`, or an invalid id. A scan of the robots (for drawing and tests;
   /// the simulation itself only asks has_robot, from the occupancy layer).
   [[nodiscard]] RobotId robot_at(Cell c) const {
