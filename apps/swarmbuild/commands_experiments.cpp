@@ -154,6 +154,12 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
   cmd.add_option("--inert-fence", o.run.inert_fence,
                  "Fig. 10/11, inert blocks: a left corner outside the fence counts as passed, or is ignored")
       ->capture_default_str();
+  cmd.add_option("--reenter", o.run.reenter,
+                 "Fig. 10/11: where a robot that gave up comes back in: new_point or same_point (docs/reproduce.md)")
+      ->capture_default_str();
+  cmd.add_option("--update-order", o.run.update_order,
+                 "Fig. 10/11: how robots act within a step: sequential_random or synchronous (docs/reproduce.md)")
+      ->capture_default_str();
   cmd.add_option("--sites-definition", o.run.sites_definition,
                  "What Fig. 11's claims count as an available site: granted, occupied or segments")
       ->capture_default_str();

@@ -94,6 +94,8 @@ SquareBuild square_build(const ReproduceOptions& o, const Algorithm& a, int robo
   b.approach_path = o.approach_path;
   b.give_up_rule = o.give_up_rule;
   b.inert_fence = o.inert_fence;
+  b.reenter = o.reenter;
+  b.update_order = o.update_order;
   b.free_approach = o.free_approach;
   return b;
 }
@@ -214,6 +216,8 @@ nlohmann::json conditions_json(const ReproduceOptions& o) {
   c["approach_path"] = o.approach_path;
   c["give_up_rule"] = o.give_up_rule;
   c["inert_fence"] = o.inert_fence;
+  c["reenter"] = o.reenter;
+  c["update_order"] = o.update_order;
   c["approach_cost"] = o.free_approach ? "free" : "counted";
   c["sites_definition"] = o.sites_definition;
   c["claim8_reading"] = o.claim8_reading;

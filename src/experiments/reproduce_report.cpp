@@ -307,16 +307,20 @@ std::vector<Claim> claims(const ReproduceOptions& o, const json& s) {
   int grid_i = 0;
   int grid_c = 0;
   int grid_i_small = 0;
+  // the inert gridlocked runs by N, where there are any
+  std::string grid_by_n;
   for (const int n : o.robot_counts) {
     const int gi = static_cast<int>(get(s, {"gridlocked_runs", "inert", std::to_string(n)}));
     grid_i += gi;
     if (n < 50) grid_i_small += gi;
+    if (gi > 0) grid_by_n += fmt::format("{}N = {}: {}", grid_by_n.empty() ? "" : ", ", n, gi);
     grid_c += static_cast<int>(get(s, {"gridlocked_runs", "communicative", std::to_string(n)}));
   }
   claims.push_back(
       {"Gridlock: a few inert runs with 84 or 100 robots; never with communicative blocks (§6.2, note 2)",
        "5 inert runs (N = 84, 100) of 100 each; 0 communicative",
-       fmt::format("inert {} runs in all ({} with N < 50); communicative {}", grid_i, grid_i_small, grid_c),
+       fmt::format("inert {} runs in all ({} with N < 50{}); communicative {}", grid_i, grid_i_small,
+                   grid_by_n.empty() ? "" : "; " + grid_by_n, grid_c),
        grid_c == 0 && grid_i > 0 && grid_i_small == 0 && grid_i <= 2 * o.runs / 10 + 5,
        "rule: no communicative gridlock; some inert gridlock, only with N ≥ 50 and in at most ~10% of those runs", 0.0,
        ""});

@@ -49,6 +49,12 @@ std::string reproduce_options_problem(const ReproduceOptions& o) {
   world::InertFence fence{};
   if (!world::parse_rule(o.inert_fence, world::kInertFenceNames, fence))
     return "--inert-fence: unknown rule '" + o.inert_fence + "' (known: passed, ignored)";
+  world::Reenter reenter{};
+  if (!world::parse_rule(o.reenter, world::kReenterNames, reenter))
+    return "--reenter: unknown rule '" + o.reenter + "' (known: new_point, same_point)";
+  world::UpdateOrder order{};
+  if (!world::parse_rule(o.update_order, world::kUpdateOrderNames, order))
+    return "--update-order: unknown order '" + o.update_order + "' (known: sequential_random, synchronous)";
   if (o.sites_definition != "granted" && o.sites_definition != "occupied" && o.sites_definition != "segments")
     return "--sites-definition: unknown definition '" + o.sites_definition + "' (known: granted, occupied, segments)";
   if (o.claim8_reading != "every_n" && o.claim8_reading != "mean_over_n")
@@ -103,6 +109,12 @@ std::vector<SensitivityVariant> sensitivity_variants(const ReproduceOptions& bas
       "give_up_rule", "give_up_steps=0", [](ReproduceOptions& o) { o.give_up_steps = 0.0; }, false, false, true);
   add(
       "inert_fence", "inert_fence=ignored", [](ReproduceOptions& o) { o.inert_fence = "ignored"; }, false, false, true);
+  // gridlock (claim 13): where a robot that gave up comes back in, and the update order
+  add(
+      "reenter", "reenter=same_point", [](ReproduceOptions& o) { o.reenter = "same_point"; }, false, false, true);
+  add(
+      "update_order", "update_order=synchronous", [](ReproduceOptions& o) { o.update_order = "synchronous"; }, false,
+      false, true);
   // the readings of Fig. 10 and 11's claims (the default's runs, read otherwise)
   for (const char* d : {"occupied", "segments"})
     add(
@@ -112,7 +124,8 @@ std::vector<SensitivityVariant> sensitivity_variants(const ReproduceOptions& bas
       "claim8_reading", "claim8_reading=mean_over_n", [](ReproduceOptions& o) { o.claim8_reading = "mean_over_n"; },
       false, false, false);
   // combinations that matter: the axis path with a compact finite target (D(n)); a free
-  // approach with the axis path and with the other give-up rule (Fig. 10)
+  // approach with the axis path and with the other give-up rule (Fig. 10); the same re-entry
+  // point with the synchronous update (gridlock, claim 13)
   add(
       "combination", "dn_approach=axis_first+dn_target=square:45",
       [](ReproduceOptions& o) {
@@ -132,6 +145,13 @@ std::vector<SensitivityVariant> sensitivity_variants(const ReproduceOptions& bas
       [](ReproduceOptions& o) {
         o.free_approach = true;
         o.give_up_rule = "ahead_blocked";
+      },
+      false, false, true);
+  add(
+      "combination", "reenter=same_point+update_order=synchronous",
+      [](ReproduceOptions& o) {
+        o.reenter = "same_point";
+        o.update_order = "synchronous";
       },
       false, false, true);
   add(
@@ -199,8 +219,10 @@ std::string sensitivity_markdown(const ReproduceOptions& o, const std::vector<Va
       "'move toward the marker' (no path given: line); Fig. 8's fit is 'the least-squares best fit on this "
       "log-log scale' (every n of the plot: 1..max); Fig. 11 counts 'sites at which block placement would in "
       "theory be permissible' (granted); claim 8 is 'by more than a factor of 2 on average, consistently for all "
-      "numbers of robots tested' (every N); the fence, the give-up rule's form and the D(n) target are not "
-      "described. The paper model is adopted as a `--model paper` preset only if it reproduces all the claims.\n\n";
+      "numbers of robots tested' (every N); the fence, the give-up rule's form, the D(n) target, where a robot that "
+      "gave up comes back in "
+      "(reenter) and the update order (update_order) are not described. The paper model is adopted as a `--model "
+      "paper` preset only if it reproduces all the claims.\n\n";
   // the grid: variants against claims
   md += "| variant | reproduced |";
   for (std::size_t i = 0; i < n_claims; ++i) md += fmt::format(" {} |", i + 1);
@@ -240,6 +262,22 @@ std::string sensitivity_markdown(const ReproduceOptions& o, const std::vector<Va
                       holds.empty() ? "no other variant" : holds, fails.empty() ? "no other variant" : fails);
   }
   md += "\n";
+  // gridlock (claim 13) under the choices that bear on it, with the runs by N
+  std::string gridlock;
+  for (const VariantClaims& v : variants) {
+    const bool bears = v.name == "default" || v.choice == "give_up_rule" || v.choice == "reenter" ||
+                       v.choice == "update_order" || v.name.find("give_up") != std::string::npos ||
+                       v.name.find("reenter") != std::string::npos || v.name.find("update_order") != std::string::npos;
+    if (!bears || v.claims.size() < 13) continue;
+    const Claim& c = v.claims[12];
+    gridlock += fmt::format("| {} | {} | {} |\n", v.name, c.measured, c.reproduced ? "reproduced" : "not reproduced");
+  }
+  if (!gridlock.empty())
+    md +=
+        "**Gridlock (claim 13) under the give-up rule, the re-entry point and the update order**: the paper has "
+        "5 gridlocked inert runs in 200, all at N = 84 and 100, and none with communicative blocks (gridlocked: "
+        "no attachment for 12000 steps).\n\n| variant | gridlocked runs | verdict |\n|---|---|---|\n" +
+        gridlock + "\n";
   if (!free_trip.empty())
     md +=
         "**Fig. 10 with the approach free** (approach_cost=free): mean D per attached block and the ratio Table 1 "

@@ -21,6 +21,8 @@ world::Scenario square_build_scenario(const SquareBuild& b, std::uint64_t seed) 
   p.approach_path = b.approach_path;
   p.give_up_rule = b.give_up_rule;
   p.inert_fence = b.inert_fence;
+  p.reenter = b.reenter;
+  p.update_order = b.update_order;
   return sim::square_scenario(b.side, p);
 }
 

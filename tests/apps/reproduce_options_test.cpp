@@ -46,9 +46,21 @@ TEST_F(ReproduceChoices, BadChoicesAreRefusedInOneLineNamingTheOptionAndWriteNot
   expect_refused("--approach-cost cheap", "--approach-cost");
   expect_refused("--give-up-rule never", "--give-up-rule");
   expect_refused("--inert-fence maybe", "--inert-fence");
+  expect_refused("--reenter anywhere", "--reenter");
+  expect_refused("--update-order parallel", "--update-order");
   expect_refused("--sites-definition all", "--sites-definition");
   expect_refused("--claim8-reading median", "--claim8-reading");
   expect_refused("--dn-sampling sometimes", "--dn-sampling");
+}
+
+TEST_F(ReproduceChoices, TheReentryAndUpdateOrderRunParametersAreRefusedInOneLineByRunToo) {
+  expect_one_line_error(run("run --square 5 --reenter anywhere"), "--reenter: unknown rule 'anywhere'");
+  expect_one_line_error(run("run --square 5 --update-order parallel"), "--update-order: unknown rule 'parallel'");
+  const auto r = run("run --square 5 --robots 4 --reenter same_point --update-order synchronous --json out.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read("out.json"));
+  EXPECT_EQ(summary["reenter"], "same_point");
+  EXPECT_EQ(summary["update_order"], "synchronous");
 }
 
 TEST_F(ReproduceChoices, ABadShapeFileAsTheDnTargetIsRefusedWithTheFilesProblem) {
@@ -61,7 +73,7 @@ TEST_F(ReproduceChoices, TheChoicesAreRecordedInTheManifestAndTheSitesFileHoldsE
       run("reproduce --out out --no-plots --quiet --runs 2 --dn-max-blocks 100 --large-n-max-blocks 200 "
           "--large-n-inert-max-blocks 100 --dn-target square:9 --dn-approach larger_first --dn-fit-range 5:50 "
           "--approach-path random_manhattan --approach-cost free --give-up-rule fixed --inert-fence ignored "
-          "--sites-definition segments --claim8-reading mean_over_n",
+          "--sites-definition segments --claim8-reading mean_over_n --reenter same_point --update-order synchronous",
           300);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto manifest = nlohmann::json::parse(read("out/manifest.json"));
@@ -73,6 +85,8 @@ TEST_F(ReproduceChoices, TheChoicesAreRecordedInTheManifestAndTheSitesFileHoldsE
   EXPECT_EQ(c["approach_cost"], "free");
   EXPECT_EQ(c["give_up_rule"], "fixed");
   EXPECT_EQ(c["inert_fence"], "ignored");
+  EXPECT_EQ(c["reenter"], "same_point");
+  EXPECT_EQ(c["update_order"], "synchronous");
   EXPECT_EQ(c["sites_definition"], "segments");
   EXPECT_EQ(c["claim8_reading"], "mean_over_n");
   EXPECT_EQ(
@@ -103,6 +117,8 @@ TEST_F(ReproduceChoices, TheSensitivityStudyWritesOneRowPerVariantAndClaimAndIts
   EXPECT_NE(csv.find("\ndefault,default,1,"), std::string::npos);
   EXPECT_NE(csv.find("\ndn_approach=random_manhattan,dn_approach,1,"), std::string::npos);
   EXPECT_NE(csv.find("\ngive_up_rule=ahead_blocked,give_up_rule,13,"), std::string::npos);
+  EXPECT_NE(csv.find("\nreenter=same_point,reenter,13,"), std::string::npos);
+  EXPECT_NE(csv.find("\nupdate_order=synchronous,update_order,13,"), std::string::npos);
   const std::string report = read("out/REPORT.md");
   EXPECT_NE(report.find("## Sensitivity"), std::string::npos);
   EXPECT_NE(report.find("The paper model, by a rule fixed before the runs"), std::string::npos);

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "swarmbuild/experiments/invariants.hpp"
 #include "swarmbuild/experiments/square_build.hpp"
@@ -125,6 +126,25 @@ TEST(SquareBuild, EveryApproachPathGiveUpRuleFenceRuleAndApproachCostBuildsTheSq
         EXPECT_TRUE(r.summary.completed) << what;
       }
     }
+}
+
+TEST(SquareBuild, TheReentryPointAndTheUpdateOrderReachTheRunAndChangeIt) {
+  SquareBuild b;
+  b.algorithm = "inert";
+  b.robots = 84;
+  const auto base = run_square_build(b, 3);
+  for (const auto& [reenter, order] :
+       {std::pair{"same_point", "sequential_random"}, std::pair{"new_point", "synchronous"}}) {
+    b.reenter = reenter;
+    b.update_order = order;
+    const world::Scenario sc = square_build_scenario(b, 3);
+    EXPECT_EQ(sc.params.reenter, reenter);
+    EXPECT_EQ(sc.params.update_order, order);
+    const auto r = run_square_build(b, 3);
+    EXPECT_TRUE(r.summary.completed) << reenter << " " << order;
+    EXPECT_NE(r.summary.steps * 1'000'003 + r.summary.give_ups, base.summary.steps * 1'000'003 + base.summary.give_ups)
+        << reenter << " " << order;
+  }
 }
 
 TEST(SquareBuild, AFreeApproachTakesFewerStepsThanAWalkedOne) {

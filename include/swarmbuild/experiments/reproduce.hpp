@@ -48,6 +48,8 @@ struct ReproduceOptions {
   std::string approach_path = world::Params{}.approach_path;
   std::string give_up_rule = world::Params{}.give_up_rule;
   std::string inert_fence = world::Params{}.inert_fence;
+  std::string reenter = world::Params{}.reenter;
+  std::string update_order = world::Params{}.update_order;
   /// Fig. 10's approach cost: counted (false; the walk from the entry circle takes steps) or free.
   bool free_approach = false;
   /// What Fig. 11's claims count as an available site: granted, occupied or segments

@@ -30,6 +30,8 @@ struct SquareBuild {
   std::string approach_path = "line";
   std::string give_up_rule = "linear";
   std::string inert_fence = "passed";
+  std::string reenter = "new_point";
+  std::string update_order = "sequential_random";
   /// Fig. 10's approach cost: false (counted) the walk from the entry circle takes a step a
   /// cell; true (free) a robot that has just entered is moved along its approach path at once,
   /// at no cost in steps, until it touches the structure or the next cell holds a robot (the
