@@ -85,8 +85,11 @@ std::string notes(const ReproduceOptions& o, const json& s) {
       "not by this rule with any scale: a sweep of the scale (measured separately, 100 runs a point; "
       "`swarmbuild sweep examples/sweeps/gridlock_give_up_scale.toml`) finds no gridlocked run at N = 50, 70 or 84 "
       "for any scale from 50 to 5000 steps, and at N = 100 only with 5000 (11 of 100), where an inert build takes "
-      "27,500 steps on average against 1,300 with 50. Rare gridlock at both 84 and 100 robots with the paper's "
-      "moderate slow-down needs another give-up or entry rule, which the paper does not give.\n\n",
+      "27,500 steps on average against 1,300 with 50. Coming back at the same point of the circle after giving up, "
+      "or a synchronous update, does not give it either: no gridlocked run under either or both (100 runs a point; "
+      "`--reenter same_point`, `--update-order synchronous`; the sensitivity section). Rare gridlock at both 84 and "
+      "100 robots with the paper's moderate slow-down needs another give-up or entry rule, which the paper does not "
+      "give.\n\n",
       ratio(1), ratio(10), ratio(last_robot_count(o)), std::hypot((o.side - 1) / 2.0, (o.side - 1) / 2.0) + 5.5,
       md_of("inert"), md_of("communicative"), get(s, {"completion_time", "inert", "1"}) / (o.side * o.side - 1),
       get(s, {"completion_time", "communicative", "1"}) / (o.side * o.side - 1),

@@ -262,19 +262,21 @@ std::string sensitivity_markdown(const ReproduceOptions& o, const std::vector<Va
                       holds.empty() ? "no other variant" : holds, fails.empty() ? "no other variant" : fails);
   }
   md += "\n";
-  // gridlock (claim 13) under the choices that bear on it, with the runs by N
+  // gridlock (claim 13) under the choices that bear on it and wherever a run gridlocked, with the runs by N
   std::string gridlock;
   for (const VariantClaims& v : variants) {
     const bool bears = v.name == "default" || v.choice == "give_up_rule" || v.choice == "reenter" ||
                        v.choice == "update_order" || v.name.find("give_up") != std::string::npos ||
                        v.name.find("reenter") != std::string::npos || v.name.find("update_order") != std::string::npos;
-    if (!bears || v.claims.size() < 13) continue;
+    if (v.claims.size() < 13) continue;
     const Claim& c = v.claims[12];
+    if (!bears && c.value == 0.0) continue;
     gridlock += fmt::format("| {} | {} | {} |\n", v.name, c.measured, c.reproduced ? "reproduced" : "not reproduced");
   }
   if (!gridlock.empty())
     md +=
-        "**Gridlock (claim 13) under the give-up rule, the re-entry point and the update order**: the paper has "
+        "**Gridlock (claim 13) under the give-up rule, the re-entry point and the update order, and under every "
+        "other variant in which a run gridlocked**: the paper has "
         "5 gridlocked inert runs in 200, all at N = 84 and 100, and none with communicative blocks (gridlocked: "
         "no attachment for 12000 steps).\n\n| variant | gridlocked runs | verdict |\n|---|---|---|\n" +
         gridlock + "\n";
