@@ -11,6 +11,7 @@
 
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/sim/observer.hpp"
+#include "swarmbuild/world/params.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -26,12 +27,13 @@ struct SquareBuild {
   double give_up_steps = 50.0;
   /// No attachment for this many steps: gridlocked (§6.2 used 12000).
   std::int64_t stall_steps = 12000;
-  /// The run parameters of the rules the paper leaves unstated (world/rules.hpp), by name.
-  std::string approach_path = "line";
-  std::string give_up_rule = "linear";
-  std::string inert_fence = "passed";
-  std::string reenter = "new_point";
-  std::string update_order = "sequential_random";
+  /// The run parameters of the rules the paper leaves unstated (world/rules.hpp), by name, with
+  /// the parameter table's defaults.
+  std::string approach_path = world::Params{}.approach_path;
+  std::string give_up_rule = world::Params{}.give_up_rule;
+  std::string inert_fence = world::Params{}.inert_fence;
+  std::string reenter = world::Params{}.reenter;
+  std::string update_order = world::Params{}.update_order;
   /// Fig. 10's approach cost: false (counted) the walk from the entry circle takes a step a
   /// cell; true (free) a robot that has just entered is moved along its approach path at once,
   /// at no cost in steps, until it touches the structure or the next cell holds a robot (the
