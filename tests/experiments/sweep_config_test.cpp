@@ -70,13 +70,13 @@ TEST(SweepConfig, ATargetCanBeSweptToo) {
 TEST(SweepConfig, BadConfigsAreRefusedWithTheFileLineAndColumn) {
   const std::string file =
       (fs::temp_directory_path() / ("swarmbuild-config-test-" + std::to_string(::getpid())) / "bad.toml").string();
-  EXPECT_EQ(
-      error_of("[target]\nsquare = 21\n[params]\nrobts = 3\n"),
-      file +
-          ":4:1: unknown parameter 'robts' (known: square, blocks, shape, algorithm, robots, max_steps, "
-          "message_delay, attach_time, pickup_time, entry_radius, entry_margin, caches, give_up_steps, "
-          "stall_steps, literal_rules, lose_robots, freeze_robots, robot_failure_rate, message_loss, "
-          "message_jitter, replace, repair_removers, approach_path, give_up_rule, inert_fence, block_failure_rate, reenter, update_order)");
+  EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobts = 3\n"),
+            file +
+                ":4:1: unknown parameter 'robts' (known: square, blocks, shape, algorithm, robots, max_steps, "
+                "message_delay, attach_time, pickup_time, entry_radius, entry_margin, caches, give_up_steps, "
+                "stall_steps, literal_rules, lose_robots, freeze_robots, robot_failure_rate, message_loss, "
+                "message_jitter, replace, repair_removers, approach_path, give_up_rule, inert_fence, "
+                "block_failure_rate, reenter, update_order)");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobots = \"ten\"\n"),
             file + ":4:10: robots: expected an integer");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = [1, 0]\n"),
