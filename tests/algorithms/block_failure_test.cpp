@@ -96,7 +96,12 @@ TEST(BlockFailure, ASquareReplacesItsSilentBlocksWithAnyRobotsAndDelays) {
 }
 
 TEST(BlockFailure, RandomShapesWithLossyLinksAndCachesEndExactly) {
-  const int shapes = testing::env_int("SWARMBUILD_STRESS_SHAPES", 60) / 3;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kDefaultShapes = 30;  // the sanitizers run it 10 times slower: half the shapes there
+#else
+  constexpr int kDefaultShapes = 60;
+#endif
+  const int shapes = testing::env_int("SWARMBUILD_STRESS_SHAPES", kDefaultShapes) / 3;
   world::Rng rng(20261218);
   struct Case {
     int robots, delay, attach, caches;
@@ -242,8 +247,13 @@ TEST(BlockFailure, IsDeterministic) {
   p.seed = 77;
   p.block_failure_rate = 5e-5;
   const world::Scenario sc = sim::square_scenario(13, p);
-  const Outcome a = run_failing(sc);
-  const Outcome b = run_failing(sc);
+  // the same run twice, without the checkers (the other tests check every step)
+  world::World wa = sim::make_world(sc);
+  world::World wb = sim::make_world(sc);
+  const Outcome a{experiments::run(sc, wa), {}, wa.structure_cells(), 0, 0};
+  const Outcome b{experiments::run(sc, wb), {}, wb.structure_cells(), 0, 0};
+  EXPECT_TRUE(a.summary.completed);
+  EXPECT_EQ(a.final_cells, b.final_cells);
   EXPECT_GT(a.summary.blocks_failed, 0);
   EXPECT_EQ(a.summary.steps, b.summary.steps);
   EXPECT_EQ(a.summary.blocks_failed, b.summary.blocks_failed);
