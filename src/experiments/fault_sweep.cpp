@@ -27,7 +27,7 @@ namespace {
 
 constexpr const char* kHeader =
     "fault,shape,rate,run,seed,param,completed,stuck,steps,structure_blocks,target_blocks,robots_failed,"
-    "messages_sent,transmissions,messages_lost,retransmissions,violations,stuck_reason";
+    "messages_sent,transmissions,messages_lost,retransmissions,violations,stuck_reason,failed_blocks,replaced_blocks";
 // the columns of a row, by name
 enum Column : std::size_t {
   kFault,
@@ -48,6 +48,8 @@ enum Column : std::size_t {
   kRetransmissions,
   kViolations,
   kStuckReason,
+  kFailedBlocks,
+  kReplacedBlocks,
   kColumns
 };
 
@@ -136,6 +138,8 @@ nlohmann::json summarise(const FaultSweepOptions& o, const std::vector<std::stri
     double lost = 0.0;
     double transmissions = 0.0;
     double failed = 0.0;
+    double blocks_failed = 0.0;
+    double replaced = 0.0;
     std::map<std::string, int> reasons;
   };
   std::map<std::string, Point> points;  // key "fault,shape,rate"
@@ -155,6 +159,8 @@ nlohmann::json summarise(const FaultSweepOptions& o, const std::vector<std::stri
     p.lost += number(f[kMessagesLost]);
     p.transmissions += number(f[kTransmissions]);
     p.failed += number(f[kRobotsFailed]);
+    p.blocks_failed += number(f[kFailedBlocks]);
+    p.replaced += number(f[kReplacedBlocks]);
   }
   nlohmann::json s;
   s["points"] = nlohmann::json::array();
@@ -189,6 +195,8 @@ nlohmann::json summarise(const FaultSweepOptions& o, const std::vector<std::stri
         j["time_ratio"] = p.completed > 0 && baseline > 0 ? nlohmann::json(m.mean / baseline) : nlohmann::json();
         j["violations"] = p.violations;
         j["mean_robots_failed"] = p.failed / n;
+        j["mean_failed_blocks"] = p.blocks_failed / n;
+        j["mean_replaced_blocks"] = p.replaced / n;
         j["mean_messages_lost"] = p.lost / n;
         j["mean_retransmissions"] = p.retransmissions / n;
         j["lost_fraction"] = p.transmissions > 0 ? p.lost / p.transmissions : 0.0;
@@ -329,10 +337,11 @@ FaultSweepResult run_fault_sweep(const FaultSweepOptions& o) {
             InvariantChecker checker;
             sim::Observer* observers[] = {&checker};
             const Summary s = experiments::run(sc, w, observers);
-            return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", key, seed, csv_field(param),
+            return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", key, seed, csv_field(param),
                                s.completed ? 1 : 0, s.stuck ? 1 : 0, s.steps, s.structure_blocks, s.target_blocks,
                                s.robots_failed, s.messages_sent, s.transmissions, s.messages_lost, s.retransmissions,
-                               checker.violations().size(), csv_field(s.stuck_reason));
+                               checker.violations().size(), csv_field(s.stuck_reason), s.blocks_failed,
+                               s.replaced_blocks);
           };
           table.jobs.push_back(std::move(j));
         }
@@ -440,10 +449,14 @@ std::string fault_report_markdown(const nlohmann::json& s) {
   // one table per fault
   for (const FaultAxis& axis : fault_axes()) {
     out += fmt::format("## {}\n\n![{}](fig_{}.png)\n\n| rate |", axis.name, axis.name, axis.name);
-    for (const std::string& sh : shapes)
+    // silent blocks: how many fell silent and were replaced, per run
+    const bool blocks = axis.param == "block_failure_rate";
+    for (const std::string& sh : shapes) {
       out += fmt::format(" {} completed | {} mean steps | {} x fault-free |", sh, sh, sh);
+      if (blocks) out += fmt::format(" {} blocks failed / replaced a run |", sh);
+    }
     out += " not finished (why) |\n|---|";
-    for (std::size_t i = 0; i < shapes.size(); ++i) out += "---|---|---|";
+    for (std::size_t i = 0; i < shapes.size(); ++i) out += blocks ? "---|---|---|---|" : "---|---|---|";
     out += "---|\n";
     for (const double rate : axis.rates) {
       out += fmt::format("| {} |", rate);
@@ -459,6 +472,9 @@ std::string fault_report_markdown(const nlohmann::json& s) {
               out += fmt::format(" {:.0f} ± {:.0f} | {:.2f} |", p["mean_steps"].get<double>(),
                                  p["mean_steps_stderr"].is_null() ? 0.0 : p["mean_steps_stderr"].get<double>(),
                                  p["time_ratio"].is_null() ? 0.0 : p["time_ratio"].get<double>());
+            if (blocks)
+              out += fmt::format(" {:.1f} / {:.1f} |", p["mean_failed_blocks"].get<double>(),
+                                 p["mean_replaced_blocks"].get<double>());
             for (auto it = p["not_finished"].begin(); it != p["not_finished"].end(); ++it)
               why += fmt::format("{}{}: {} {}", why.empty() ? "" : "; ", sh, it.value().get<int>(), it.key());
           }

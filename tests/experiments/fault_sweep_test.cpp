@@ -60,7 +60,21 @@ TEST(FaultSweep, WritesTheRunsTheSummaryAndTheReportTheSameWithOneAndTwoThreads)
     if (p["fault"] == "lose_robots" && p["rate"] == 1.0) {
       EXPECT_EQ(p["completed"], 0) << p.dump();
     }
+    // silent blocks are counted, and none is replaced that did not fall silent
+    if (p["fault"] == "block_failure_rate") {
+      if (p["rate"] == 0.0) {
+        EXPECT_EQ(p["mean_failed_blocks"], 0.0) << p.dump();
+      }
+      if (p["rate"] == 1e-4) {
+        EXPECT_GT(p["mean_failed_blocks"].get<double>(), 0.0) << p.dump();
+      }
+      EXPECT_LE(p["mean_replaced_blocks"].get<double>(), p["mean_failed_blocks"].get<double>()) << p.dump();
+    } else {
+      EXPECT_EQ(p["mean_failed_blocks"], 0.0) << p.dump();
+    }
   }
+  EXPECT_TRUE(read_file(a / "faults.csv").starts_with("fault,shape,rate,run,seed,") &&
+              read_file(a / "faults.csv").find(",stuck_reason,failed_blocks,replaced_blocks\n") != std::string::npos);
   const std::string report = read_file(a / "REPORT.md");
   for (const char* s :
        {"## Findings", "**losing robots** mid-build", "completion time doubles", "## message_loss",
