@@ -107,6 +107,7 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   World w;
   w.layers_floor_cells = layers_floor_cells;
   w.rng.reseed(sc.params.seed);
+  w.rules = world::rules_of(sc.params);
   // faults (§8) have their own random streams; with none configured the world holds none
   if (world::any_fault(sc.params)) world::init_faults(sc, w);
   // replacements (§7.2), checked when the parameter was set

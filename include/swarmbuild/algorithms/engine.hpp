@@ -139,27 +139,42 @@ inline int nearest_cache(const World& w, Cell p) {
   return best;
 }
 
+/// The synchronous update's bookkeeping for one step (world/rules.hpp, UpdateOrder::synchronous):
+/// the robot at each occupied cell as the step began, the cells robots moved or entered into
+/// since, and the attachments and removals due at the step's end. Kept from step to step by
+/// engine_step so its storage is reused; a sequential step has none.
+struct SyncStep {
+  std::unordered_map<std::uint64_t, std::uint32_t> start_robots;
+  std::unordered_set<std::uint64_t> taken;
+  std::vector<RobotId> deferred;
+  void clear() {
+    start_robots.clear();
+    taken.clear();
+    deferred.clear();
+  }
+};
+
 template <class A>
 class StepRunner {
  public:
-  StepRunner(const Scenario& sc, const A& alg, World& w, std::span<Observer* const> obs)
+  /// `sync`: the synchronous update's bookkeeping, cleared, or null for the sequential update.
+  StepRunner(const Scenario& sc, const A& alg, World& w, std::span<Observer* const> obs, SyncStep* sync)
       : sc_(sc),
         alg_(alg),
         w_(w),
         obs_(obs),
         near_structure_(w.structure_bounds().grown(1)),
         sense_target_(alg.senses_target() && sc.target.bounded()),
-        approach_path_(world::rule_of<world::ApproachPath>(sc.params.approach_path, world::kApproachPathNames)),
-        give_up_rule_(world::rule_of<world::GiveUpRule>(sc.params.give_up_rule, world::kGiveUpRuleNames)),
-        same_point_(world::rule_of<world::Reenter>(sc.params.reenter, world::kReenterNames) ==
-                    world::Reenter::same_point),
-        synchronous_(world::rule_of<world::UpdateOrder>(sc.params.update_order, world::kUpdateOrderNames) ==
-                     world::UpdateOrder::synchronous) {
+        approach_path_(w.rules.approach_path),
+        give_up_rule_(w.rules.give_up_rule),
+        same_point_(w.rules.reenter == world::Reenter::same_point),
+        synchronous_(sync != nullptr),
+        sync_(sync) {
     if (same_point_ && w.entry_angles.size() != w.robots.size()) w.entry_angles.assign(w.robots.size(), kNoAngle);
     // synchronous: the robots' cells as the step starts
     if (synchronous_)
       for (std::uint32_t i = 0; i < w.robots.size(); ++i)
-        if (w.robots[i].on_grid) start_robots_.emplace(key(w.robots[i].pos), i);
+        if (w.robots[i].on_grid) sync_->start_robots.emplace(key(w.robots[i].pos), i);
   }
 
   /// Synchronous update: the attachments and removals due this step, made now in the step's
@@ -169,16 +184,17 @@ class StepRunner {
   /// that decided in the same step), is not made: the robot forgets its left corner, as the
   /// signal would have it do, and looks again next step.
   void finish_deferred() {
-    if (deferred_.empty()) return;
-    std::vector<char> legal_at_start(deferred_.size(), 0);
-    for (std::size_t k = 0; k < deferred_.size(); ++k) {
-      const Robot& r = w_.robots[deferred_[k].value];
+    if (sync_ == nullptr || sync_->deferred.empty()) return;
+    const std::vector<RobotId>& deferred = sync_->deferred;
+    std::vector<char> legal_at_start(deferred.size(), 0);
+    for (std::size_t k = 0; k < deferred.size(); ++k) {
+      const Robot& r = w_.robots[deferred[k].value];
       if (r.phase == RobotPhase::attaching)
         legal_at_start[k] = static_cast<char>(attachment_legal(w_, r.pos) && sc_.target.contains(r.pos));
     }
     std::vector<Cell> made;
-    for (std::size_t k = 0; k < deferred_.size(); ++k) {
-      const RobotId id = deferred_[k];
+    for (std::size_t k = 0; k < deferred.size(); ++k) {
+      const RobotId id = deferred[k];
       Robot& r = w_.robots[id.value];
       if (r.phase == RobotPhase::removing) {
         finish_remove(id);
@@ -197,7 +213,7 @@ class StepRunner {
       finish_attach(id);
       if (w_.counters.attachments != before) made.push_back(c);
     }
-    deferred_.clear();
+    sync_->deferred.clear();
   }
 
   void act(RobotId id) {
@@ -308,8 +324,8 @@ class StepRunner {
       RobotId other = w_.robot_at(ahead);
       if (synchronous_) {
         // the robot that was in the way as the step began
-        const auto it = start_robots_.find(key(ahead));
-        other = it == start_robots_.end() ? RobotId{} : RobotId{it->second};
+        const auto it = sync_->start_robots.find(key(ahead));
+        other = it == sync_->start_robots.end() ? RobotId{} : RobotId{it->second};
       }
       if (other.valid() && w_.robots[other.value].stuck == 0) return;
     }
@@ -676,12 +692,12 @@ class StepRunner {
   /// Synchronous update: `c` held no block, cache or robot as the step began (blocks change
   /// only at its end).
   [[nodiscard]] bool free_at_start(Cell c) const {
-    return !w_.has_block(c) && !w_.is_cache(c) && !start_robots_.contains(key(c));
+    return !w_.has_block(c) && !w_.is_cache(c) && !sync_->start_robots.contains(key(c));
   }
   /// Synchronous update: a robot moved or entered into `c` this step (it won the cell).
-  [[nodiscard]] bool taken(Cell c) const { return synchronous_ && taken_.contains(key(c)); }
+  [[nodiscard]] bool taken(Cell c) const { return synchronous_ && sync_->taken.contains(key(c)); }
   void take(Cell c) {
-    if (synchronous_) taken_.insert(key(c));
+    if (synchronous_) sync_->taken.insert(key(c));
   }
   /// A robot may step into `c` now: free (sequential), or free as the step began and not yet
   /// taken (synchronous).
@@ -699,7 +715,7 @@ class StepRunner {
   /// (synchronous, finish_deferred).
   void finish_or_defer(RobotId id) {
     if (synchronous_) {
-      deferred_.push_back(id);
+      sync_->deferred.push_back(id);
       return;
     }
     if (w_.robots[id.value].phase == RobotPhase::removing)
@@ -712,12 +728,8 @@ class StepRunner {
   world::GiveUpRule give_up_rule_;
   bool same_point_;
   bool synchronous_;
+  SyncStep* sync_;
   double bounded_radius_ = -1.0;
-  /// Synchronous update: the robot at each occupied cell as the step began, the cells robots
-  /// moved or entered into since, and the attachments and removals due at the step's end.
-  std::unordered_map<std::uint64_t, std::uint32_t> start_robots_;
-  std::unordered_set<std::uint64_t> taken_;
-  std::vector<RobotId> deferred_;
 };
 
 }  // namespace engine_detail
@@ -743,7 +755,14 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   order.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   for (std::uint32_t i = n; i > 1; --i) std::swap(order[i - 1], order[w.rng.below(i)]);
-  StepRunner<A> runner(sc, alg, w, observers);
+  // the synchronous update's bookkeeping, its storage kept from step to step
+  thread_local engine_detail::SyncStep sync;
+  engine_detail::SyncStep* sync_step = nullptr;
+  if (w.rules.update_order == world::UpdateOrder::synchronous) {
+    sync.clear();
+    sync_step = &sync;
+  }
+  StepRunner<A> runner(sc, alg, w, observers, sync_step);
   // robots taken in random order miss the processor's caches once there are many of them: ask
   // for a robot's memory a few turns ahead, and for the cells around it a few turns after that
   // (hints only, which change nothing; docs/performance.md, "Worlds of ten million blocks")

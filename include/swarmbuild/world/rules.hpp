@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "swarmbuild/world/params.hpp"
+
 namespace swarmbuild::world {
 
 /// How a robot moves toward the marker's signal through empty space.
@@ -90,6 +92,24 @@ template <class E, std::size_t N>
 [[nodiscard]] constexpr E rule_of(std::string_view text, const std::array<std::string_view, N>& names) {
   E out{};
   return parse_rule(text, names, out) ? out : E{};
+}
+
+/// Every rule of a run, read once from its parameters (the engine asks for them every step).
+struct Rules {
+  ApproachPath approach_path{};
+  GiveUpRule give_up_rule{};
+  InertFence inert_fence{};
+  Reenter reenter{};
+  UpdateOrder update_order{};
+};
+
+/// The rules named by text parameters `approach_path`, `give_up_rule`, `inert_fence`, `reenter`
+/// and `update_order` (the members of world::Params of those names).
+[[nodiscard]] inline Rules rules_of(const Params& params) {
+  return {rule_of<ApproachPath>(params.approach_path, kApproachPathNames),
+          rule_of<GiveUpRule>(params.give_up_rule, kGiveUpRuleNames),
+          rule_of<InertFence>(params.inert_fence, kInertFenceNames), rule_of<Reenter>(params.reenter, kReenterNames),
+          rule_of<UpdateOrder>(params.update_order, kUpdateOrderNames)};
 }
 
 }  // namespace swarmbuild::world

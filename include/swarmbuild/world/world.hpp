@@ -16,6 +16,7 @@
 #include "swarmbuild/lattice/grid.hpp"
 #include "swarmbuild/world/ids.hpp"
 #include "swarmbuild/world/rng.hpp"
+#include "swarmbuild/world/rules.hpp"
 #include "swarmbuild/world/scenario.hpp"
 #include "swarmbuild/world/survey.hpp"
 
@@ -461,6 +462,9 @@ class World {
   bool stuck = false;
   /// Faults (§8): their configuration, random streams and counts.
   FaultState faults;
+  /// The run's rules (world/rules.hpp), read from the scenario's parameters once, by
+  /// sim::make_world, so a step does not parse their names.
+  Rules rules;
   /// Reserves grid storage for `box` up front (avoids growth on the hot path).
   void reserve(Box box);
 

@@ -441,7 +441,7 @@ class Communicative final : public Algorithm {
   [[nodiscard]] bool has_side_states() const override { return true; }
 
   /// Part B: ask every adjacent block; attach only if all say yes, wait while one consults.
-  [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
+  [[nodiscard]] [[gnu::always_inline]] Action at_perimeter(RobotTurn& turn) const override {
     const LocalView& view = turn.view;
     if (!view.touches_structure()) return Action::follow;
     // the view says which sides hold blocks; only those are asked

@@ -47,8 +47,7 @@ std::vector<Cell> permissible_sites(const world::Scenario& sc, const world::Worl
     if (p == start && heading == Dir::east) break;
   }
   // right corners always; left corners right after a left corner (inside the fence, if so ruled)
-  const bool ignore_fenced =
-      world::rule_of<world::InertFence>(sc.params.inert_fence, world::kInertFenceNames) == world::InertFence::ignored;
+  const bool ignore_fenced = w.rules.inert_fence == world::InertFence::ignored;
   for (std::size_t i = 0; i < corners.size(); ++i) {
     const Seen& c = corners[i];
     const Seen& prev = corners[(i + corners.size() - 1) % corners.size()];
@@ -86,9 +85,7 @@ class Inert final : public Algorithm {
     if (r.evaluated_here) return Action::follow;
     r.evaluated_here = true;
     Memory mem{r.passed_left_corner};
-    const Decision d =
-        decide(turn.view, r.heading, mem,
-               world::rule_of<world::InertFence>(turn.scenario.params.inert_fence, world::kInertFenceNames));
+    const Decision d = decide(turn.view, r.heading, mem, turn.world.rules.inert_fence);
     r.passed_left_corner = mem.passed_left_corner;
     return d == Decision::attach ? Action::attach : Action::follow;
   }
