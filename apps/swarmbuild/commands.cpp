@@ -105,6 +105,30 @@ std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, c
   return {};
 }
 
+/// The first problem of a shape file, in one line (and how many more `shape check` would list).
+std::string first_problem(const TargetOrError& t, const std::string& file) {
+  std::string error = t.problems.front();
+  if (t.problems.size() > 1)
+    error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " + file + ")";
+  return error;
+}
+
+/// The targets of --then-shape (docs/reuse.md), read and checked like --shape's (at the same
+/// --scale), added to `sc`.
+bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::string& error) {
+  std::vector<world::ThenShapeAt> list;
+  if (sc.params.then_shape.empty() || !world::parse_then_shapes(sc.params.then_shape, &list).empty()) return true;
+  for (const world::ThenShapeAt& at : list) {
+    const TargetOrError t = load_target(at.file, target.scale);
+    if (!t.problems.empty()) {
+      error = "--then-shape: " + first_problem(t, at.file);
+      return false;
+    }
+    sc = sim::then_shape_scenario(std::move(sc), t.shape, at.step);
+  }
+  return true;
+}
+
 /// The scenario the options describe, or a message saying what is wrong with them.
 bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& target, std::string& error) {
   world::Params p;
@@ -116,7 +140,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
   }
   if (target.square > 0) {
     sc = sim::square_scenario(target.square, p);
-    return true;
+    return add_then_shapes(target, sc, error);
   }
   TargetOrError t = load_target(target.shape, target.scale);
   if (!t.problems.empty()) {
@@ -128,7 +152,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
     return false;
   }
   sc = sim::shape_scenario(std::move(t.shape), p);
-  return true;
+  return add_then_shapes(target, sc, error);
 }
 
 /// Every output of a run distinct from the others and from its inputs, and the pictures' options
@@ -189,7 +213,8 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
               },
               std::string(info.unit), "text parameter"));
         // replacements (§7.2) come one an option: repeat it, they are joined with ';'
-        if (info.name == "replace") opt->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(';');
+        if (info.name == "replace" || info.name == "then_shape")
+          opt->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(';');
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {
         opt->check(decimal_u64());
       } else if constexpr (std::is_floating_point_v<T>) {

@@ -64,7 +64,9 @@ std::int64_t stall_window(const Scenario& sc, const World& w) {
   return std::max(sc.params.stall_steps, static_cast<std::int64_t>(crossing));
 }
 
-bool detect_stuck(const Scenario& sc, const World& w, std::string* reason) {
+bool detect_stuck(const Scenario& root, const World& w, std::string* reason) {
+  // the target that holds now (a then_shape's, docs/reuse.md)
+  const Scenario& sc = sim::current(root, w);
   if (!w.faults.fatal.empty() && !sim::complete(sc, w)) {
     if (reason) *reason = w.faults.fatal;
     return true;
@@ -157,7 +159,7 @@ Summary RunLoop::summary() const {
 void RunLoop::fill(Summary& s) const {
   s.steps = w_.step;
   s.structure_blocks = static_cast<std::int64_t>(w_.block_count());
-  s.target_blocks = sc_.goal_blocks();
+  s.target_blocks = sim::current(sc_, w_).goal_blocks();
   s.refused_attachments = w_.counters.refused_attachments;
   s.messages_sent = w_.counters.messages_sent;
   s.give_ups = w_.counters.give_ups;
@@ -180,6 +182,9 @@ void RunLoop::fill(Summary& s) const {
   s.refused_removals = w_.counters.refused_removals;
   s.replaced_blocks = w_.repairs.replaced;
   s.rebuilt_blocks = w_.repairs.rebuilt;
+  s.then_shape_removed_blocks = w_.reuse.removed;
+  s.then_shape_kept_out_blocks = w_.reuse.kept_out;
+  s.then_shape_eroded_blocks = w_.reuse.eroded;
 }
 
 }  // namespace swarmbuild::experiments

@@ -105,7 +105,8 @@ bool is_summary_key(const std::string& k) {
   // and the keys a repair (§7.2) or a disassembly (§7.1) adds to the summary
   for (const char* other :
        {"stuck_reason", "stop_reason", "faults", "target", "version", "git_commit", "wall_seconds", "replaced_blocks",
-        "removed_blocks", "rebuilt_blocks", "task", "initial_blocks", "remaining_blocks", "refused_removals"})
+        "removed_blocks", "rebuilt_blocks", "task", "initial_blocks", "remaining_blocks", "refused_removals",
+        "then_shape_removed_blocks", "then_shape_kept_out_blocks", "then_shape_eroded_blocks"})
     if (k == other) return true;
   return false;
 }

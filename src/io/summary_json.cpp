@@ -46,6 +46,13 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
     j["removed_blocks"] = s.removed_blocks;
     j["rebuilt_blocks"] = s.rebuilt_blocks;
   }
+  if (!s.params.then_shape.empty()) {
+    // reuse (docs/reuse.md): removed_blocks counts them too
+    j["then_shape_removed_blocks"] = s.then_shape_removed_blocks;
+    j["then_shape_kept_out_blocks"] = s.then_shape_kept_out_blocks;
+    j["then_shape_eroded_blocks"] = s.then_shape_eroded_blocks;
+    j["removed_blocks"] = s.removed_blocks;
+  }
   if (world::any_fault(s.params))
     j["faults"] = {{"robots_failed", s.robots_failed},
                    {"transmissions", s.transmissions},

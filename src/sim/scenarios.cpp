@@ -61,6 +61,15 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
     if (t.blocks > 0) return "replace: error correction needs a finite target (square or shape), not blocks N";
     if (p.literal_rules) return "replace: error correction keeps the segment-scoped rules; drop literal_rules";
   }
+  if (!p.then_shape.empty()) {
+    if (!alg->reuses())
+      return "then_shape: algorithm " + p.algorithm +
+             " cannot take a structure over for another shape; reuse needs communicative blocks (docs/reuse.md)";
+    if (t.blocks > 0) return "then_shape: reuse needs a finite first target (square or shape), not blocks N";
+    if (p.literal_rules) return "then_shape: reuse keeps the segment-scoped rules; drop literal_rules";
+    if (!p.replace.empty()) return "then_shape: not combined with replace yet (docs/reuse.md)";
+    if (p.block_failure_rate > 0.0) return "then_shape: not combined with block_failure_rate yet (docs/reuse.md)";
+  }
   // a silent block is replaced through error correction (docs/faults.md, "Silent blocks")
   if (p.block_failure_rate > 0.0) {
     if (!alg->repairs())
@@ -88,6 +97,7 @@ std::string disassembly_problem(const TargetSpec& t, const world::Params& p) {
   // every fault of §8 is modelled (docs/disassembly.md): a failing robot lets go of the block it
   // pulls, and late or lost messages leave the pins safe
   if (!p.replace.empty()) return "replace: a disassembly takes every block away; replace is for run";
+  if (!p.then_shape.empty()) return "then_shape: a disassembly takes every block away; then_shape is for run";
   if (p.block_failure_rate > 0.0)
     return "block_failure_rate: a disassembly takes every block away; silent blocks are replaced in run only";
   return {};
@@ -111,11 +121,34 @@ world::Scenario shape_scenario(shape::Shape target, world::Params params) {
 }
 
 std::int64_t default_max_steps(const world::Scenario& sc) {
+  // each target after the first: its step, then as long as building it from nothing would take
+  if (!sc.then.empty()) {
+    world::Scenario first = sc;
+    first.then.clear();
+    first.then_steps.clear();
+    std::int64_t bound = default_max_steps(first);
+    for (std::size_t i = 0; i < sc.then.size(); ++i)
+      bound = std::max(bound, sc.then_steps[i]) + default_max_steps(sc.then[i]);
+    return bound;
+  }
   const std::int64_t n = std::max<std::int64_t>(1, sc.goal_blocks());
   // generous: a lone robot on an elongated inert structure needs about n^2 / 2 steps; and each
   // block at least one crossing of the workspace and back (4R: a large --entry-radius)
   const auto crossing = static_cast<std::int64_t>(4.0 * std::ceil(world::entry_radius(sc, world::World{})));
   return 100'000 + std::max<std::int64_t>(4'000, crossing) * n + std::min<std::int64_t>(n * n, 50'000'000);
+}
+
+world::Scenario then_shape_scenario(world::Scenario sc, shape::Shape next, std::int64_t step) {
+  world::Scenario later = sc;
+  later.target = std::move(next);
+  later.then.clear();
+  later.then_steps.clear();
+  // in step order, the order added among equal steps
+  const auto at = std::upper_bound(sc.then_steps.begin(), sc.then_steps.end(), step);
+  const auto i = at - sc.then_steps.begin();
+  sc.then_steps.insert(at, step);
+  sc.then.insert(sc.then.begin() + i, std::move(later));
+  return sc;
 }
 
 }  // namespace swarmbuild::sim

@@ -111,6 +111,8 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   if (world::any_fault(sc.params)) world::init_faults(sc, w);
   // replacements (§7.2), checked when the parameter was set
   if (!sc.params.replace.empty()) (void)world::parse_replacements(sc.params.replace, &w.repairs.pending);
+  // the targets that take over later (docs/reuse.md)
+  if (!sc.then.empty()) w.reuse.next_step = sc.then_steps.front();
   const double radius = entry_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
   // the layers cover the target (the core) and, where that is not out of proportion to it, the
@@ -152,9 +154,14 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   return w;
 }
 
+const Scenario& current(const Scenario& sc, const World& w) {
+  if (sc.then.empty() || w.reuse.stage == 0) return sc;
+  return sc.then[std::min(w.reuse.stage, sc.then.size()) - 1];
+}
+
 bool complete(const Scenario& sc, const World& w) {
   if (sc.disassemble) return w.block_count() == 0;
-  return static_cast<std::int64_t>(w.block_count()) >= sc.goal_blocks() && !w.repairing();
+  return static_cast<std::int64_t>(w.block_count()) >= current(sc, w).goal_blocks() && !w.repairing();
 }
 
 void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
@@ -162,7 +169,13 @@ void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
 }
 
 void step(const Scenario& sc, const Algorithm& alg, World& w, std::span<Observer* const> observers) {
-  alg.step(sc, w, observers);
+  // a then_shape's step has come: its target takes over (docs/reuse.md)
+  if (w.reuse.next_step >= 0 && w.step >= w.reuse.next_step && w.reuse.stage < sc.then.size()) {
+    const std::size_t i = w.reuse.stage++;
+    w.reuse.next_step = i + 1 < sc.then.size() ? sc.then_steps[i + 1] : -1;
+    alg.on_target_changed(sc.then[i], w);
+  }
+  alg.step(current(sc, w), w, observers);
 }
 
 }  // namespace swarmbuild::sim

@@ -107,9 +107,33 @@ std::string parse_replacements(std::string_view text, std::vector<Replacement>* 
   return {};
 }
 
+std::string parse_then_shapes(std::string_view text, std::vector<ThenShapeAt>* out) {
+  constexpr std::size_t kMaxThenShapes = 1'000;
+  std::vector<ThenShapeAt> list;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    const std::string_view one = text.substr(start, end - start);
+    const std::size_t at = one.rfind('@');
+    if (at == std::string_view::npos || at == 0)
+      return fmt::format("expected FILE@T, a shape file and the step it becomes the target, like b.txt@5000, not '{}'",
+                         one);
+    std::int64_t step = 0;
+    if (!parse_int(one.substr(at + 1), 0, kMaxFaultStep, step) || one[at + 1] == '-')
+      return fmt::format("the step of '{}' is not a whole number in 0..{}", one, kMaxFaultStep);
+    if (list.size() == kMaxThenShapes) return fmt::format("more than {} shapes", kMaxThenShapes);
+    list.push_back(ThenShapeAt{std::string(one.substr(0, at)), step});
+    start = end + 1;
+  }
+  std::stable_sort(list.begin(), list.end(),
+                   [](const ThenShapeAt& a, const ThenShapeAt& b) { return a.step < b.step; });
+  if (out != nullptr) *out = std::move(list);
+  return {};
+}
+
 std::string text_param_problem(std::string_view name, std::string_view value) {
-  if (name == "replace") {
-    const std::string problem = parse_replacements(value);
+  if (name == "replace" || name == "then_shape") {
+    const std::string problem = name == "replace" ? parse_replacements(value) : parse_then_shapes(value);
     return problem.empty() ? problem : fmt::format("{}: {}", name, problem);
   }
   // the parameters that name one of a few rules (world/rules.hpp)

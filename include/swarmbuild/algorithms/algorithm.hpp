@@ -108,6 +108,13 @@ class Algorithm {
   /// Block `b` has just been taken out of the structure (a disassembly's or a repair's).
   virtual void on_removed(const Scenario& /*sc*/, World& /*w*/, BlockId /*b*/) const {}
 
+  // --- reuse for another shape (then_shape, docs/reuse.md)
+  /// Its blocks can take a structure over for another target (run --then-shape).
+  [[nodiscard]] virtual bool reuses() const { return false; }
+  /// The target has just become next.target (sim::step, at a then_shape's step): the blocks
+  /// learn it and take away what it does not keep. Default: nothing.
+  virtual void on_target_changed(const Scenario& /*next*/, World& /*w*/) const {}
+
   // --- disassembly (§7.1, docs/disassembly.md)
   /// Its robots can take a structure apart (swarmbuild disassemble).
   [[nodiscard]] virtual bool disassembles() const { return false; }

@@ -9,6 +9,8 @@
 /// whole lattice row. Messages and the f() initialisation never cross a cell outside the
 /// target, and sides facing cells outside the target refuse.
 
+#include <cstdint>
+#include <unordered_set>
 #include <vector>
 
 #include "swarmbuild/algorithms/algorithm.hpp"
@@ -47,7 +49,8 @@ enum class Answer : std::uint8_t {
 /// peek() for a site already known to lie in the target (a robot asking all the blocks round
 /// its cell checks that once). Inline: robots ask at every perimeter cell.
 [[nodiscard]] inline Answer peek_in_target(const World& w, BlockId b, Dir side) {
-  if (survey_holds(w, b)) return Answer::no;
+  // while a new target's clearing is under way no block grants a site (docs/reuse.md)
+  if (survey_holds(w, b) || w.reuse.clearing) return Answer::no;
   // a silent block (block_failure_rate) does not answer, and no answer is a refusal
   if (w.faults.blocks && world::is_silent(w, b)) [[unlikely]]
     return Answer::no;
@@ -127,6 +130,29 @@ void start_due_repair(const Scenario& sc, World& w);
 void on_repair_removal(const Scenario& sc, World& w, BlockId b);
 /// A block has been attached at `c`: counted as rebuilt if a repair had emptied `c`.
 void on_repair_attachment(World& w, Cell c);
+
+/// The guards of the target segment through `c` along `along` (east: a row; north: a column)
+/// learn it afresh from the structure as it stands: a side facing a cell of it becomes done if a
+/// block faces it, corner if a block stands next to that cell in the segment, closed if the
+/// segment holds a block, open otherwise, with no claim (docs/repair.md, "Rebuild").
+void relearn_segment(const Scenario& sc, World& w, Cell c, Dir along);
+
+// --- reuse for another shape (then_shape, docs/reuse.md)
+/// The blocks of the structure the target of `next` does not keep, by id: those outside it, and
+/// of those in it every one not connected to the marker through the others, and every piece of a
+/// row or column segment of `next` but one (the marker's, else the longest, ties to the one
+/// smaller in (y, x)), until nothing more goes.
+[[nodiscard]] std::unordered_set<std::uint32_t> blocks_to_go(const Scenario& next, const World& w);
+/// The target has just become next.target: blocks_to_go() is to be taken away, and no block grants
+/// a site until the clearing ends.
+void start_reuse(const Scenario& next, World& w);
+/// Once a step (the delivery phase): when every block to go is out, nothing is in flight and no
+/// robot attaches or removes, the clearing ends and every side facing the target learns its rows
+/// afresh; while no block to go meets §7.1's criteria, the kept block nearest to them that does
+/// is sent away too (with what the kept part then cannot build on).
+void advance_reuse(const Scenario& sc, World& w);
+/// Block `b` has been taken out during a clearing.
+void on_reuse_removal(World& w, BlockId b);
 
 /// The robot's decision (Algorithm 2, part B) from the answers of its adjacent blocks.
 enum class Decision : std::uint8_t { attach, wait, move };

@@ -773,7 +773,9 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   if (w.counters.last_attach_step == w.step || w.counters.last_remove_step == w.step)
     w.counters.quiet_steps = 0;
   else if (w.messages.empty() && w.immediate.empty() && w.faults.held.empty() &&
-           (w.repairs.pending.empty() || w.repairs.pending.front().step <= w.step))  // not waiting for a repair's step
+           (w.repairs.pending.empty() ||
+            w.repairs.pending.front().step <= w.step) &&            // not waiting for a repair's step
+           (w.reuse.next_step < 0 || w.reuse.next_step <= w.step))  // nor for a then_shape's
     ++w.counters.quiet_steps;
   // record
   ++w.step;

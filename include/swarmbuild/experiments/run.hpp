@@ -64,6 +64,13 @@ struct Summary {
   // where repairs had taken blocks out (removed_blocks counts those taken out)
   std::int64_t replaced_blocks = 0;
   std::int64_t rebuilt_blocks = 0;
+  // reuse for another shape (Params::then_shape, docs/reuse.md): the blocks taken away when the
+  // target changed (removed_blocks counts them too); of them, those the new target holds that had
+  // to go (kept_out: a second piece of a row or column, or cut off from the marker; eroded: to
+  // free a block no removal could reach)
+  std::int64_t then_shape_removed_blocks = 0;
+  std::int64_t then_shape_kept_out_blocks = 0;
+  std::int64_t then_shape_eroded_blocks = 0;
 };
 
 /// One result field, for tables and documentation.

@@ -55,4 +55,9 @@ struct TargetSpec {
 /// The step bound used when params.max_steps is 0.
 [[nodiscard]] std::int64_t default_max_steps(const world::Scenario& sc);
 
+/// `sc` with one more target to take over (then_shape, docs/reuse.md): from step `step` on the
+/// target is `next`, after those already added with an earlier or equal step. Precondition:
+/// `sc` and `next` bounded, `next` holding the marker's cell.
+[[nodiscard]] world::Scenario then_shape_scenario(world::Scenario sc, shape::Shape next, std::int64_t step);
+
 }  // namespace swarmbuild::sim

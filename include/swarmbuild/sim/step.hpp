@@ -49,7 +49,12 @@ void step(const Scenario& sc, World& w, std::span<Observer* const> observers = {
 /// algorithms/engine.hpp).
 void step(const Scenario& sc, const algorithms::Algorithm& alg, World& w, std::span<Observer* const> observers = {});
 
-/// True when the structure holds the goal number of blocks (in a disassembly: when none is left).
+/// The scenario whose target holds now: `sc`, or the then_shape target that has taken over
+/// (Scenario::then, docs/reuse.md). A scenario with no `then` is its own.
+[[nodiscard]] const Scenario& current(const Scenario& sc, const World& w);
+
+/// True when the structure holds the goal number of blocks (in a disassembly: when none is left)
+/// of the current target, with no repair under way and no target left to take over.
 [[nodiscard]] bool complete(const Scenario& sc, const World& w);
 
 }  // namespace swarmbuild::sim

@@ -33,10 +33,16 @@ struct FaultAt {
 /// keeps the marker's block in place.
 [[nodiscard]] std::string parse_replacements(std::string_view text, std::vector<Replacement>* out = nullptr);
 
+/// Reads "FILE@T", several joined with ';', into `out`, in step order (the order given among
+/// equal steps); the empty text means none. FILE is everything before the last '@' and must not
+/// be empty; T is a whole number of steps in 0..10^12. Returns "" or what is wrong. The files are
+/// read where the scenario is built (docs/reuse.md).
+[[nodiscard]] std::string parse_then_shapes(std::string_view text, std::vector<ThenShapeAt>* out = nullptr);
+
 /// The problem with text parameter `name` holding `value` ("" when fine): lose_robots and
-/// freeze_robots must be empty or F@T, replace empty or X,Y@T;..., approach_path, give_up_rule,
-/// inert_fence, reenter and update_order one of their rules (world/rules.hpp). Other text parameters are checked
-/// elsewhere (the algorithm by the registry).
+/// freeze_robots must be empty or F@T, replace empty or X,Y@T;..., then_shape empty or FILE@T;..., approach_path,
+/// give_up_rule, inert_fence, reenter and update_order one of their rules (world/rules.hpp). Other text parameters are
+/// checked elsewhere (the algorithm by the registry).
 [[nodiscard]] std::string text_param_problem(std::string_view name, std::string_view value);
 
 /// Some fault parameter of `p` differs from its default.

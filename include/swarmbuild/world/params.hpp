@@ -83,7 +83,10 @@
   X(std::string, update_order, "sequential_random", 0, 0, "",                                                         \
     "How robots act within a step (docs/decisions/0001): sequential_random (one at a time in a fresh random order, " \
     "each seeing what those before it did) or synchronous (all decide from the step's starting state; a random "   \
-    "winner takes a contested cell, the others wait; blocks appear at the step's end; docs/reproduce.md)")
+    "winner takes a contested cell, the others wait; blocks appear at the step's end; docs/reproduce.md)")         \
+  X(std::string, then_shape, "", 0, 0, "FILE@T",                                                                      \
+    "Reuse (docs/reuse.md): from step T the target is the shape in FILE (same marker); the blocks it does not keep " \
+    "are taken away and it is built; repeatable (or joined with ';'), taken in step order")
 // clang-format on
 
 namespace swarmbuild::world {

@@ -4,6 +4,7 @@
 /// read-only while the world evolves. Build one through sim/scenarios.hpp.
 
 #include <cstdint>
+#include <vector>
 
 #include "swarmbuild/shape/shape.hpp"
 #include "swarmbuild/world/params.hpp"
@@ -20,6 +21,11 @@ struct Scenario {
   /// Take the structure apart instead (§7.1): the world starts as the complete target and the
   /// run completes when no block is left (sim::make_disassembly_world).
   bool disassemble = false;
+  /// The targets that take over from this one in turn (then_shape, docs/reuse.md): then[i], the
+  /// same scenario with another target (and no `then` of its own), from step then_steps[i] on.
+  /// Build them with sim::then_shape_scenario().
+  std::vector<Scenario> then;
+  std::vector<std::int64_t> then_steps;
   /// The number of blocks (marker included) a completed run holds.
   [[nodiscard]] std::int64_t goal_blocks() const { return target.bounded() ? target.size() : block_limit; }
 };

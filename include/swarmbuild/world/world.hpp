@@ -15,6 +15,7 @@
 #include "swarmbuild/lattice/cell.hpp"
 #include "swarmbuild/lattice/grid.hpp"
 #include "swarmbuild/world/ids.hpp"
+#include "swarmbuild/world/reuse.hpp"
 #include "swarmbuild/world/rng.hpp"
 #include "swarmbuild/world/scenario.hpp"
 #include "swarmbuild/world/survey.hpp"
@@ -305,9 +306,13 @@ class World {
   Survey survey;
   /// The run's replacements and what they did (§7.2).
   Repairs repairs;
-  /// A repair is under way or still to come: the run is not over even if every cell is filled.
+  /// The targets taken over during the run and the clearing after each (docs/reuse.md).
+  Reuse reuse;
+  /// A repair is under way or still to come, or a target still to take over or being cleared
+  /// for: the run is not over even if every cell is filled.
   [[nodiscard]] bool repairing() const {
-    return survey.stage != Survey::Stage::idle || !repairs.pending.empty() || faults.silent_left > 0;
+    return survey.stage != Survey::Stage::idle || !repairs.pending.empty() || faults.silent_left > 0 ||
+           reuse.clearing || reuse.next_step >= 0;
   }
   /// Side states of communicative blocks, indexed by block then Dir.
   std::vector<std::array<BlockSide, 4>> sides;

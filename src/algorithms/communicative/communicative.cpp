@@ -346,6 +346,8 @@ void deliver_due(const Scenario& sc, World& w) {
     w.messages.pop_front();
     arrive(sc, w, m);
   }
+  if (w.reuse.clearing) [[unlikely]]
+    advance_reuse(sc, w);
 }
 
 namespace {
@@ -455,7 +457,8 @@ class Communicative final : public Algorithm {
     }
     // a repair (§7.2) asks for its quadrant's blocks to be taken away: some builders who touch
     // one switch roles, leaving to put their block down and come back empty-handed
-    if (turn.world.survey.stage == world::Survey::Stage::decided && switches_role(turn, blocks, n))
+    if ((turn.world.survey.stage == world::Survey::Stage::decided || turn.world.reuse.clearing) &&
+        switches_role(turn, blocks, n))
       return Action::leave;
     // a refusal from any block settles it before anyone starts consulting its row (every
     // block refuses a site outside the target)
@@ -511,12 +514,16 @@ class Communicative final : public Algorithm {
     return removal_granted(sc, w, b);
   }
   [[nodiscard]] bool repairs() const override { return true; }
+  [[nodiscard]] bool reuses() const override { return true; }
+  void on_target_changed(const Scenario& next, World& w) const override { start_reuse(next, w); }
   [[nodiscard]] bool wants_removers(const World& w) const override { return repair_wants_removers(w); }
   void on_removed(const Scenario& sc, World& w, BlockId b) const override {
     if (!sc.disassemble) on_repair_removal(sc, w, b);
   }
 
   [[nodiscard]] bool still_accepts(const Scenario& /*sc*/, const World& w, Cell c) const override {
+    // a new target's clearing: the site was granted under the old rows (docs/reuse.md)
+    if (w.reuse.clearing) return false;
     // a block that has fallen silent since it said yes no longer answers: no answer is a refusal
     if (w.survey.stage == world::Survey::Stage::idle && !w.faults.blocks) return true;
     for (const Dir d : lattice::kAllDirs) {

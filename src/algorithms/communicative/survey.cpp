@@ -385,10 +385,13 @@ void start_due_repair(const Scenario& sc, World& w) {
 }
 
 bool repair_wants_removers(const World& w) {
+  // a new target's clearing (docs/reuse.md) asks for removers as a repair does
+  if (w.reuse.clearing) return !w.reuse.to_go.empty();
   return w.survey.stage == Survey::Stage::decided && w.survey.choice.chosen >= 0 && !w.removed(w.survey.faulty);
 }
 
 bool repair_wants_removed(const World& w, BlockId b) {
+  if (w.reuse.clearing) return w.reuse.to_go.contains(b.value);
   if (!repair_wants_removers(w)) return false;
   const auto it = w.survey.nodes.find(b.value);
   return it != w.survey.nodes.end() && it->second.in_quadrant && it->second.rounds_done;
@@ -419,8 +422,8 @@ void relearn_side(World& w, Cell g, Dir side, Cell p, bool segment_has_block, bo
   ++s.epoch;
 }
 
-/// The guards of the target segment through `c` along `along` (east: a row; north: a column)
-/// learn it afresh.
+}  // namespace
+
 void relearn_segment(const Scenario& sc, World& w, Cell c, Dir along) {
   const Dir back = opposite(along);
   Cell first = c;
@@ -436,10 +439,15 @@ void relearn_segment(const Scenario& sc, World& w, Cell c, Dir along) {
   }
 }
 
-}  // namespace
-
 void on_repair_removal(const Scenario& sc, World& w, BlockId b) {
   world::Repairs& r = w.repairs;
+  if (w.reuse.clearing) {
+    // a block the new target does not keep (docs/reuse.md); a transmission of its still in the
+    // air must not count on the link of a block that fills its cell later
+    if (w.faults.links) link_forget_sender(w, b);
+    on_reuse_removal(w, b);
+    return;
+  }
   if (w.faults.blocks) world::on_block_removed(w, b);
   if (w.faults.links) link_forget_sender(w, b);
   ++r.removed;
