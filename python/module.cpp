@@ -134,6 +134,9 @@ world::Scenario build_scenario(const RunSpec& spec) {
   if (spec.target.given() != 1) throw py::value_error("run: give exactly one of shape=PATH, square=N or blocks=N");
   if (std::string problem = sim::combination_problem(spec.target, spec.params); !problem.empty())
     throw py::value_error(problem);
+  // the shapes of then_shape are read by swarmbuild run only (docs/reuse.md)
+  if (!spec.params.then_shape.empty())
+    throw py::value_error("then_shape: not available from Python yet; use swarmbuild run --then-shape");
   world::Scenario sc;
   if (spec.target.blocks > 0) {
     sc = sim::unbounded_scenario(spec.target.blocks, spec.params);

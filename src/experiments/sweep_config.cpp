@@ -316,6 +316,10 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       const std::string target_key = spec.square > 0 ? "square" : (spec.blocks > 0 ? "blocks" : "shape");
       fail(at.count(named) ? at[named].where : at[target_key].where, problem);
     }
+    // the shapes of then_shape are read by run only (docs/reuse.md)
+    if (!p.then_shape.empty())
+      fail(at.count("then_shape") ? at["then_shape"].where : path,
+           "then_shape: a sweep does not take a structure over for another shape yet; use swarmbuild run");
     point.target_name = spec.name();
     point.params = p;
     if (spec.square > 0) {

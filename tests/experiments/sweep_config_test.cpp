@@ -76,7 +76,10 @@ TEST(SweepConfig, BadConfigsAreRefusedWithTheFileLineAndColumn) {
                 "message_delay, attach_time, pickup_time, entry_radius, entry_margin, caches, give_up_steps, "
                 "stall_steps, literal_rules, lose_robots, freeze_robots, robot_failure_rate, message_loss, "
                 "message_jitter, replace, repair_removers, approach_path, give_up_rule, inert_fence, "
-                "block_failure_rate, reenter, update_order)");
+                "block_failure_rate, reenter, update_order, then_shape)");
+  EXPECT_EQ(
+      error_of("[target]\nsquare = 21\n[params]\nthen_shape = \"b.txt@5\"\n"),
+      file + ":4:14: then_shape: a sweep does not take a structure over for another shape yet; use swarmbuild run");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[params]\nrobots = \"ten\"\n"),
             file + ":4:10: robots: expected an integer");
   EXPECT_EQ(error_of("[target]\nsquare = 21\n[grid]\nrobots = [1, 0]\n"),

@@ -541,16 +541,18 @@ class StepRunner {
   [[gnu::noinline]] void finish_attach(RobotId id) {
     Robot& r = w_.robots[id.value];
     const Cell c = r.pos;
-    // the world enforces Fig. 2 and the target, whatever the algorithm decided
-    const bool legal = attachment_legal(w_, c) && sc_.target.contains(c);
-    if (!legal) {
-      ++w_.counters.refused_attachments;
-      for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
+    // a block that takes more than a step to slide in is pulled back when the blocks it would
+    // touch refuse by now (also when the target has changed under it, docs/reuse.md)
+    const bool fits = attachment_legal(w_, c);
+    if (fits && sc_.params.attach_time > 1 && !alg_.still_accepts(sc_, w_, c)) {
       r.phase = RobotPhase::follow;
       r.evaluated_here = true;
       return;
     }
-    if (sc_.params.attach_time > 1 && !alg_.still_accepts(sc_, w_, c)) {
+    // the world enforces Fig. 2 and the target, whatever the algorithm decided
+    if (!fits || !sc_.target.contains(c)) {
+      ++w_.counters.refused_attachments;
+      for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
       r.phase = RobotPhase::follow;
       r.evaluated_here = true;
       return;
