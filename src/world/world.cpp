@@ -272,7 +272,12 @@ void World::reserve(Box box) {
 }
 
 double entry_radius(const Scenario& sc, const World& w) {
-  const lattice::Box b = sc.target.bounded() ? sc.target.bounds() : w.structure_bounds();
+  lattice::Box b = sc.target.bounded() ? sc.target.bounds() : w.structure_bounds();
+  // blocks left from an earlier target (then_shape, docs/reuse.md) may reach beyond this one's
+  if (w.reuse.stage > 0 && sc.target.bounded() && !w.structure_bounds().empty()) {
+    b.include(w.structure_bounds().min);
+    b.include(w.structure_bounds().max);
+  }
   double extent = 0.0;
   for (const Cell c : {b.min, b.max, Cell{b.min.x, b.max.y}, Cell{b.max.x, b.min.y}})
     extent = std::max(extent, std::hypot(static_cast<double>(c.x), static_cast<double>(c.y)));

@@ -257,6 +257,37 @@ TEST(ThenShape, RandomPairsOfShapesEndWithExactlyTheSecond) {
   EXPECT_GT(eroded, 0);
 }
 
+TEST(ThenShape, RandomPairsWithCachesLossyLinksOrTheSynchronousUpdateEndExactly) {
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kDefaultShapes = 6;
+#else
+  constexpr int kDefaultShapes = 15;
+#endif
+  const int pairs = testing::env_int("SWARMBUILD_STRESS_SHAPES", kDefaultShapes);
+  world::Rng rng(20261219);
+  for (int i = 0; i < pairs; ++i) {
+    const shape::Shape a = sim::random_shape(rng, 10 + static_cast<int>(rng.below(90)));
+    const shape::Shape b = sim::random_shape(rng, 10 + static_cast<int>(rng.below(90)));
+    for (int variant = 0; variant < 3; ++variant) {
+      world::Params p = params(5 + static_cast<int>(rng.below(25)), 1 + static_cast<int>(rng.below(2)),
+                               1 + static_cast<int>(rng.below(3)), rng.next());
+      if (variant == 0) p.caches = 2;
+      if (variant == 1) {
+        p.message_loss = 0.2;
+        p.message_jitter = 2;
+      }
+      if (variant == 2) p.update_order = "synchronous";
+      const std::int64_t t = static_cast<std::int64_t>(rng.below(static_cast<std::uint32_t>(30 * a.size())));
+      const world::Scenario sc = sim::then_shape_scenario(sim::shape_scenario(a, p), b, t);
+      SCOPED_TRACE(::testing::Message() << "pair " << i << " variant " << variant << " robots " << p.robots << " delay "
+                                        << p.message_delay << " attach " << p.attach_time << " T " << t << " A"
+                                        << testing::describe(sim::shape_scenario(a, {})) << " B"
+                                        << testing::describe(sim::shape_scenario(b, {})));
+      expect_exactly(run_reuse(sc), b);
+    }
+  }
+}
+
 TEST(ThenShape, TheSameSeedGivesTheSameRun) {
   const world::Scenario sc =
       sim::then_shape_scenario(sim::shape_scenario(u_shape(), params(15, 2, 2, 42)), closed_u(), 150);
