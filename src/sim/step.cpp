@@ -70,7 +70,21 @@ double free_workspace_cells(double r, lattice::Box keep_out) {
 }
 
 lattice::Box cache_keep_out(const Scenario& sc) {
-  return (sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}}).grown(3);
+  lattice::Box b = sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}};
+  // clear of every target the run will have (then_shape, docs/reuse.md)
+  for (const Scenario& later : sc.then) {
+    b.include(later.target.bounds().min);
+    b.include(later.target.bounds().max);
+  }
+  return b.grown(3);
+}
+
+/// The radius of the workspace caches and robots are placed in: the entry circle's, or the
+/// largest of every target's the run will have (then_shape).
+double workspace_radius(const Scenario& sc, const World& w) {
+  double r = world::entry_radius(sc, w);
+  for (const Scenario& later : sc.then) r = std::max(r, world::entry_radius(later, w));
+  return r;
 }
 
 }  // namespace
@@ -85,7 +99,7 @@ std::string workspace_problem(const Scenario& sc) {
           return fmt::format("replace: ({}, {}) is not a cell of the target, so no block there can be replaced",
                              r.cell.x, r.cell.y);
   }
-  const double radius = world::entry_radius(sc, World{});
+  const double radius = workspace_radius(sc, World{});
   if (sc.params.caches <= 0) return {};
   const lattice::Box keep_out = cache_keep_out(sc);
   // caches and robots take at most half the free cells, so random placement stays quick
@@ -113,7 +127,7 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   if (!sc.params.replace.empty()) (void)world::parse_replacements(sc.params.replace, &w.repairs.pending);
   // the targets that take over later (docs/reuse.md)
   if (!sc.then.empty()) w.reuse.next_step = sc.then_steps.front();
-  const double radius = entry_radius(sc, w);
+  const double radius = workspace_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
   // the layers cover the target (the core) and, where that is not out of proportion to it, the
   // entry disc; robots beyond are kept by their cells (World::layers_budget_cells)

@@ -58,6 +58,7 @@ struct Outcome {
   experiments::Summary summary;
   std::vector<std::string> violations;
   std::vector<Cell> final_cells;
+  std::string state;  // for failure messages: the clearing's state at the end
 };
 
 Outcome run_reuse(const world::Scenario& sc, bool checked = true) {
@@ -66,7 +67,11 @@ Outcome run_reuse(const world::Scenario& sc, bool checked = true) {
   experiments::ConnectivityChecker connected;
   std::vector<sim::Observer*> obs{&reuse};
   if (checked) obs.push_back(&connected);
-  Outcome o{experiments::run(sc, w, obs), reuse.violations(), w.structure_cells()};
+  Outcome o{experiments::run(sc, w, obs), reuse.violations(), w.structure_cells(), {}};
+  o.state = "stage " + std::to_string(w.reuse.stage) + (w.reuse.clearing ? ", clearing, " : ", ") +
+            std::to_string(w.reuse.to_go.size()) + " blocks to go";
+  for (const world::Robot& r : w.robots)
+    o.state += " " + std::to_string(static_cast<int>(r.phase)) + (r.carrying ? "c" : "");
   o.violations.insert(o.violations.end(), connected.violations().begin(), connected.violations().end());
   return o;
 }
@@ -80,7 +85,7 @@ std::set<std::pair<int, int>> as_set(const std::vector<Cell>& cells) {
 /// The run ended with exactly `last`, legally all the way.
 void expect_exactly(const Outcome& o, const shape::Shape& last) {
   ASSERT_TRUE(o.violations.empty()) << o.violations.front();
-  ASSERT_TRUE(o.summary.completed) << o.summary.stuck_reason << " after " << o.summary.steps << " steps";
+  ASSERT_TRUE(o.summary.completed) << o.summary.stuck_reason << " after " << o.summary.steps << " steps; " << o.state;
   EXPECT_EQ(as_set(o.final_cells), as_set(last.cells()));
   EXPECT_EQ(o.summary.target_blocks, last.size());
   EXPECT_EQ(o.summary.refused_attachments, 0);
