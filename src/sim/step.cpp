@@ -70,7 +70,21 @@ double free_workspace_cells(double r, lattice::Box keep_out) {
 }
 
 lattice::Box cache_keep_out(const Scenario& sc) {
-  return (sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}}).grown(3);
+  lattice::Box b = sc.target.bounded() ? sc.target.bounds() : lattice::Box{{0, 0}, {0, 0}};
+  // clear of every target the run will have (then_shape, docs/reuse.md)
+  for (const Scenario& later : sc.then) {
+    b.include(later.target.bounds().min);
+    b.include(later.target.bounds().max);
+  }
+  return b.grown(3);
+}
+
+/// The radius of the workspace caches and robots are placed in: the entry circle's, or the
+/// largest of every target's the run will have (then_shape).
+double workspace_radius(const Scenario& sc, const World& w) {
+  double r = world::entry_radius(sc, w);
+  for (const Scenario& later : sc.then) r = std::max(r, world::entry_radius(later, w));
+  return r;
 }
 
 }  // namespace
@@ -85,7 +99,7 @@ std::string workspace_problem(const Scenario& sc) {
           return fmt::format("replace: ({}, {}) is not a cell of the target, so no block there can be replaced",
                              r.cell.x, r.cell.y);
   }
-  const double radius = world::entry_radius(sc, World{});
+  const double radius = workspace_radius(sc, World{});
   if (sc.params.caches <= 0) return {};
   const lattice::Box keep_out = cache_keep_out(sc);
   // caches and robots take at most half the free cells, so random placement stays quick
@@ -112,7 +126,9 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   if (world::any_fault(sc.params)) world::init_faults(sc, w);
   // replacements (§7.2), checked when the parameter was set
   if (!sc.params.replace.empty()) (void)world::parse_replacements(sc.params.replace, &w.repairs.pending);
-  const double radius = entry_radius(sc, w);
+  // the targets that take over later (docs/reuse.md)
+  if (!sc.then.empty()) w.reuse.next_step = sc.then_steps.front();
+  const double radius = workspace_radius(sc, w);
   const auto reach = static_cast<std::int32_t>(std::ceil(radius)) + 2;
   // the layers cover the target (the core) and, where that is not out of proportion to it, the
   // entry disc; robots beyond are kept by their cells (World::layers_budget_cells)
@@ -153,9 +169,14 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   return w;
 }
 
+const Scenario& current(const Scenario& sc, const World& w) {
+  if (sc.then.empty() || w.reuse.stage == 0) return sc;
+  return sc.then[std::min(w.reuse.stage, sc.then.size()) - 1];
+}
+
 bool complete(const Scenario& sc, const World& w) {
   if (sc.disassemble) return w.block_count() == 0;
-  return static_cast<std::int64_t>(w.block_count()) >= sc.goal_blocks() && !w.repairing();
+  return static_cast<std::int64_t>(w.block_count()) >= current(sc, w).goal_blocks() && !w.repairing();
 }
 
 void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
@@ -163,7 +184,13 @@ void step(const Scenario& sc, World& w, std::span<Observer* const> observers) {
 }
 
 void step(const Scenario& sc, const Algorithm& alg, World& w, std::span<Observer* const> observers) {
-  alg.step(sc, w, observers);
+  // a then_shape's step has come: its target takes over (docs/reuse.md)
+  if (w.reuse.next_step >= 0 && w.step >= w.reuse.next_step && w.reuse.stage < sc.then.size()) {
+    const std::size_t i = w.reuse.stage++;
+    w.reuse.next_step = i + 1 < sc.then.size() ? sc.then_steps[i + 1] : -1;
+    alg.on_target_changed(sc.then[i], w);
+  }
+  alg.step(current(sc, w), w, observers);
 }
 
 }  // namespace swarmbuild::sim

@@ -557,16 +557,18 @@ class StepRunner {
   [[gnu::noinline]] void finish_attach(RobotId id) {
     Robot& r = w_.robots[id.value];
     const Cell c = r.pos;
-    // the world enforces Fig. 2 and the target, whatever the algorithm decided
-    const bool legal = attachment_legal(w_, c) && sc_.target.contains(c);
-    if (!legal) {
-      ++w_.counters.refused_attachments;
-      for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
+    // a block that takes more than a step to slide in is pulled back when the blocks it would
+    // touch refuse by now (also when the target has changed under it, docs/reuse.md)
+    const bool fits = attachment_legal(w_, c);
+    if (fits && sc_.params.attach_time > 1 && !alg_.still_accepts(sc_, w_, c)) {
       r.phase = RobotPhase::follow;
       r.evaluated_here = true;
       return;
     }
-    if (sc_.params.attach_time > 1 && !alg_.still_accepts(sc_, w_, c)) {
+    // the world enforces Fig. 2 and the target, whatever the algorithm decided
+    if (!fits || !sc_.target.contains(c)) {
+      ++w_.counters.refused_attachments;
+      for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
       r.phase = RobotPhase::follow;
       r.evaluated_here = true;
       return;
@@ -792,7 +794,9 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   if (w.counters.last_attach_step == w.step || w.counters.last_remove_step == w.step)
     w.counters.quiet_steps = 0;
   else if (w.messages.empty() && w.immediate.empty() && w.faults.held.empty() &&
-           (w.repairs.pending.empty() || w.repairs.pending.front().step <= w.step))  // not waiting for a repair's step
+           (w.repairs.pending.empty() ||
+            w.repairs.pending.front().step <= w.step) &&            // not waiting for a repair's step
+           (w.reuse.next_step < 0 || w.reuse.next_step <= w.step))  // nor for a then_shape's
     ++w.counters.quiet_steps;
   // record
   ++w.step;
