@@ -30,19 +30,67 @@ def rows(path):
         yield from csv.DictReader(f)
 
 
+# Fig. 8 draws every n while there are at most this many; beyond, n log-spaced at DN_PER_DECADE a decade
+# (the statistics at each drawn n are exact; the fit and the local exponents are summary.json's, over every n)
+DN_EVERY_N_UP_TO = 2000
+DN_PER_DECADE = 200
+
+
+def dn_plotted_n(max_n, every_n_up_to=DN_EVERY_N_UP_TO, per_decade=DN_PER_DECADE):
+    """The n Fig. 8 draws: 1..max_n when max_n <= every_n_up_to, else the whole numbers nearest
+    10^(k/per_decade) (every n at the start, where those are closer than 1), max_n included."""
+    if max_n <= every_n_up_to:
+        return np.arange(1, max_n + 1)
+    k = np.arange(0, int(np.ceil(np.log10(max_n) * per_decade)) + 1)
+    ns = np.unique(np.clip(np.rint(10.0 ** (k / per_decade)).astype(np.int64), 1, max_n))
+    return np.union1d(ns, [max_n])
+
+
+def dn_curve(path, every_n_up_to=DN_EVERY_N_UP_TO, per_decade=DN_PER_DECADE):
+    """Per algorithm, at the n dn_plotted_n picks: (n, mean, q1, median, q3) of D over the runs that
+    reached n. Reads the CSV once into one array a run (8 bytes a row), not one object a row."""
+    from array import array
+
+    cols = defaultdict(lambda: (array("q"), array("q"), array("d")))
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        ia, ir, i_n, i_d = (header.index(k) for k in ("algorithm", "run", "n", "d"))
+        for r in reader:
+            runs, ns, ds = cols[r[ia]]
+            runs.append(int(r[ir]))
+            ns.append(int(r[i_n]))
+            ds.append(float(r[i_d]))
+    out = {}
+    for alg, (runs, ns, ds) in cols.items():
+        runs = np.frombuffer(runs, dtype=np.int64)
+        ns = np.frombuffer(ns, dtype=np.int64)
+        ds = np.frombuffer(ds, dtype=np.float64)
+        if len(ns) == 0:
+            continue
+        run_ids, run_index = np.unique(runs, return_inverse=True)
+        pick = dn_plotted_n(int(ns.max()), every_n_up_to, per_decade)
+        col = np.searchsorted(pick, ns)
+        keep = (col < len(pick)) & (pick[np.minimum(col, len(pick) - 1)] == ns)
+        # D by run and drawn n (NaN where a run stopped short: a finite target)
+        grid = np.full((len(run_ids), len(pick)), np.nan)
+        grid[run_index[keep], col[keep]] = ds[keep]
+        reached = ~np.all(np.isnan(grid), axis=0)
+        grid = grid[:, reached]
+        q1, med, q3 = np.nanpercentile(grid, [25, 50, 75], axis=0)
+        out[alg] = (pick[reached], np.nanmean(grid, axis=0), q1, med, q3)
+    return out
+
+
 def fig8(d, summary):
     """Mean D against n, log-log, with the least-squares fits, the median and quartile band of D over
     runs, and the local exponent over each octave of n (the curvature of D(n)) beside it (Fig. 8)."""
-    values = defaultdict(lambda: defaultdict(list))
-    for r in rows(os.path.join(d, "dn.csv")):
-        values[r["algorithm"]][int(r["n"])].append(float(r["d"]))
+    curves = dn_curve(os.path.join(d, "dn.csv"))
     fig, (ax, lx) = plt.subplots(1, 2, figsize=(9.6, 4.2), gridspec_kw={"width_ratios": [1.4, 1]})
     for alg in ("inert", "communicative"):
-        ns = np.array(sorted(values[alg]))
-        if len(ns) == 0:
+        if alg not in curves:
             continue
-        mean = np.array([np.mean(values[alg][n]) for n in ns])
-        q1, med, q3 = (np.array([np.percentile(values[alg][n], q) for n in ns]) for q in (25, 50, 75))
+        ns, mean, q1, med, q3 = curves[alg]
         keep = mean > 0
         ax.plot(ns[keep], mean[keep], ".", ms=2.5, color=COLOURS[alg], label=f"{alg} blocks, mean")
         band = q3 > 0

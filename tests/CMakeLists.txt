@@ -55,6 +55,12 @@ add_test(NAME lint_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts
 add_test(NAME lint_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(lint_layers lint_format PROPERTIES LABELS lint)
 
+# --- scripts: Fig. 8's input (plot_reproduce.py) at the n it draws equals the statistics of every row
+add_test(NAME scripts_plot_reproduce COMMAND /usr/bin/python3 -m unittest plot_reproduce_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+set_tests_properties(scripts_plot_reproduce PROPERTIES TIMEOUT 120 LABELS scripts
+  ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+
 # --- docs/results: the committed reproduction's CSVs, regenerated and checked by checksum ------
 add_test(NAME results_reproduction_checksums
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/check.sh $<TARGET_FILE:swarmbuild> ${CMAKE_BINARY_DIR}/results-check --sweep)
