@@ -190,6 +190,26 @@ TEST(Sweep, RowsAreStreamedToTheFileBeforeTheSweepEnds) {
   fs::remove_all(d);
 }
 
+TEST(Sweep, TheFinishedFileIsTheHeaderAndEveryJobsRowsInJobOrderByteForByte) {
+  const fs::path d = fresh_dir("rewrite");
+  // costs that start the jobs out of their order, on two threads, so they also finish out of it
+  std::vector<experiments::Table> tables{toy_table(d, 40)};
+  std::string expected = tables[0].header + "\n";
+  for (const experiments::Job& j : tables[0].jobs) expected += j.run();
+  experiments::SweepOptions o;
+  o.threads = 2;
+  const std::vector<experiments::TableRows> done = experiments::run_sweep(tables, o);
+  EXPECT_EQ(testing::read_file(tables[0].path), expected);
+  std::string rows = tables[0].header + "\n";
+  for (const std::string& r : done[0].rows_by_job) rows += r;
+  EXPECT_EQ(rows, expected);
+  // no temporary file is left beside it
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++files;
+  EXPECT_EQ(files, 1U);
+  fs::remove_all(d);
+}
+
 TEST(Sweep, CsvFieldsWithCommasAndQuotesRoundTrip) {
   const std::string f = experiments::csv_field("a \"b\", c");
   EXPECT_EQ(f, "\"a \"\"b\"\", c\"");
