@@ -130,6 +130,33 @@ std::string trip_table(const ReproduceOptions& o, const json& s) {
   return md;
 }
 
+/// A table of the local exponents under summary key `key` ({algorithm: {"lo-hi": slope}}), one row
+/// per window in order of n, for both algorithms ("—" where one has no value).
+std::string local_exponent_table(const json& s, const std::string& key, const std::string& window,
+                                 const std::string& what, const std::string& error_key = {}) {
+  std::string md = fmt::format("| {} | {}, inert | {}, communicative |\n|---|---|---|\n", window, what, what);
+  if (!s.contains(key)) return md;
+  std::vector<std::pair<double, std::string>> windows;
+  for (const char* alg : {"inert", "communicative"})
+    if (s[key].contains(alg))
+      for (auto it = s[key][alg].begin(); it != s[key][alg].end(); ++it) {
+        const std::pair<double, std::string> w{std::stod(it.key()), it.key()};
+        if (std::find(windows.begin(), windows.end(), w) == windows.end()) windows.push_back(w);
+      }
+  std::sort(windows.begin(), windows.end());
+  const auto cell = [&](const char* alg, const std::string& k) {
+    if (!s[key].contains(alg) || !s[key][alg].contains(k)) return std::string("—");
+    std::string c = f3(s[key][alg][k].get<double>());
+    // its error, where there is one (several runs)
+    if (!error_key.empty() && s.contains(error_key) && s[error_key].contains(alg) && s[error_key][alg].contains(k))
+      c += " ± " + f3(s[error_key][alg][k].get<double>());
+    return c;
+  };
+  for (const auto& [lo, k] : windows)
+    md += fmt::format("| {} | {} | {} |\n", k, cell("inert", k), cell("communicative", k));
+  return md;
+}
+
 std::string dn_curvature(const ReproduceOptions& o, const json& s) {
   std::string md = fmt::format(
       "Fit over n = {}..{} ({}): inert n^{}, communicative n^{}; every n: {} and {}; log-spaced n (about 20 a "
@@ -150,6 +177,11 @@ std::string dn_curvature(const ReproduceOptions& o, const json& s) {
       md += fmt::format("| {} | {} | {} |\n", k, f3(get(s, {"dn_local_exponent", "inert", k})),
                         f3(get(s, {"dn_local_exponent", "communicative", k})));
   }
+  md +=
+      "\nThe same over each half-decade of n (the fit over 10^(k/2) ≤ n ≤ 10^((k+1)/2) alone; ± the spread "
+      "between runs, by the bootstrap over whole runs):\n\n" +
+      local_exponent_table(s, "dn_local_exponent_half_decade", "half-decade of n", "local exponent",
+                           "dn_local_exponent_half_decade_bootstrap_stderr");
   md += "\n| n | D inert: quartiles (median) | D communicative: quartiles (median) |\n|---|---|---|\n";
   if (s.contains("dn_quartiles") && s["dn_quartiles"].contains("inert"))
     for (auto it = s["dn_quartiles"]["inert"].begin(); it != s["dn_quartiles"]["inert"].end(); ++it) {
@@ -434,6 +466,15 @@ std::string report_markdown(const ReproduceOptions& o, const json& s, const std:
   md += fmt::format("| t(n), N → ∞ | O(nA) → t ~ n^{} | O(√n A) → t ~ n^{} |\n", f3(li), f3(lc));
   md += fmt::format("| D(n), N = 1 | O(n) → n^{} | O(n^0.6) → n^{} |\n", f3(di), f3(dc));
   md += "\n## The curvature of D(n) (Fig. 8)\n\n" + dn_curvature(o, s);
+  md += fmt::format(
+      "\n## The curvature of t(n) in the large-N limit (Fig. 9, Table 1)\n\nFit over steps ≥ 10 (mean size over "
+      "the runs at each step, up to {} blocks inert and {} communicative): inert t ~ n^{} ± {}, communicative t ~ "
+      "n^{} ± {}. The local exponent over each half-decade of n, over the same steps (± the standard error over "
+      "the runs of each run's own):\n\n",
+      o.large_n_inert_max_blocks, o.large_n_max_blocks, f3(li), f3(get(s, {"large_n_exponent_stderr", "inert"})),
+      f3(lc), f3(get(s, {"large_n_exponent_stderr", "communicative"})));
+  md += local_exponent_table(s, "large_n_local_exponent", "half-decade of n", "local exponent of t",
+                             "large_n_local_exponent_stderr");
   md += fmt::format(
       "\n## A trip on the square (Fig. 10): perimeter distance against the time ratio\n\nTable 1 gives one robot "
       "a time n(L + D + A) a structure; with L = 0 and the approach not counted, the time ratio of the two "

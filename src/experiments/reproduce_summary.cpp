@@ -55,6 +55,30 @@ LineFit fit_from(const std::vector<double>& mean, std::size_t first_n, std::size
   return fit_power_law(x, y);
 }
 
+/// The local exponent of y ~ x^k over each half-decade of x: the power-law fit over the points with
+/// 10^(j/2) <= x <= 10^((j+1)/2), keyed "lo-hi" (the ends rounded: "1-3", "3-10", "10-32", "32-100", ..),
+/// for every half-decade the points reach the end of, with at least three points in it.
+json half_decade_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+  json out = json::object();
+  double top = 0.0;
+  for (const double v : x) top = std::max(top, v);
+  for (int j = 0;; ++j) {
+    const double lo = std::pow(10.0, j / 2.0);
+    const double hi = std::pow(10.0, (j + 1) / 2.0);
+    if (hi > top * (1.0 + 1e-12)) break;
+    std::vector<double> wx;
+    std::vector<double> wy;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i] >= lo * (1.0 - 1e-12) && x[i] <= hi * (1.0 + 1e-12)) {
+        wx.push_back(x[i]);
+        wy.push_back(y[i]);
+      }
+    const LineFit f = fit_power_law(wx, wy);
+    if (f.points >= 3) out[fmt::format("{:.0f}-{:.0f}", lo, hi)] = f.slope;
+  }
+  return out;
+}
+
 /// The value at quantile q of `v` (linear between order statistics); 0 for none.
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -105,6 +129,10 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
     for (std::size_t lo = 1; 2 * lo <= mean.size(); lo *= 2)
       octaves[fmt::format("{}-{}", lo, 2 * lo)] = fit_from(mean, lo, 2 * lo).slope;
     s[key("local_exponent")][alg] = octaves;
+    // and over each half-decade of n (the window REPORT.md's large-N table uses too)
+    std::vector<double> ns(mean.size());
+    for (std::size_t i = 0; i < ns.size(); ++i) ns[i] = static_cast<double>(i + 1);
+    s[key("local_exponent_half_decade")][alg] = half_decade_slopes(ns, mean);
     // the median and quartiles of D over runs at a few n
     json quart = json::object();
     for (const std::size_t n : {10, 100, 1000, 2000})
@@ -122,23 +150,35 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
     s[key("exponent_from_n_10")][alg] = mean.size() >= 10 ? fit_from(mean, 10).slope : 0.0;
     s[key("exponent_from_n_100")][alg] = mean.size() >= 100 ? fit_from(mean, 100).slope : 0.0;
     // the spread between runs: bootstrap over whole runs (200 resamples, fixed seed)
+    // (and, from the same resamples, the spread of each half-decade's local exponent)
     world::Rng rng(20050101);
     std::vector<double> slopes;
+    std::map<std::string, std::vector<double>> window_slopes;
     if (!bootstrap) {
       // a sensitivity variant: the spread between runs is the default's business
-      if (s.contains(key("exponent_bootstrap_stderr")) && s[key("exponent_bootstrap_stderr")].is_object())
-        s[key("exponent_bootstrap_stderr")].erase(alg);
+      for (const std::string& k :
+           {key("exponent_bootstrap_stderr"), key("local_exponent_half_decade_bootstrap_stderr")})
+        if (s.contains(k) && s[k].is_object()) s[k].erase(alg);
     } else if (runs.size() > 1) {
       for (int b = 0; b < 200; ++b) {
         std::vector<std::size_t> pick(runs.size());
         for (auto& p : pick) p = rng.below(static_cast<std::uint32_t>(runs.size()));
-        slopes.push_back(fit_from(mean_curve(runs, pick), fit_min, fit_max, log_spaced).slope);
+        const std::vector<double> resampled = mean_curve(runs, pick);
+        slopes.push_back(fit_from(resampled, fit_min, fit_max, log_spaced).slope);
+        const json w = half_decade_slopes(ns, resampled);
+        for (auto it = w.begin(); it != w.end(); ++it) window_slopes[it.key()].push_back(it.value().get<double>());
       }
     }
-    const MeanError boot = mean_error(slopes);
-    if (bootstrap)
-      s[key("exponent_bootstrap_stderr")][alg] =
-          boot.stderr_ * std::sqrt(static_cast<double>(std::max<std::size_t>(1, boot.count)));
+    const auto spread = [](const std::vector<double>& v) {
+      const MeanError e = mean_error(v);
+      return e.stderr_ * std::sqrt(static_cast<double>(std::max<std::size_t>(1, e.count)));
+    };
+    if (bootstrap) {
+      s[key("exponent_bootstrap_stderr")][alg] = spread(slopes);
+      json w = json::object();
+      for (const auto& [k, v] : window_slopes) w[k] = spread(v);
+      s[key("local_exponent_half_decade_bootstrap_stderr")][alg] = w;
+    }
     json at = json::object();
     for (const std::size_t n : {1, 10, 100, 1000, 2000, 5000, 10000})
       if (n <= mean.size()) at[std::to_string(n)] = mean[n - 1];
@@ -212,6 +252,25 @@ void summarise_large_n(const std::vector<std::string>& lines, json& s) {
     const LineFit fit = fit_power_law(n, t);
     s["large_n_exponent"][alg] = fit.slope;
     s["large_n_exponent_stderr"][alg] = fit.slope_stderr;
+    // the local exponent over each half-decade of n, over the fit's steps (the curvature of log t
+    // against log n)
+    s["large_n_local_exponent"][alg] = half_decade_slopes(n, t);
+    // and each run's own, over the steps every run reached: their standard error over the runs
+    std::map<std::string, std::vector<double>> by_window;
+    for (std::size_t r = 0; r < runs; ++r) {
+      std::vector<double> rt;
+      std::vector<double> rn;
+      for (const auto& [step, b] : blocks)
+        if (step >= 10 && b.size() == runs) {
+          rt.push_back(static_cast<double>(step));
+          rn.push_back(b[r]);
+        }
+      const json w = half_decade_slopes(rn, rt);
+      for (auto it = w.begin(); it != w.end(); ++it) by_window[it.key()].push_back(it.value().get<double>());
+    }
+    json window_error = json::object();
+    for (const auto& [k, v] : by_window) window_error[k] = mean_error(v).stderr_;
+    s["large_n_local_exponent_stderr"][alg] = window_error;
     s["large_n_steps"][alg] = per_step.size();
     s["large_n_blocks"][alg] = n.empty() ? 0.0 : n.back();
     json bps;

@@ -60,8 +60,25 @@ TEST(Reproduce, WritesEveryTableTheSummaryAndTheReportTheSameWithOneAndTwoThread
       EXPECT_TRUE(s["completion_time"][a][n].is_number()) << a << " " << n;
       EXPECT_TRUE(s["gridlocked_runs"][a][n].is_number_integer()) << a << " " << n;
     }
+  // the local exponents over half-decades of n: of D(n) from n = 1, each window whole within the n
+  // measured (up to 40); of the large-N t(n) over the fit's steps (from step 10: inert n = 37 .. 200)
+  for (const char* a : {"inert", "communicative"}) {
+    EXPECT_TRUE(s["dn_local_exponent_half_decade"][a]["3-10"].is_number()) << a;
+    EXPECT_FALSE(s["dn_local_exponent_half_decade"][a].contains("32-100")) << a;
+    EXPECT_TRUE(s["large_n_local_exponent"][a].is_object()) << a;
+    // with their spread between runs (3 runs)
+    EXPECT_TRUE(s["dn_local_exponent_half_decade_bootstrap_stderr"][a]["3-10"].is_number()) << a;
+  }
+  EXPECT_TRUE(s["large_n_local_exponent_stderr"]["inert"]["32-100"].is_number());
+  EXPECT_FALSE(s["large_n_local_exponent"]["inert"].contains("10-32"));
+  EXPECT_FALSE(s["large_n_local_exponent"]["inert"].contains("100-316"));
+  // inert large-N growth attaches four blocks a step: t ~ n
+  EXPECT_NEAR(s["large_n_local_exponent"]["inert"]["32-100"].get<double>(), 1.0, 0.1);
   EXPECT_EQ(testing::read_file(base / "one" / "robots.csv").substr(0, 10), "algorithm,");
-  EXPECT_NE(testing::read_file(base / "one" / "REPORT.md").find("| 1 | D(n) for inert blocks"), std::string::npos);
+  const std::string report = testing::read_file(base / "one" / "REPORT.md");
+  EXPECT_NE(report.find("| 1 | D(n) for inert blocks"), std::string::npos);
+  EXPECT_NE(report.find("## The curvature of t(n) in the large-N limit"), std::string::npos);
+  EXPECT_NE(report.find("| 32-100 | "), std::string::npos);
   fs::remove_all(base);
 }
 
