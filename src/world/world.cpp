@@ -143,6 +143,27 @@ std::vector<Cell> World::structure_cells() const {
   return out;
 }
 
+namespace {
+
+/// `old` grown to hold `c` by half its side beyond `c`, on the sides `c` lies beyond only: a
+/// structure that grows one way (a branch of a communicative D(n) structure) does not make the
+/// layers grow the other way too, as the grids' own policy (half a side on both sides) would, so
+/// the layers cover at most about 1.5 x the core's box along each axis (docs/performance.md).
+Box grown_toward(Box old, Cell c) {
+  if (old.empty()) return lattice::Grid<std::uint8_t>::grown_to_hold(old, c);
+  Box b = old;
+  b.include(c);
+  const auto mx = static_cast<std::int32_t>(std::max<std::int64_t>(8, b.width() / 2));
+  const auto my = static_cast<std::int32_t>(std::max<std::int64_t>(8, b.height() / 2));
+  if (c.x < old.min.x) b.min.x -= mx;
+  if (c.x > old.max.x) b.max.x += mx;
+  if (c.y < old.min.y) b.min.y -= my;
+  if (c.y > old.max.y) b.max.y += my;
+  return b;
+}
+
+}  // namespace
+
 void World::include_in_core(Box box) {
   const Box want = box.grown(kCoreMargin);
   if (core_.empty()) {
@@ -151,11 +172,12 @@ void World::include_in_core(Box box) {
     core_.include(want.min);
     core_.include(want.max);
   }
-  // the core lies inside the edge ring; grown by the grids' own policy, so that a structure
-  // growing a cell at a time does not copy the layers at every block
+  // the core lies inside the edge ring; grown by half a side at a time, so that a structure
+  // growing a cell at a time does not copy the layers at every block, and only toward the cells
+  // that need it
   Box b = occupancy_.allocated();
   for (const Cell corner : {Cell{core_.min.x - 1, core_.min.y - 1}, Cell{core_.max.x + 1, core_.max.y + 1}})
-    if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+    if (!b.contains(corner)) b = grown_toward(b, corner);
   reserve(b);
 }
 

@@ -72,6 +72,25 @@ TEST(World, RobotsWalkingOffTheLayersGrowThemAndKeepTheirSlots) {
   EXPECT_GT(w.occupancy().allocated().width(), 100);
 }
 
+TEST(World, AStructureGrowingOneWayGrowsTheLayersThatWayOnly) {
+  // a branch growing east, then north, a block at a time (as a communicative D(n) structure's do)
+  World w;
+  for (std::int32_t x = 0; x < 4000; ++x) (void)w.add_block(Cell{x, 0});
+  for (std::int32_t y = 1; y < 600; ++y) (void)w.add_block(Cell{3999, y});
+  const lattice::Box a = w.occupancy().allocated();
+  // the layers hold the core (every block, 4 cells round) and at most half the box more on the
+  // sides it grew toward, none on the others
+  EXPECT_TRUE(a.contains(Cell{-World::kCoreMargin, -World::kCoreMargin}));
+  EXPECT_TRUE(a.contains(Cell{3999 + World::kCoreMargin, 599 + World::kCoreMargin}));
+  EXPECT_GE(a.min.x, -World::kCoreMargin - 16);
+  EXPECT_GE(a.min.y, -World::kCoreMargin - 16);
+  EXPECT_LE(a.width(), 4000 * 3 / 2 + 64);
+  EXPECT_LE(a.height(), 600 * 3 / 2 + 64);
+  for (const std::int32_t x : {0, 777, 3999}) EXPECT_TRUE(w.has_block(Cell{x, 0}));
+  EXPECT_TRUE(w.has_block(Cell{3999, 599}));
+  EXPECT_FALSE(w.has_block(Cell{3998, 1}));
+}
+
 TEST(World, TryMoveRefusesBlocksRobotsAndCaches) {
   Scenario sc;
   World w;
