@@ -148,8 +148,11 @@ std::string local_exponent_table(const json& s, const std::string& key, const st
     if (!s[key].contains(alg) || !s[key][alg].contains(k)) return std::string("—");
     std::string c = f3(s[key][alg][k].get<double>());
     // its error, where there is one (several runs)
-    if (!error_key.empty() && s.contains(error_key) && s[error_key].contains(alg) && s[error_key][alg].contains(k))
-      c += " ± " + f3(s[error_key][alg][k].get<double>());
+    if (!error_key.empty() && s.contains(error_key) && s[error_key].contains(alg) && s[error_key][alg].contains(k)) {
+      // an error too small for three decimals keeps two significant digits
+      const double e = s[error_key][alg][k].get<double>();
+      c += " ± " + (e > 0.0 && e < 0.0005 ? fmt::format("{:.1e}", e) : f3(e));
+    }
     return c;
   };
   for (const auto& [lo, k] : windows)

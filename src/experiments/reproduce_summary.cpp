@@ -135,7 +135,7 @@ void summarise_dn(const ReproduceOptions& o, const std::vector<std::string>& lin
     s[key("local_exponent_half_decade")][alg] = half_decade_slopes(ns, mean);
     // the median and quartiles of D over runs at a few n
     json quart = json::object();
-    for (const std::size_t n : {10, 100, 1000, 2000})
+    for (const std::size_t n : {10, 100, 1000, 2000, 10000, 100000})
       if (n <= mean.size()) {
         std::vector<double> at_n;
         for (const auto& v : runs)
