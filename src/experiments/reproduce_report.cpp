@@ -149,9 +149,10 @@ std::string local_exponent_table(const json& s, const std::string& key, const st
     std::string c = f3(s[key][alg][k].get<double>());
     // its error, where there is one (several runs)
     if (!error_key.empty() && s.contains(error_key) && s[error_key].contains(alg) && s[error_key][alg].contains(k)) {
-      // an error too small for three decimals keeps two significant digits
+      // an error too small for three decimals keeps two significant digits (below 1e-9 it is rounding:
+      // every run the same)
       const double e = s[error_key][alg][k].get<double>();
-      c += " ± " + (e > 0.0 && e < 0.0005 ? fmt::format("{:.1e}", e) : f3(e));
+      c += " ± " + (e >= 1e-9 && e < 0.0005 ? fmt::format("{:.1e}", e) : f3(e));
     }
     return c;
   };
@@ -436,6 +437,18 @@ std::string report_markdown(const ReproduceOptions& o, const json& s, const std:
       "computed from the CSVs beside this file; summary.json holds them all; docs/reproduce.md documents "
       "the columns and the models.\n\n",
       o.out, o.runs, o.sensitivity ? " --sensitivity" : "", s.value("program", std::string("swarmbuild")), o.seed);
+  // the conditions other than the defaults' (with the same runs), as manifest.json records them
+  ReproduceOptions defaults;
+  defaults.runs = o.runs;
+  defaults.seed = o.seed;
+  defaults.sensitivity = o.sensitivity;
+  const json mine = conditions_json(o);
+  const json theirs = conditions_json(defaults);
+  std::string changed;
+  for (auto it = mine.begin(); it != mine.end(); ++it)
+    if (!theirs.contains(it.key()) || theirs[it.key()] != it.value())
+      changed += fmt::format("{}{} = {}", changed.empty() ? "" : ", ", it.key(), it.value().dump());
+  if (!changed.empty()) md += "Conditions other than the defaults (manifest.json): " + changed + ".\n\n";
   int ok = 0;
   for (const Claim& c : claims) ok += c.reproduced ? 1 : 0;
   md += fmt::format(

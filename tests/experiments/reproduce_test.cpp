@@ -79,6 +79,10 @@ TEST(Reproduce, WritesEveryTableTheSummaryAndTheReportTheSameWithOneAndTwoThread
   EXPECT_NE(report.find("| 1 | D(n) for inert blocks"), std::string::npos);
   EXPECT_NE(report.find("## The curvature of t(n) in the large-N limit"), std::string::npos);
   EXPECT_NE(report.find("| 32-100 | "), std::string::npos);
+  // the sizes other than the defaults are named up front
+  EXPECT_NE(
+      report.find("Conditions other than the defaults (manifest.json): dn_fit_range = \"1:40\", dn_max_blocks = 40"),
+      std::string::npos);
   fs::remove_all(base);
 }
 
