@@ -162,6 +162,22 @@ Box grown_toward(Box old, Cell c) {
   return b;
 }
 
+/// `b` grown by `grow` (grown_toward, or the grids' own policy) until it holds `lo` and `hi`.
+template <class Grow>
+Box grown_over(Box b, Cell lo, Cell hi, Grow grow) {
+  for (const Cell corner : {lo, hi})
+    if (!b.contains(corner)) b = grow(b, corner);
+  return b;
+}
+
+/// The layers' box `b` grown by the grids' own policy (by half a side) to hold the 3x3 around
+/// `c`, so that a robot walking out along the edge does not copy the layers at every step.
+Box grown_over_3x3(Box b, Cell c) {
+  return grown_over(b, Cell{c.x - 1, c.y - 1}, Cell{c.x + 1, c.y + 1}, lattice::Grid<std::uint8_t>::grown_to_hold);
+}
+
+std::int64_t cells_of(const Box& b) { return b.width() * b.height(); }
+
 }  // namespace
 
 void World::include_in_core(Box box) {
@@ -175,10 +191,8 @@ void World::include_in_core(Box box) {
   // the core lies inside the edge ring; grown by half a side at a time, so that a structure
   // growing a cell at a time does not copy the layers at every block, and only toward the cells
   // that need it
-  Box b = occupancy_.allocated();
-  for (const Cell corner : {Cell{core_.min.x - 1, core_.min.y - 1}, Cell{core_.max.x + 1, core_.max.y + 1}})
-    if (!b.contains(corner)) b = grown_toward(b, corner);
-  reserve(b);
+  reserve(grown_over(occupancy_.allocated(), Cell{core_.min.x - 1, core_.min.y - 1},
+                     Cell{core_.max.x + 1, core_.max.y + 1}, grown_toward));
 }
 
 std::int64_t World::layers_budget_cells() const {
@@ -186,16 +200,8 @@ std::int64_t World::layers_budget_cells() const {
   return std::max(layers_floor_cells, kLayersPerCoreCell * core);
 }
 
-namespace {
-std::int64_t cells_of(const Box& b) { return b.width() * b.height(); }
-}  // namespace
-
 std::int64_t World::grow_around(Cell c) {
-  // by the grids' own policy (by half a side), so a robot walking out along the edge does not
-  // copy the layers at every step
-  Box b = occupancy_.allocated();
-  for (const Cell corner : {Cell{c.x - 1, c.y - 1}, Cell{c.x + 1, c.y + 1}})
-    if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+  const Box b = grown_over_3x3(occupancy_.allocated(), c);
   // past the budget the robot is kept by its cell instead: the layers follow what the world
   // holds, not how far out its robots walk
   if (cells_of(b) > layers_budget_cells()) return -1;
@@ -206,9 +212,7 @@ std::int64_t World::grow_around(Cell c) {
 void World::add_cache(Cell c) {
   caches.push_back(c);
   if (occupancy_.index(c) < 0) {
-    Box b = occupancy_.allocated();
-    for (const Cell corner : {Cell{c.x - 1, c.y - 1}, Cell{c.x + 1, c.y + 1}})
-      if (!b.contains(corner)) b = lattice::Grid<std::uint8_t>::grown_to_hold(b, corner);
+    const Box b = grown_over_3x3(occupancy_.allocated(), c);
     if (cells_of(b) <= layers_budget_cells()) reserve(b);
   }
   set_flag(c, kCacheFlag);
