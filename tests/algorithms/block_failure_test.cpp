@@ -97,7 +97,7 @@ TEST(BlockFailure, ASquareReplacesItsSilentBlocksWithAnyRobotsAndDelays) {
 
 TEST(BlockFailure, RandomShapesWithLossyLinksAndCachesEndExactly) {
 #if defined(__SANITIZE_ADDRESS__)
-  constexpr int kDefaultShapes = 30;  // the sanitizers run it 10 times slower: half the shapes there
+  constexpr int kDefaultShapes = 15;  // the sanitizers run it 10 times slower: a quarter of the shapes there
 #else
   constexpr int kDefaultShapes = 60;
 #endif

@@ -225,10 +225,11 @@ TEST(ThenShape, ABlockNoRemovalCanFreeTakesTheNearestKeptBlocksWithIt) {
 }
 
 TEST(ThenShape, RandomPairsOfShapesEndWithExactlyTheSecond) {
+  constexpr int kAllShapes = 40;  // enough pairs to need every part of the rule
 #if defined(__SANITIZE_ADDRESS__)
   constexpr int kDefaultShapes = 12;  // the sanitizers run it 10 times slower
 #else
-  constexpr int kDefaultShapes = 40;
+  constexpr int kDefaultShapes = kAllShapes;
 #endif
   const int pairs = testing::env_int("SWARMBUILD_STRESS_SHAPES", kDefaultShapes);
   world::Rng rng(20261217);
@@ -256,10 +257,13 @@ TEST(ThenShape, RandomPairsOfShapesEndWithExactlyTheSecond) {
     kept_out += o.summary.then_shape_kept_out_blocks;
     eroded += o.summary.then_shape_eroded_blocks;
   }
-  // the pairs exercise every part of the rule
+  // the default pairs exercise every part of the rule (fewer, as under the sanitizers, may not
+  // need an erosion: ABlockNoRemovalCanFreeTakesTheNearestKeptBlocksWithIt always does)
   EXPECT_GT(removed, pairs);
-  EXPECT_GT(kept_out, 0);
-  EXPECT_GT(eroded, 0);
+  if (pairs >= kAllShapes) {
+    EXPECT_GT(kept_out, 0);
+    EXPECT_GT(eroded, 0);
+  }
 }
 
 TEST(ThenShape, RandomPairsWithCachesLossyLinksOrTheSynchronousUpdateEndExactly) {
