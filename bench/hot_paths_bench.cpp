@@ -1,7 +1,15 @@
 // The hot paths of a run: one robot's step (the sense-decide-act of sim::step), one perimeter
-// move (local view, corner rule, left-hand move), and block-to-block message delivery.
+// move (local view, corner rule, left-hand move), and block-to-block message delivery; and the
+// machine's own cost of a dependent load at random in a working set of a given size, which bounds
+// what a crowd's turn can cost (docs/performance.md, "One line a robot").
 
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <random>
+#include <vector>
 
 #include "swarmbuild/algorithms/communicative.hpp"
 #include "swarmbuild/algorithms/inert.hpp"
@@ -134,6 +142,27 @@ void BM_MessageDelivery(benchmark::State& state) {
   state.counters["messages_per_s"] = benchmark::Counter(static_cast<double>(delivered), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MessageDelivery)->Arg(21)->Arg(201);
+
+/// One load at random in a working set of `MiB` mebibytes, each load's address given by the last
+/// (a pointer chase through one cycle over every cache line of the set, in random order): what a
+/// cache miss costs once the set outgrows the caches.
+void BM_RandomLoad(benchmark::State& state) {
+  const auto lines = static_cast<std::size_t>(state.range(0)) * 1024 * 1024 / 64;
+  constexpr std::size_t kWordsPerLine = 64 / sizeof(std::uint64_t);
+  std::vector<std::uint64_t> order(lines);
+  std::iota(order.begin(), order.end(), std::uint64_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937_64{7});
+  std::vector<std::uint64_t> next(lines * kWordsPerLine);
+  for (std::size_t i = 0; i < lines; ++i) next[order[i] * kWordsPerLine] = order[(i + 1) % lines] * kWordsPerLine;
+  std::uint64_t at = 0;
+  for (std::size_t i = 0; i < lines; ++i) at = next[at];  // once round, untimed: the pages are mapped
+  for (auto _ : state) {
+    at = next[at];
+    benchmark::DoNotOptimize(at);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RandomLoad)->ArgNames({"MiB"})->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Arg(256);
 
 }  // namespace
 }  // namespace swarmbuild

@@ -133,7 +133,9 @@ enum class RobotHealth : std::uint8_t {
 [[nodiscard]] const char* to_string(RobotHealth h);
 
 /// One robot's body and memory. Controllers read only the memory and a local view.
-struct Robot {
+/// A robot is one cache line, aligned to one: with 10^5 robots taking their turns in random
+/// order, each turn costs the trips to memory it makes (docs/performance.md, "One line a robot").
+struct alignas(64) Robot {
   Cell pos{0, 0};
   /// The storage index of `pos` in the world's layers while on the grid with its 3x3 in storage,
   /// else -1 (World keeps it).
@@ -153,6 +155,8 @@ struct Robot {
   /// Navigation: following a wall around the structure (Bug-style) and the distance at which it began.
   bool wall_mode = false;
   RobotHealth health = RobotHealth::working;
+  /// It left the structure to come back empty-handed and take a repair's blocks away (§7.2).
+  bool switching = false;
   int wall_start_distance = 0;
   int wall_steps = 0;
   int cache = -1;
@@ -160,14 +164,11 @@ struct Robot {
   std::int32_t stuck = 0;
   /// Steps left in attaching or picking.
   std::int32_t timer = 0;
-  /// It left the structure to come back empty-handed and take a repair's blocks away (§7.2).
-  bool switching = false;
   /// Cells moved along the perimeter since reaching it with the current block (D of §6.1).
   std::int64_t perimeter_moves = 0;
-  std::int64_t blocks_attached = 0;
 };
 
-static_assert(sizeof(Robot) <= 72, "a robot's memory fits in 72 bytes (docs/performance.md)");
+static_assert(sizeof(Robot) == 64, "a robot's memory is one cache line (docs/performance.md)");
 
 /// A block's part in a disassembly (§7.1, docs/disassembly.md).
 struct RemovalState {
@@ -388,16 +389,20 @@ class World {
   }
   /// Asks the processor to bring robot `r`'s memory into its cache (a hint: it changes nothing).
   void prefetch_robot(RobotId r) const {
-    // a robot may straddle two cache lines: ask for both
-    const auto* p = reinterpret_cast<const char*>(robots.data() + r.value);
-    __builtin_prefetch(p);
-    __builtin_prefetch(p + sizeof(Robot) - 1);
+    __builtin_prefetch(robots.data() + r.value);  // one line (Robot's alignment)
   }
   /// Asks the processor to bring the occupancy of robot `r`'s 3x3 neighbourhood into its cache,
   /// if it stands on the grid (a hint: it changes nothing).
   void prefetch_surroundings(RobotId r) const {
     const Robot& robot = robots[r.value];
     if (robot.slot >= 0) occupancy_.prefetch3x3(robot.slot);
+  }
+  /// Asks the processor to bring the occupancy of the cells one step in directions `a` and `b`
+  /// from robot `r`'s cell into its cache, if it stands on the grid (a hint: it changes nothing).
+  void prefetch_beside(const Robot& r, Dir a, Dir b) const {
+    if (r.slot < 0) return;
+    occupancy_.prefetch_index(r.slot + slot_step_[lattice::index(a)]);
+    occupancy_.prefetch_index(r.slot + slot_step_[lattice::index(b)]);
   }
   /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
   [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
