@@ -143,21 +143,9 @@ world::Scenario build_scenario(const RunSpec& spec) {
   } else if (spec.target.square > 0) {
     sc = sim::square_scenario(spec.target.square, spec.params);
   } else {
-    io::LoadedShape loaded;
-    try {
-      loaded = io::load_shape_file(spec.target.shape);
-    } catch (const io::ShapeFileError& e) {
-      throw py::value_error(e.what());
-    }
-    const std::vector<std::string> problems = io::check_shape(loaded);
-    if (!problems.empty()) {
-      std::string error = problems.front();
-      if (problems.size() > 1)
-        error += " (and " + std::to_string(problems.size() - 1) + " more problems: swarmbuild shape check " +
-                 spec.target.shape + ")";
-      throw py::value_error(error);
-    }
-    sc = sim::shape_scenario(std::move(loaded.shape), spec.params);
+    shape::Shape target;
+    if (std::string error; !io::load_valid_shape(spec.target.shape, target, error)) throw py::value_error(error);
+    sc = sim::shape_scenario(std::move(target), spec.params);
   }
   if (std::string problem = sim::workspace_problem(sc); !problem.empty()) throw py::value_error(problem);
   return sc;
@@ -306,25 +294,6 @@ class PyWorld {
 
 // --- sweep() ----------------------------------------------------------------------------------
 
-bool load_shape(const std::string& path, shape::Shape& out, std::string& error) {
-  try {
-    io::LoadedShape loaded = io::load_shape_file(path);
-    const std::vector<std::string> problems = io::check_shape(loaded);
-    if (!problems.empty()) {
-      error = problems.front();
-      if (problems.size() > 1)
-        error +=
-            " (and " + std::to_string(problems.size() - 1) + " more problems: swarmbuild shape check " + path + ")";
-      return false;
-    }
-    out = std::move(loaded.shape);
-    return true;
-  } catch (const io::ShapeFileError& e) {
-    error = e.what();
-    return false;
-  }
-}
-
 /// A results.csv field as Python sees it: its column's type.
 py::object typed_field(const std::string& column, const std::string& text) {
   if (column == "point" || column == "run" || column == "square" || column == "blocks")
@@ -355,7 +324,7 @@ py::object typed_field(const std::string& column, const std::string& text) {
 py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out) {
   experiments::SweepConfig cfg;
   try {
-    cfg = experiments::load_sweep_config(path, load_shape);
+    cfg = experiments::load_sweep_config(path, io::load_valid_shape);
   } catch (const experiments::ConfigError& e) {
     throw py::value_error(e.what());
   }

@@ -105,14 +105,6 @@ std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, c
   return {};
 }
 
-/// The first problem of a shape file, in one line (and how many more `shape check` would list).
-std::string first_problem(const TargetOrError& t, const std::string& file) {
-  std::string error = t.problems.front();
-  if (t.problems.size() > 1)
-    error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " + file + ")";
-  return error;
-}
-
 /// The targets of --then-shape (docs/reuse.md), read and checked like --shape's (at the same
 /// --scale), added to `sc`.
 bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::string& error) {
@@ -121,7 +113,7 @@ bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::st
   for (const world::ThenShapeAt& at : list) {
     const TargetOrError t = load_target(at.file, target.scale);
     if (!t.problems.empty()) {
-      error = "--then-shape: " + first_problem(t, at.file);
+      error = "--then-shape: " + io::one_line(t.problems, at.file);
       return false;
     }
     sc = sim::then_shape_scenario(std::move(sc), t.shape, at.step);
@@ -144,11 +136,7 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
   }
   TargetOrError t = load_target(target.shape, target.scale);
   if (!t.problems.empty()) {
-    error = t.problems.front();
-    // one line: the first problem, and how many more `shape check` would list
-    if (t.problems.size() > 1)
-      error += " (and " + std::to_string(t.problems.size() - 1) + " more problems: swarmbuild shape check " +
-               target.shape + ")";
+    error = io::one_line(t.problems, target.shape);
     return false;
   }
   sc = sim::shape_scenario(std::move(t.shape), p);

@@ -85,44 +85,36 @@ bool run_python(const std::string& script, const std::vector<std::string>& args,
   return false;
 }
 
-bool load_shape(const std::string& path, shape::Shape& out, std::string& error) {
-  try {
-    io::LoadedShape loaded = io::load_shape_file(path);
-    const std::vector<std::string> problems = io::check_shape(loaded);
-    if (!problems.empty()) {
-      // one line, as `run` says it: the first problem and how many more `shape check` lists
-      error = problems.front();
-      if (problems.size() > 1)
-        error +=
-            " (and " + std::to_string(problems.size() - 1) + " more problems: swarmbuild shape check " + path + ")";
-      return false;
-    }
-    out = std::move(loaded.shape);
-    return true;
-  } catch (const io::ShapeFileError& e) {
-    error = e.what();
-    return false;
-  }
-}
-
 }  // namespace
 
-void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
-  cmd.add_option("--out", o.run.out, "Folder for the CSVs, figures, summary.json and REPORT.md")
-      ->required()
-      ->check(non_empty());
-  cmd.add_option("--runs", o.run.runs, "Runs per experiment and condition (the paper: 100)")
-      ->check(CLI::Range(1, 100'000))
-      ->capture_default_str();
-  cmd.add_option("--threads", o.run.threads, "Worker threads (0: every core); results do not depend on it")
+/// What a batch command's shared options say in its help.
+struct BatchHelp {
+  const char* out;
+  const char* runs;
+  const char* quiet;
+  const char* seed;
+};
+
+/// The options `reproduce` and `faults` share: where they write, how many runs, on how many
+/// threads, resuming, quiet, without plots, and the base seed (`run` their options).
+template <class RunOptions>
+void add_batch_options(CLI::App& cmd, RunOptions& run, bool& quiet, bool& no_plots, const BatchHelp& help) {
+  cmd.add_option("--out", run.out, help.out)->required()->check(non_empty());
+  cmd.add_option("--runs", run.runs, help.runs)->check(CLI::Range(1, 100'000))->capture_default_str();
+  cmd.add_option("--threads", run.threads, "Worker threads (0: every core); results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  cmd.add_flag("--resume", o.run.resume, "Keep the runs already recorded in --out and run only the missing ones");
-  cmd.add_flag("--quiet", o.quiet, "No progress bar");
-  cmd.add_flag("--no-plots", o.no_plots, "Write the data and the report but do not draw the figures");
-  cmd.add_option("--seed", o.run.seed, "Base seed; each run's seed is a hash of it and the run")
-      ->check(decimal_u64())
-      ->capture_default_str();
+  cmd.add_flag("--resume", run.resume, "Keep the runs already recorded in --out and run only the missing ones");
+  cmd.add_flag("--quiet", quiet, help.quiet);
+  cmd.add_flag("--no-plots", no_plots, "Write the data and the report but do not draw the figures");
+  cmd.add_option("--seed", run.seed, help.seed)->check(decimal_u64())->capture_default_str();
+}
+
+void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
+  add_batch_options(
+      cmd, o.run, o.quiet, o.no_plots,
+      {"Folder for the CSVs, figures, summary.json and REPORT.md", "Runs per experiment and condition (the paper: 100)",
+       "No progress bar", "Base seed; each run's seed is a hash of it and the run"});
   cmd.add_option("--dn-max-blocks", o.run.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
       ->check(CLI::Range(std::int64_t{2}, std::int64_t{1'000'000}))
       ->capture_default_str();
@@ -193,21 +185,10 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
 }
 
 void add_faults_options(CLI::App& cmd, FaultsCliOptions& o) {
-  cmd.add_option("--out", o.run.out, "Folder for faults.csv, the figures, summary.json and REPORT.md")
-      ->required()
-      ->check(non_empty());
-  cmd.add_option("--runs", o.run.runs, "Runs per fault, rate and target")
-      ->check(CLI::Range(1, 100'000))
-      ->capture_default_str();
-  cmd.add_option("--threads", o.run.threads, "Worker threads (0: every core); results do not depend on it")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
-  cmd.add_flag("--resume", o.run.resume, "Keep the runs already recorded in --out and run only the missing ones");
-  cmd.add_flag("--quiet", o.quiet, "No progress bar and no closing lines");
-  cmd.add_flag("--no-plots", o.no_plots, "Write the data and the report but do not draw the figures");
-  cmd.add_option("--seed", o.run.seed, "Base seed; each run's seed is a hash of it, the target and the run")
-      ->check(decimal_u64())
-      ->capture_default_str();
+  add_batch_options(
+      cmd, o.run, o.quiet, o.no_plots,
+      {"Folder for faults.csv, the figures, summary.json and REPORT.md", "Runs per fault, rate and target",
+       "No progress bar and no closing lines", "Base seed; each run's seed is a hash of it, the target and the run"});
 }
 
 int command_faults(const FaultsCliOptions& c) {
@@ -296,7 +277,8 @@ std::string resolve_reproduce(const ReproduceCliOptions& c, experiments::Reprodu
   if (!experiments::parse_approach(c.dn_approach, o.dn_approach))
     return "--dn-approach: unknown approach '" + c.dn_approach +
            "' (known: line, axis_first, larger_first, random_manhattan)";
-  if (const std::string problem = experiments::parse_dn_target(c.dn_target, load_shape, o.dn_target); !problem.empty())
+  if (const std::string problem = experiments::parse_dn_target(c.dn_target, io::load_valid_shape, o.dn_target);
+      !problem.empty())
     return "--dn-target: " + problem;
   if (!c.dn_fit_range.empty())
     if (const std::string problem =
@@ -403,7 +385,7 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
     if (const std::string problem = experiments::parse_shard(c.shard, shard); !problem.empty()) return fail(problem);
   experiments::SweepConfig cfg;
   try {
-    cfg = experiments::load_sweep_config(c.config, load_shape, c.set);
+    cfg = experiments::load_sweep_config(c.config, io::load_valid_shape, c.set);
   } catch (const experiments::ConfigError& e) {
     return fail(e.what());
   }
@@ -470,7 +452,7 @@ int command_sweep(const SweepCliOptions& c, const ClusterFactory& start_cluster)
     if (!c.shard.empty()) (void)experiments::parse_shard(c.shard, shard);
     if (c.out.empty()) return cluster->refuse("sweep: --out DIR is required");
     try {
-      const experiments::SweepConfig cfg = experiments::load_sweep_config(c.config, load_shape, c.set);
+      const experiments::SweepConfig cfg = experiments::load_sweep_config(c.config, io::load_valid_shape, c.set);
       return cluster->serve({experiments::config_sweep_table(cfg, c.out, shard)});
     } catch (const experiments::ConfigError& e) {
       return cluster->refuse(e.what());

@@ -6,13 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "swarmbuild/experiments/invariants.hpp"
+#include "swarmbuild/experiments/manifest.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/stats.hpp"
@@ -70,13 +69,6 @@ std::vector<Target> targets(const FaultSweepOptions& o) {
 }
 
 std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// The parameters of one point: the fault at `rate` (rate 0: no fault at all, the common baseline).
 world::Params point_params(const FaultSweepOptions& o, const FaultAxis& axis, double rate, const Target& t) {
@@ -286,23 +278,8 @@ FaultSweepResult run_fault_sweep(const FaultSweepOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Target> ts = targets(o);
   // the manifest: conditions and seeds; a resume must match it
-  nlohmann::json manifest;
-  manifest["program"] = "swarmbuild";
-  manifest["version"] = o.version;
-  manifest["conditions"] = conditions_json(o);
-  const std::string manifest_path = path_in(o.out, "manifest.json");
-  std::error_code ec;
-  if (o.resume && std::filesystem::exists(manifest_path, ec)) {
-    nlohmann::json old;
-    try {
-      old = nlohmann::json::parse(read_text(manifest_path));
-    } catch (const nlohmann::json::exception& e) {
-      throw SweepError(manifest_path + ": not a swarmbuild manifest: " + e.what());
-    }
-    if (!old.contains("conditions") || old["conditions"] != manifest["conditions"])
-      throw SweepError("--resume: " + o.out + " was written under other conditions (" + manifest_path +
-                       " differs); use the same options or another --out");
-  }
+  nlohmann::json manifest = resumable_manifest(o.out, o.version, conditions_json(o), o.resume);
+  const std::string manifest_path = experiments::manifest_path(o.out);
   manifest["seed_rule"] =
       "run_seed(seed, \"faults\", \"target=<shape>\", run): the same seeds for every fault and rate of a target "
       "(include/swarmbuild/experiments/seeds.hpp)";

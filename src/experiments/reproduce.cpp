@@ -2,13 +2,12 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "reproduce_detail.hpp"
 #include "swarmbuild/experiments/large_n.hpp"
+#include "swarmbuild/experiments/manifest.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/square_build.hpp"
 #include "swarmbuild/output/files.hpp"
@@ -157,13 +156,6 @@ Table sites_table(const ReproduceOptions& o, const std::string& path) {
   return t;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// Fig. 9's diagrams: the cells of the first `steps` steps of large-N run 0, with the step that
 /// placed each (0 for the marker). Small, deterministic, and written whole.
 std::string large_n_cells(const ReproduceOptions& o, int steps) {
@@ -254,33 +246,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Table> tables = reproduce_tables(o);
   // the manifest: conditions, version and every run's seed; a resume must match it
-  nlohmann::json manifest;
-  manifest["program"] = "swarmbuild";
-  manifest["version"] = o.version;
-  manifest["conditions"] = conditions_json(o);
-  const std::string manifest_path = path_in(o.out, "manifest.json");
-  std::error_code ec;
-  if (o.resume && std::filesystem::exists(manifest_path, ec)) {
-    nlohmann::json old;
-    try {
-      old = nlohmann::json::parse(read_text(manifest_path));
-    } catch (const nlohmann::json::exception& e) {
-      throw SweepError(manifest_path + ": not a swarmbuild manifest: " + e.what());
-    }
-    if (!old.contains("conditions") || old["conditions"] != manifest["conditions"]) {
-      std::string diff;
-      for (auto it = manifest["conditions"].begin(); it != manifest["conditions"].end(); ++it)
-        if (!old.contains("conditions") || !old["conditions"].contains(it.key()) ||
-            old["conditions"][it.key()] != it.value())
-          diff +=
-              (diff.empty() ? "" : ", ") + it.key() + " " +
-              (old.contains("conditions") && old["conditions"].contains(it.key()) ? old["conditions"][it.key()].dump()
-                                                                                  : "(none)") +
-              " there, " + it.value().dump() + " now";
-      throw SweepError("--resume: " + o.out + " was written under other conditions (" + diff +
-                       "); use the same options or another --out");
-    }
-  }
+  nlohmann::json manifest = resumable_manifest(o.out, o.version, conditions_json(o), o.resume);
+  const std::string manifest_path = experiments::manifest_path(o.out);
   manifest["seed_rule"] =
       "run_seed(base, experiment, params, run): splitmix64 mixes of the base seed with FNV-1a of the experiment "
       "name ('dn', 'large_n', 'robots', 'sites'), FNV-1a of the parameters ('algorithm=inert', "

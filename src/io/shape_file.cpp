@@ -429,6 +429,28 @@ std::vector<std::string> check_shape(const LoadedShape& s) {
   return lines;
 }
 
+std::string one_line(const std::vector<std::string>& problems, const std::string& path) {
+  if (problems.empty()) return "";
+  if (problems.size() == 1) return problems.front();
+  return fmt::format("{} (and {} more problems: swarmbuild shape check {})", problems.front(), problems.size() - 1,
+                     path);
+}
+
+bool load_valid_shape(const std::string& path, shape::Shape& out, std::string& error) {
+  try {
+    LoadedShape loaded = load_shape_file(path);
+    if (const std::vector<std::string> problems = check_shape(loaded); !problems.empty()) {
+      error = one_line(problems, path);
+      return false;
+    }
+    out = std::move(loaded.shape);
+    return true;
+  } catch (const ShapeFileError& e) {
+    error = e.what();
+    return false;
+  }
+}
+
 std::string to_text_grid(const std::vector<Cell>& blocks) {
   Box box;
   for (const Cell c : blocks) box.include(c);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "support/test_support.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
@@ -95,7 +96,21 @@ TEST(FaultSweep, AResumedSweepRunsNothingAgainAndRefusesOtherConditions) {
   EXPECT_EQ(again.summary["jobs_run"], 0);
   EXPECT_EQ(read_file(out / "faults.csv"), before);
   o.seed = 2;
-  EXPECT_THROW((void)experiments::run_fault_sweep(o), experiments::SweepError);
+  try {
+    (void)experiments::run_fault_sweep(o);
+    ADD_FAILURE() << "a resume under another seed was taken";
+  } catch (const experiments::SweepError& e) {
+    // the refusal names what differs, as it was and as it is asked for
+    EXPECT_NE(std::string(e.what()).find("seed 1 there, 2 now"), std::string::npos) << e.what();
+  }
+  // a manifest that is not one is named
+  std::ofstream(out / "manifest.json") << "{ not json";
+  try {
+    (void)experiments::run_fault_sweep(o);
+    ADD_FAILURE() << "a broken manifest was taken";
+  } catch (const experiments::SweepError& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.json: not a swarmbuild manifest"), std::string::npos) << e.what();
+  }
   fs::remove_all(out);
 }
 

@@ -67,6 +67,14 @@ struct LoadedShape {
 /// each; a problem naming several cells gives one line per cell, one naming none gives "FILE: what").
 [[nodiscard]] std::vector<std::string> check_shape(const LoadedShape& s);
 
+/// check_shape()'s problems of the file at `path` in one line, as `run` says them: the first,
+/// and how many more `swarmbuild shape check PATH` lists; "" when there are none.
+[[nodiscard]] std::string one_line(const std::vector<std::string>& problems, const std::string& path);
+
+/// Loads the shape file at `path` and checks it: true and the shape in `out`, or false and one
+/// line in `error` (the ShapeFileError's message, or one_line() of its problems).
+[[nodiscard]] bool load_valid_shape(const std::string& path, shape::Shape& out, std::string& error);
+
 /// The text-grid rendering of a set of blocks: '#' block, 'M' the marker cell (0,0) when it holds a block,
 /// '.' empty, first line the north edge, over the blocks' bounding box; ends with '\n'. Duplicates are
 /// allowed; no blocks gives "". Throws std::length_error when the box holds more than 2^30 cells.

@@ -1,0 +1,48 @@
+// manifest.json of `reproduce` and `faults`, and the check that a resume matches it.
+
+#include "swarmbuild/experiments/manifest.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "swarmbuild/experiments/sweep.hpp"
+
+namespace swarmbuild::experiments {
+
+using nlohmann::json;
+
+std::string manifest_path(const std::string& out) { return (std::filesystem::path(out) / "manifest.json").string(); }
+
+json resumable_manifest(const std::string& out, const std::string& version, const json& conditions, bool resume) {
+  json manifest;
+  manifest["program"] = "swarmbuild";
+  manifest["version"] = version;
+  manifest["conditions"] = conditions;
+  const std::string path = manifest_path(out);
+  std::error_code ec;
+  if (!resume || !std::filesystem::exists(path, ec)) return manifest;
+  json old;
+  try {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    old = json::parse(text.str());
+  } catch (const json::exception& e) {
+    throw SweepError(path + ": not a swarmbuild manifest: " + e.what());
+  }
+  const json* was = old.is_object() && old.contains("conditions") ? &old["conditions"] : nullptr;
+  if (was != nullptr && *was == conditions) return manifest;
+  std::string diff;
+  for (auto it = conditions.begin(); it != conditions.end(); ++it) {
+    const bool had = was != nullptr && was->is_object() && was->contains(it.key());
+    if (had && (*was)[it.key()] == it.value()) continue;
+    diff += (diff.empty() ? "" : ", ") + it.key() + " " + (had ? (*was)[it.key()].dump() : "(none)") + " there, " +
+            it.value().dump() + " now";
+  }
+  if (diff.empty()) diff = path + " differs";
+  throw SweepError("--resume: " + out + " was written under other conditions (" + diff +
+                   "); use the same options or another --out");
+}
+
+}  // namespace swarmbuild::experiments
