@@ -177,17 +177,6 @@ class StepRunner {
         if (w.robots[i].on_grid) sync_->start_robots.emplace(key(w.robots[i].pos), i);
   }
 
-  /// Asks the processor for the cells robot `id`'s turn will read (a hint: it changes nothing).
-  /// A robot walking in more than a cell beyond the structure's box reads only the cell it moves
-  /// into, one step toward the marker along x or along y (approach()); any other, its 3x3.
-  void prefetch_cells(RobotId id) const {
-    const Robot& r = w_.robots[id.value];
-    if (r.phase == RobotPhase::approach && !near_structure_.contains(r.pos))
-      w_.prefetch_beside(r, toward_x(-r.pos.x), toward_y(-r.pos.y));
-    else
-      w_.prefetch_surroundings(id);
-  }
-
   /// Synchronous update: the attachments and removals due this step, made now in the step's
   /// random order (world/rules.hpp, UpdateOrder::synchronous). An attachment legal as the step
   /// began (Fig. 2 and the target) that is no longer legal after those before it, or within two
@@ -778,9 +767,9 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // robots taken in random order miss the processor's caches once there are many of them: ask
   // for a robot's memory a few turns ahead, and for the cells around it a few turns after that
   // (hints only, which change nothing; docs/performance.md, "Worlds of ten million blocks")
-  const auto prefetch = [&w, &runner, n](std::uint32_t k) {
+  const auto prefetch = [&w, n](std::uint32_t k) {
     if (k + 2 * kPrefetchTurns < n) w.prefetch_robot(RobotId{order[k + 2 * kPrefetchTurns]});
-    if (k + kPrefetchTurns < n) runner.prefetch_cells(RobotId{order[k + kPrefetchTurns]});
+    if (k + kPrefetchTurns < n) w.prefetch_surroundings(RobotId{order[k + kPrefetchTurns]});
   };
   if (!sc.disassemble) {
     const std::int64_t goal = sc.goal_blocks();

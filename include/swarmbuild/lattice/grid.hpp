@@ -90,11 +90,6 @@ class Grid {
     for (const std::int64_t j : {i - width_ - 1, i - 1, i + width_ - 1})
       if (j >= 0 && j < size) __builtin_prefetch(data_.data() + j);
   }
-  /// Asks the processor to bring the value at storage index `i` into its cache (a hint: an index
-  /// off the storage is ignored).
-  void prefetch_index(std::int64_t i) const {
-    if (i >= 0 && i < static_cast<std::int64_t>(data_.size())) __builtin_prefetch(data_.data() + i);
-  }
   /// The value at a storage index from index() (not -1).
   [[nodiscard]] T& at_index(std::int64_t i) { return data_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] T at_index(std::int64_t i) const { return data_[static_cast<std::size_t>(i)]; }

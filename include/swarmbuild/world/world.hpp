@@ -133,8 +133,8 @@ enum class RobotHealth : std::uint8_t {
 [[nodiscard]] const char* to_string(RobotHealth h);
 
 /// One robot's body and memory. Controllers read only the memory and a local view.
-/// A robot is one cache line, aligned to one: with 10^5 robots taking their turns in random
-/// order, each turn costs the trips to memory it makes (docs/performance.md, "One line a robot").
+/// A robot is one cache line, aligned to one, so the engine prefetches one line a robot
+/// (docs/performance.md, "One line a robot").
 struct alignas(64) Robot {
   Cell pos{0, 0};
   /// The storage index of `pos` in the world's layers while on the grid with its 3x3 in storage,
@@ -396,13 +396,6 @@ class World {
   void prefetch_surroundings(RobotId r) const {
     const Robot& robot = robots[r.value];
     if (robot.slot >= 0) occupancy_.prefetch3x3(robot.slot);
-  }
-  /// Asks the processor to bring the occupancy of the cells one step in directions `a` and `b`
-  /// from robot `r`'s cell into its cache, if it stands on the grid (a hint: it changes nothing).
-  void prefetch_beside(const Robot& r, Dir a, Dir b) const {
-    if (r.slot < 0) return;
-    occupancy_.prefetch_index(r.slot + slot_step_[lattice::index(a)]);
-    occupancy_.prefetch_index(r.slot + slot_step_[lattice::index(b)]);
   }
   /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
   [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
