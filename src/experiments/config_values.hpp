@@ -8,9 +8,15 @@
 
 #include <toml++/toml.h>
 
+#include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/world/params.hpp"
 
 namespace swarmbuild::experiments::detail {
+
+/// Refuses a config: a ConfigError "AT: MESSAGE".
+[[noreturn]] inline void fail(const std::string& at, const std::string& message) {
+  throw ConfigError(at + ": " + message);
+}
 
 /// "FILE:LINE:COLUMN" for a node, or "FILE" when toml++ knows no position.
 inline std::string where(const std::string& file, const toml::source_region& src) {

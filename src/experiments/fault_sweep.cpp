@@ -20,10 +20,14 @@
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
 namespace {
+
+using detail::path_in;
+using detail::read_text;
 
 constexpr const char* kHeader =
     "fault,shape,rate,run,seed,param,completed,stuck,steps,structure_blocks,target_blocks,robots_failed,"
@@ -67,15 +71,6 @@ struct Target {
 
 std::vector<Target> targets(const FaultSweepOptions& o) {
   return {{fmt::format("square{}", o.square), shape::Shape::square(o.square), 500}, {"u", fault_sweep_compound(), 250}};
-}
-
-std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// The parameters of one point: the fault at `rate` (rate 0: no fault at all, the common baseline).

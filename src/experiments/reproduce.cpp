@@ -12,10 +12,14 @@
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/square_build.hpp"
 #include "swarmbuild/output/files.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
 namespace {
+
+using detail::path_in;
+using detail::read_text;
 
 /// The study compares the paper's two algorithms, by their registered names.
 using Algorithm = std::string;
@@ -23,8 +27,6 @@ const std::string kInert = "inert";
 const std::string kAlgorithms[] = {kInert, "communicative"};
 
 int large_n_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs, o.large_n_runs)); }
-
-std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
 
 /// D(n) with the robots' approach `approach`: dn.csv (the main one), dn_approach.csv or a
 /// sensitivity variant's dn.csv (`path`), for the algorithms `algorithms`.
@@ -155,13 +157,6 @@ Table sites_table(const ReproduceOptions& o, const std::string& path) {
         t.jobs.push_back(std::move(j));
       }
   return t;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// Fig. 9's diagrams: the cells of the first `steps` steps of large-N run 0, with the step that

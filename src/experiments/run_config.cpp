@@ -14,10 +14,10 @@ namespace swarmbuild::experiments {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& at, const std::string& message) { throw ConfigError(at + ": " + message); }
+using detail::fail;
 
 /// A file's text, refusing anything but a regular file of sane size.
-std::string read_text(const std::string& path) {
+std::string read_config_text(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot read: not a regular file");
   if (std::filesystem::file_size(path, ec) > 64U * 1024U * 1024U) fail(path, "cannot read: larger than 64 MiB");
@@ -155,7 +155,7 @@ RunConfig load_json(const std::string& path, const std::string& text) {
 }  // namespace
 
 RunConfig load_run_config(const std::string& path) {
-  const std::string text = read_text(path);
+  const std::string text = read_config_text(path);
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') return load_json(path, text);
   return load_toml(path);

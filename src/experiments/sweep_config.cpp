@@ -56,9 +56,8 @@ struct Value {
   std::string where;  // "FILE:LINE:COLUMN"
 };
 
+using detail::fail;
 using detail::where;
-
-[[noreturn]] void fail(const std::string& at, const std::string& message) { throw ConfigError(at + ": " + message); }
 
 /// Reads `node` as a value of `key`, checking type and range (the table's, for parameters).
 /// `at`, when given, names the place instead of the node's position (a --set value).

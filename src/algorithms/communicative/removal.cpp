@@ -26,8 +26,8 @@ RemovalState& state_of(World& w, BlockId b) {
 /// Which sides of block `b` touch a block: what a block senses of its own neighbours.
 LocalView around(const Scenario& sc, const World& w, BlockId b) { return look(sc, w, w.block_cell(b), false); }
 
-/// Priority between two blocks that ask each other to stay: the smaller (y, x) wins.
-bool wins(Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; }
+/// Priority between two blocks that ask each other to stay: the smaller (y, x) has it.
+bool has_priority(Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; }
 
 /// Sends `m` to the block at `c`, if one is there.
 void send_to(const Scenario& sc, World& w, Cell c, Message m) {
@@ -52,7 +52,7 @@ void hold(const Scenario& sc, World& w, const Message& m) {
     stays = false;  // it is on its way out already
   } else if (s.request == Request::pending) {
     // the Fig. 12 pair, each asking the other: one withdraws
-    if (wins(here, m.site))
+    if (has_priority(here, m.site))
       stays = false;
     else
       s.request = Request::refused;
