@@ -7,9 +7,11 @@ scripts/install-deps.sh
 # RelWithDebInfo without its -DNDEBUG: this is the build whose asserts are checked; -O1 as
 # AddressSanitizer's documentation advises. The command-line tests (tests/apps) run in the Release
 # stage; here the CLI is fuzzed under the sanitizers instead (cli_fuzz below), which keeps CI
-# within its 30 minutes on 2 cores
+# within its 30 minutes on 2 cores. A unity build, and the tests' own code at -O0 (the library
+# keeps -O1): the two cut this build's compile time (docs/testing.md has what each saved)
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF -DSWARMBUILD_TEST_CLI=OFF
+  -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF -DSWARMBUILD_TEST_CLI=OFF \
+  -DCMAKE_UNITY_BUILD=ON -DSWARMBUILD_TEST_COMPILE_OPTIONS=-O0
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results|mpi|browser"

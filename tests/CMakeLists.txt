@@ -1,9 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# options for the tests' own code only, after the build type's: the sanitizer stage gives -O0
+# (scripts/test-sanitizers.sh), which halves what their compilation costs there; the library
+# under test keeps the build's flags
+set(SWARMBUILD_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options for the test executables' own code")
+
 # helpers shared by the tests, compiled once
 add_library(swarmbuild_test_support STATIC support/test_support.cpp)
-target_compile_options(swarmbuild_test_support PRIVATE ${SWARMBUILD_WARNINGS})
+target_compile_options(swarmbuild_test_support PRIVATE ${SWARMBUILD_WARNINGS} ${SWARMBUILD_TEST_COMPILE_OPTIONS})
 target_include_directories(swarmbuild_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -15,7 +20,7 @@ function(swarmbuild_test file)
   get_filename_component(dir ${file} DIRECTORY)
   set(target ${dir}_${name})
   add_executable(${target} ${file})
-  target_compile_options(${target} PRIVATE ${SWARMBUILD_WARNINGS})
+  target_compile_options(${target} PRIVATE ${SWARMBUILD_WARNINGS} ${SWARMBUILD_TEST_COMPILE_OPTIONS})
   target_link_libraries(${target} PRIVATE swarmbuild_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     SWARMBUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
