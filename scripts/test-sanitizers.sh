@@ -28,10 +28,36 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYP
   -DSWARMBUILD_BUILD_TESTS=OFF -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-fuzz --target fuzzers
 seconds="${SWARMBUILD_FUZZ_SECONDS:-10}"
-for target in shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli; do
-  name="${target%%:*}"
+# each target runs on one core: two at a time on this 2-core machine, each its full time, its
+# output kept in build-fuzz/<name>.log and shown when it ends
+fuzz() {
+  local name="${1%%:*}" seeds="${1#*:}"
   mkdir -p "build-fuzz/corpus/$name"
-  echo "fuzzing ${name}_fuzz for $seconds s"
   build-fuzz/bin/"${name}_fuzz" -max_total_time="$seconds" -rss_limit_mb=4096 -malloc_limit_mb=4096 \
-    -artifact_prefix="build-fuzz/${name}-" -print_final_stats=1 "build-fuzz/corpus/$name" "${target#*:}"
+    -artifact_prefix="build-fuzz/${name}-" -print_final_stats=1 "build-fuzz/corpus/$name" "$seeds" \
+    >"build-fuzz/${name}.log" 2>&1
+}
+failed=0
+set -- shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli
+while (($#)); do
+  pairs=("$1" "${2:-}")
+  pids=()
+  for target in "${pairs[@]}"; do
+    [[ -n "$target" ]] || continue
+    echo "fuzzing ${target%%:*}_fuzz for $seconds s"
+    fuzz "$target" &
+    pids+=($!)
+  done
+  for i in "${!pids[@]}"; do
+    name="${pairs[$i]%%:*}"
+    status=0
+    wait "${pids[$i]}" || status=$?
+    cat "build-fuzz/${name}.log"
+    if ((status)); then
+      echo "${name}_fuzz failed (status $status)" >&2
+      failed=1
+    fi
+  done
+  shift $((${#pids[@]}))
 done
+exit "$failed"
