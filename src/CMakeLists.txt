@@ -26,6 +26,8 @@ add_custom_target(swarmbuild_version_info
   COMMENT "Recording the version and git commit")
 swarmbuild_layer(swarmbuild_core core lattice/*.cpp shape/*.cpp world/*.cpp algorithms/*.cpp sim/*.cpp output/*.cpp)
 target_sources(swarmbuild_core PRIVATE ${SWARMBUILD_VERSION_CPP})
+# rewritten at every commit: in a unity build (scripts/test.sh) it is compiled alone, not in a batch
+set_source_files_properties(${SWARMBUILD_VERSION_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_dependencies(swarmbuild_core swarmbuild_version_info)
 target_link_libraries(swarmbuild_core PRIVATE fmt::fmt)
 
