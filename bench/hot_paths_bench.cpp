@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_algorithms.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
 #include "swarmbuild/algorithms/inert.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
@@ -14,8 +15,7 @@
 namespace swarmbuild {
 namespace {
 
-/// The algorithm argument of a benchmark: 0 inert, 1 communicative.
-const char* const kAlgorithms[] = {"inert", "communicative"};
+using bench::kAlgorithms;
 
 world::Scenario square(const std::string& a, int robots) {
   world::Params p;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_algorithms.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
@@ -16,8 +17,7 @@
 namespace swarmbuild {
 namespace {
 
-/// The algorithm argument of a benchmark: 0 inert, 1 communicative.
-const char* const kAlgorithms[] = {"inert", "communicative"};
+using bench::kAlgorithms;
 
 /// Complete builds of the 21x21 square, a new seed each; robot-steps per second.
 void BM_Build21x21(benchmark::State& state) {
