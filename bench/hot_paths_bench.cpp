@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_algorithms.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
 #include "swarmbuild/algorithms/inert.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
@@ -22,8 +23,7 @@
 namespace swarmbuild {
 namespace {
 
-/// The algorithm argument of a benchmark: 0 inert, 1 communicative.
-const char* const kAlgorithms[] = {"inert", "communicative"};
+using bench::kAlgorithms;
 
 world::Scenario square(const std::string& a, int robots) {
   world::Params p;

@@ -7,9 +7,11 @@ scripts/install-deps.sh
 # RelWithDebInfo without its -DNDEBUG: this is the build whose asserts are checked; -O1 as
 # AddressSanitizer's documentation advises. The command-line tests (tests/apps) run in the Release
 # stage; here the CLI is fuzzed under the sanitizers instead (cli_fuzz below), which keeps CI
-# within its 30 minutes on 2 cores
+# within its 30 minutes on 2 cores. A unity build, and the tests' own code at -O0 (the library
+# keeps -O1): the two cut this build's compile time (docs/testing.md has what each saved)
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF -DSWARMBUILD_TEST_CLI=OFF
+  -DSWARMBUILD_SANITIZE=ON -DSWARMBUILD_WERROR=ON -DSWARMBUILD_BUILD_BENCH=OFF -DSWARMBUILD_TEST_CLI=OFF \
+  -DCMAKE_UNITY_BUILD=ON -DSWARMBUILD_TEST_COMPILE_OPTIONS=-O0
 cmake --build build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "library|lint|results|mpi|browser"
@@ -26,10 +28,36 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYP
   -DSWARMBUILD_BUILD_TESTS=OFF -DSWARMBUILD_BUILD_BENCH=OFF
 cmake --build build-fuzz --target fuzzers
 seconds="${SWARMBUILD_FUZZ_SECONDS:-10}"
-for target in shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli; do
-  name="${target%%:*}"
+# each target runs on one core: two at a time on this 2-core machine, each its full time, its
+# output kept in build-fuzz/<name>.log and shown when it ends
+fuzz() {
+  local name="${1%%:*}" seeds="${1#*:}"
   mkdir -p "build-fuzz/corpus/$name"
-  echo "fuzzing ${name}_fuzz for $seconds s"
   build-fuzz/bin/"${name}_fuzz" -max_total_time="$seconds" -rss_limit_mb=4096 -malloc_limit_mb=4096 \
-    -artifact_prefix="build-fuzz/${name}-" -print_final_stats=1 "build-fuzz/corpus/$name" "${target#*:}"
+    -artifact_prefix="build-fuzz/${name}-" -print_final_stats=1 "build-fuzz/corpus/$name" "$seeds" \
+    >"build-fuzz/${name}.log" 2>&1
+}
+failed=0
+set -- shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli
+while (($#)); do
+  pairs=("$1" "${2:-}")
+  pids=()
+  for target in "${pairs[@]}"; do
+    [[ -n "$target" ]] || continue
+    echo "fuzzing ${target%%:*}_fuzz for $seconds s"
+    fuzz "$target" &
+    pids+=($!)
+  done
+  for i in "${!pids[@]}"; do
+    name="${pairs[$i]%%:*}"
+    status=0
+    wait "${pids[$i]}" || status=$?
+    cat "build-fuzz/${name}.log"
+    if ((status)); then
+      echo "${name}_fuzz failed (status $status)" >&2
+      failed=1
+    fi
+  done
+  shift $((${#pids[@]}))
 done
+exit "$failed"

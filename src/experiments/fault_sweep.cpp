@@ -19,10 +19,13 @@
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
 namespace {
+
+using detail::path_in;
 
 constexpr const char* kHeader =
     "fault,shape,rate,run,seed,param,completed,stuck,steps,structure_blocks,target_blocks,robots_failed,"
@@ -67,8 +70,6 @@ struct Target {
 std::vector<Target> targets(const FaultSweepOptions& o) {
   return {{fmt::format("square{}", o.square), shape::Shape::square(o.square), 500}, {"u", fault_sweep_compound(), 250}};
 }
-
-std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
 
 /// The parameters of one point: the fault at `rate` (rate 0: no fault at all, the common baseline).
 world::Params point_params(const FaultSweepOptions& o, const FaultAxis& axis, double rate, const Target& t) {

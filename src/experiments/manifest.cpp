@@ -3,16 +3,15 @@
 #include "swarmbuild/experiments/manifest.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "swarmbuild/experiments/sweep.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
 using nlohmann::json;
 
-std::string manifest_path(const std::string& out) { return (std::filesystem::path(out) / "manifest.json").string(); }
+std::string manifest_path(const std::string& out) { return detail::path_in(out, "manifest.json"); }
 
 json resumable_manifest(const std::string& out, const std::string& version, const json& conditions, bool resume) {
   json manifest;
@@ -24,10 +23,7 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
   if (!resume || !std::filesystem::exists(path, ec)) return manifest;
   json old;
   try {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    old = json::parse(text.str());
+    old = json::parse(detail::read_text(path));
   } catch (const json::exception& e) {
     throw SweepError(path + ": not a swarmbuild manifest: " + e.what());
   }

@@ -11,10 +11,13 @@
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/square_build.hpp"
 #include "swarmbuild/output/files.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
 namespace {
+
+using detail::path_in;
 
 /// The study compares the paper's two algorithms, by their registered names.
 using Algorithm = std::string;
@@ -22,8 +25,6 @@ const std::string kInert = "inert";
 const std::string kAlgorithms[] = {kInert, "communicative"};
 
 int large_n_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs, o.large_n_runs)); }
-
-std::string path_in(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
 
 /// D(n) with the robots' approach `approach`: dn.csv (the main one), dn_approach.csv or a
 /// sensitivity variant's dn.csv (`path`), for the algorithms `algorithms`.
