@@ -75,16 +75,26 @@ bool parse_int(std::string_view t, std::int64_t lo, std::int64_t hi, std::int64_
   return ec == std::errc() && p == t.data() + t.size() && out >= lo && out <= hi;
 }
 
+/// Calls `each` on every ';'-separated item of `text` (none when it is empty), stopping at the
+/// first item it finds a problem with, whose description it returns.
+template <class Each>
+std::string for_each_item(std::string_view text, Each each) {
+  if (text.empty()) return {};
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    if (std::string problem = each(text.substr(start, end - start)); !problem.empty()) return problem;
+    start = end + 1;
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string parse_replacements(std::string_view text, std::vector<Replacement>* out) {
   constexpr std::int64_t kMaxCoordinate = 1'000'000'000;
   constexpr std::size_t kMaxReplacements = 10'000;
   std::vector<Replacement> list;
-  std::size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const std::size_t end = std::min(text.find(';', start), text.size());
-    const std::string_view one = text.substr(start, end - start);
+  const std::string problem = for_each_item(text, [&](std::string_view one) -> std::string {
     const auto shown = [&] {
       return fmt::format("expected X,Y@T, a lattice cell (marker at 0,0) and a step, like 3,-2@500, not '{}'", one);
     };
@@ -101,8 +111,9 @@ std::string parse_replacements(std::string_view text, std::vector<Replacement>* 
       return fmt::format("'{}': the marker's block at 0,0 stays in place (§7.1) and cannot be replaced", one);
     if (list.size() == kMaxReplacements) return fmt::format("more than {} replacements", kMaxReplacements);
     list.push_back(Replacement{Cell{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)}, step});
-    start = end + 1;
-  }
+    return {};
+  });
+  if (!problem.empty()) return problem;
   if (out != nullptr) *out = std::move(list);
   return {};
 }
@@ -110,10 +121,7 @@ std::string parse_replacements(std::string_view text, std::vector<Replacement>* 
 std::string parse_then_shapes(std::string_view text, std::vector<ThenShapeAt>* out) {
   constexpr std::size_t kMaxThenShapes = 1'000;
   std::vector<ThenShapeAt> list;
-  std::size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const std::size_t end = std::min(text.find(';', start), text.size());
-    const std::string_view one = text.substr(start, end - start);
+  const std::string problem = for_each_item(text, [&](std::string_view one) -> std::string {
     const std::size_t at = one.rfind('@');
     if (at == std::string_view::npos || at == 0)
       return fmt::format("expected FILE@T, a shape file and the step it becomes the target, like b.txt@5000, not '{}'",
@@ -123,8 +131,9 @@ std::string parse_then_shapes(std::string_view text, std::vector<ThenShapeAt>* o
       return fmt::format("the step of '{}' is not a whole number in 0..{}", one, kMaxFaultStep);
     if (list.size() == kMaxThenShapes) return fmt::format("more than {} shapes", kMaxThenShapes);
     list.push_back(ThenShapeAt{std::string(one.substr(0, at)), step});
-    start = end + 1;
-  }
+    return {};
+  });
+  if (!problem.empty()) return problem;
   std::stable_sort(list.begin(), list.end(),
                    [](const ThenShapeAt& a, const ThenShapeAt& b) { return a.step < b.step; });
   if (out != nullptr) *out = std::move(list);

@@ -110,9 +110,8 @@ BlockId World::add_block(Cell c) {
   ++block_count_;
   sides.emplace_back();
   include_in_core(Box{c, c});
-  const std::int64_t i = occupancy_.index(c);
-  block_grid_.at_index(i) = static_cast<std::int32_t>(id.value);
-  occupancy_.at_index(i) |= kBlockFlag;
+  block_grid_.set(c, static_cast<std::int32_t>(id.value));
+  occupancy_.at_index(occupancy_.index(c)) |= kBlockFlag;
   structure_bounds_.include(c);
   return id;
 }
@@ -127,9 +126,8 @@ void World::reserve_blocks(std::size_t n) {
 void World::remove_block(BlockId b) {
   assert(b.valid() && !removed(b));
   const Cell c = block_cells_[b.value];
-  const std::int64_t i = occupancy_.index(c);
-  block_grid_.at_index(i) = -1;
-  occupancy_.at_index(i) &= static_cast<std::uint8_t>(~kBlockFlag);
+  block_grid_.set(c, -1);
+  occupancy_.at_index(occupancy_.index(c)) &= static_cast<std::uint8_t>(~kBlockFlag);
   removed_steps_[b.value] = step;
   --block_count_;
   // the box is kept: it bounds where blocks have been, which is all its users need
@@ -257,16 +255,12 @@ bool World::try_move_far(Robot& robot, Dir d) {
   clear_flag(robot.pos, kRobotFlag);
   robot.pos = to;
   robot.slot = interior_slot(to);
-  if (robot.slot >= 0)
-    occupancy_.at_index(robot.slot) |= kRobotFlag;
-  else
-    set_flag(to, kRobotFlag);
+  mark_robot(robot.slot, to);
   return true;
 }
 
 void World::reserve(Box box) {
   const Box before = occupancy_.allocated();
-  block_grid_.reserve(box);
   occupancy_.reserve(box);
   const Box after = occupancy_.allocated();
   if (!before.empty() && before.min == after.min && before.max == after.max) return;

@@ -14,6 +14,7 @@
 
 #include "swarmbuild/lattice/cell.hpp"
 #include "swarmbuild/lattice/grid.hpp"
+#include "swarmbuild/lattice/tiled_grid.hpp"
 #include "swarmbuild/world/ids.hpp"
 #include "swarmbuild/world/reuse.hpp"
 #include "swarmbuild/world/rng.hpp"
@@ -343,20 +344,14 @@ class World {
     robot.pos = c;
     robot.on_grid = true;
     robot.slot = interior_slot(c);
-    if (robot.slot >= 0)
-      occupancy_.at_index(robot.slot) |= kRobotFlag;
-    else
-      set_flag(c, kRobotFlag);
+    mark_robot(robot.slot, c);
   }
   /// Takes robot `r` off the grid.
   void lift_robot(RobotId r) {
     assert(robots[r.value].on_grid);
     Robot& robot = robots[r.value];
     robot.on_grid = false;
-    if (robot.slot >= 0)
-      occupancy_.at_index(robot.slot) &= static_cast<std::uint8_t>(~kRobotFlag);
-    else
-      clear_flag(robot.pos, kRobotFlag);
+    unmark_robot(robot.slot, robot.pos);
     robot.slot = -1;
   }
   /// Moves robot `r` one cell (destination must be free).
@@ -381,10 +376,7 @@ class World {
     if ((there & kEdgeFlag) != 0) j = interior_slot(to);
     robot.pos = to;
     robot.slot = j;
-    if (j >= 0)
-      occupancy_.at_index(j) |= kRobotFlag;
-    else
-      set_flag(to, kRobotFlag);
+    mark_robot(j, to);
     return true;
   }
   /// Asks the processor to bring robot `r`'s memory into its cache (a hint: it changes nothing).
@@ -399,9 +391,11 @@ class World {
   }
   /// The block one step in direction `d` from robot `r`'s cell, found from its slot.
   [[nodiscard]] BlockId block_beside(const Robot& r, Dir d) const {
-    if (r.slot < 0) [[unlikely]]
-      return block_at(lattice::neighbour(r.pos, d));
-    return BlockId{static_cast<std::uint32_t>(block_grid_.at_index(r.slot + slot_step_[lattice::index(d)]))};
+    // the flags say whether a block is there (their line is in the cache after look()); only
+    // a block's id needs its tile
+    if (r.slot >= 0 && (occupancy_.at_index(r.slot + slot_step_[lattice::index(d)]) & kBlockFlag) == 0) [[likely]]
+      return BlockId{};
+    return block_at(lattice::neighbour(r.pos, d));
   }
 
   // --- caches (§3)
@@ -415,7 +409,7 @@ class World {
   std::deque<Message> immediate;
 
   Counters counters;
-  /// What occupies each cell, one byte of flags a cell, read-only: algorithms::look reads its
+  /// What occupies each cell, one byte of flags a cell over the layers' box, read-only: algorithms::look reads its
   /// 3x3 blocks at once (docs/performance.md).
   static constexpr std::uint8_t kBlockFlag = 1;
   static constexpr std::uint8_t kRobotFlag = 2;
@@ -453,8 +447,11 @@ class World {
   static constexpr std::int64_t kLayersPerCoreCell = 16;
   /// The floor of the budget in use (kLayersFloorCells unless a test lowers it).
   std::int64_t layers_floor_cells = kLayersFloorCells;
-  /// Bytes the layers take per cell they cover.
-  static constexpr std::int64_t kLayerBytesPerCell = sizeof(std::int32_t) + sizeof(std::uint8_t);
+  /// Bytes the layers take per cell they cover (the block ids are kept in tiles where there
+  /// are blocks, apart: block_id_bytes()).
+  static constexpr std::int64_t kLayerBytesPerCell = sizeof(std::uint8_t);
+  /// Bytes the block ids take: 64 x 64-cell tiles wherever a block has been, and their directory.
+  [[nodiscard]] std::size_t block_id_bytes() const { return block_grid_.bytes(); }
   /// Makes `box` (grown by kCoreMargin) part of the core, which the layers always cover.
   void include_in_core(Box box);
   /// The most cells the layers may cover now.
@@ -474,13 +471,25 @@ class World {
  private:
   /// The storage index of robot cell `c` off the layers' edge ring, so that its 3x3 is in
   /// storage: the layers grow to make it so, or, where that would take them past
-  /// layers_budget_cells(), -1 (the robot is then kept by its cell). The layers always share
-  /// one allocated box, so one index serves both.
+  /// layers_budget_cells(), -1 (the robot is then kept by its cell).
   std::int64_t interior_slot(Cell c) {
     const std::int64_t i = occupancy_.index(c);
     return i >= 0 && (occupancy_.at_index(i) & kEdgeFlag) == 0 ? i : grow_around(c);
   }
   std::int64_t grow_around(Cell c);
+  /// Sets (clears) the robot flag of cell `c`, at storage index `slot` when it has one (>= 0).
+  void mark_robot(std::int64_t slot, Cell c) {
+    if (slot >= 0) [[likely]]
+      occupancy_.at_index(slot) |= kRobotFlag;
+    else
+      set_flag(c, kRobotFlag);
+  }
+  void unmark_robot(std::int64_t slot, Cell c) {
+    if (slot >= 0) [[likely]]
+      occupancy_.at_index(slot) &= static_cast<std::uint8_t>(~kRobotFlag);
+    else
+      clear_flag(c, kRobotFlag);
+  }
   [[gnu::noinline]] bool try_move_far(Robot& robot, Dir d);
   [[nodiscard]] std::uint8_t far_flags(Cell c) const;
   [[gnu::noinline]] std::uint32_t packed3x3_anywhere(Cell c) const;
@@ -492,7 +501,9 @@ class World {
   /// Index steps east, north, west and south in the current layout.
   std::array<std::int64_t, 4> slot_step_{};
 
-  lattice::Grid<std::int32_t> block_grid_{-1};
+  /// The id of the block at each cell, -1 where none: in tiles, allocated where blocks have
+  /// been, so that a structure of thin branches does not pay for the box around it.
+  lattice::TiledGrid<std::int32_t> block_grid_{-1};
   lattice::Grid<std::uint8_t> occupancy_{0};
   /// Flags of the cells outside the layers that hold a robot or a cache (never a block).
   std::unordered_map<std::uint64_t, std::uint8_t> far_;
