@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -78,11 +79,32 @@ bool run_python(const std::string& script, const std::vector<std::string>& args,
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      error = "lost track of " + python + " " + script;
+      return false;
+    }
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
   error = python + " " + script + " failed (exit status " +
           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) + ")";
   return false;
+}
+
+/// Draws the figures in `out` with scripts/`name` unless `no_plots`: 0, or 1 after a warning
+/// when the script cannot be found or fails (the data and the report are written either way).
+int draw_figures(const char* name, const std::string& out, bool no_plots) {
+  if (no_plots) return 0;
+  const std::string script = find_script(name);
+  std::string error;
+  if (script.empty()) {
+    std::fprintf(stderr, "warning: scripts/%s not found (set SWARMBUILD_SCRIPTS); figures not drawn\n", name);
+    return 1;
+  }
+  if (!run_python(script, {out}, error)) {
+    std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -205,17 +227,7 @@ int command_faults(const FaultsCliOptions& c) {
   } catch (const std::exception& e) {
     return fail(std::string("faults: ") + e.what());
   }
-  int status = 0;
-  if (!c.no_plots) {
-    const std::string script = find_script("plot_faults.py");
-    if (script.empty()) {
-      std::fprintf(stderr, "warning: scripts/plot_faults.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
-      status = 1;
-    } else if (!run_python(script, {o.out}, error)) {
-      std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
-      status = 1;
-    }
-  }
+  const int status = draw_figures("plot_faults.py", o.out, c.no_plots);
   if (!c.quiet) {
     const auto& s = r.summary;
     for (auto it = s["curves"]["lose_robots"].begin(); it != s["curves"]["lose_robots"].end(); ++it) {
@@ -327,18 +339,7 @@ int reproduce_main(const ReproduceCliOptions& c, experiments::JobExecutor* execu
   } catch (const std::exception& e) {
     return fail(std::string("reproduce: ") + e.what());
   }
-  int status = 0;
-  if (!c.no_plots) {
-    const std::string script = find_script("plot_reproduce.py");
-    if (script.empty()) {
-      std::fprintf(stderr,
-                   "warning: scripts/plot_reproduce.py not found (set SWARMBUILD_SCRIPTS); figures not drawn\n");
-      status = 1;
-    } else if (!run_python(script, {o.out}, error)) {
-      std::fprintf(stderr, "warning: figures not drawn: %s\n", error.c_str());
-      status = 1;
-    }
-  }
+  const int status = draw_figures("plot_reproduce.py", o.out, c.no_plots);
   if (!c.quiet) {
     const auto& s = r.summary;
     std::printf("D(n) exponent: inert %.3f ± %.3f, communicative %.3f ± %.3f (paper 0.994 ± 0.002, 0.61 ± 0.02)\n",

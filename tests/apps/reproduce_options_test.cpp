@@ -101,6 +101,21 @@ TEST_F(ReproduceChoices, TheChoicesAreRecordedInTheManifestAndTheSitesFileHoldsE
   EXPECT_EQ(summary["dn_quartiles"]["inert"]["10"].size(), 3U);
 }
 
+TEST_F(ReproduceChoices, FiguresThatCannotBeDrawnAreAWarningAndExitStatusOneWithTheDataWritten) {
+  // a Python that fails: the CSVs, summary and report are written, the figures are not
+  const auto r = testing::run_shell("cd '" + dir_.string() + "' && SWARMBUILD_PYTHON=/bin/false timeout 300 " +
+                                        std::string(SWARMBUILD_BINARY) +
+                                        " reproduce --out out --quiet --runs 1 --dn-max-blocks 30 "
+                                        "--large-n-max-blocks 100 --large-n-inert-max-blocks 50",
+                                    dir_);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("warning: figures not drawn: /bin/false", 0), 0U) << r.err;
+  EXPECT_NE(r.err.find("failed (exit status 1)"), std::string::npos) << r.err;
+  for (const char* f : {"dn.csv", "summary.json", "REPORT.md", "manifest.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "fig8_dn.png"));
+}
+
 TEST_F(ReproduceChoices, TheSensitivityStudyWritesOneRowPerVariantAndClaimAndItsReportSection) {
   const auto r =
       run("reproduce --out out --no-plots --quiet --runs 2 --dn-max-blocks 60 --large-n-max-blocks 200 "
