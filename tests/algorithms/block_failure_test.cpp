@@ -265,16 +265,7 @@ TEST(BlockFailure, IsDeterministic) {
 TEST(BlockFailure, BadCombinationsAreRefusedWithAReason) {
   world::Params p;
   p.block_failure_rate = 1e-3;
-  p.algorithm = "inert";
-  sim::TargetSpec square;
-  square.square = 11;
-  EXPECT_NE(sim::combination_problem(square, p).find("communicative"), std::string::npos);
-  p.algorithm = "communicative";
-  sim::TargetSpec blocks;
-  blocks.blocks = 100;
-  EXPECT_FALSE(sim::combination_problem(blocks, p).empty());
-  EXPECT_TRUE(sim::combination_problem(square, p).empty());
-  EXPECT_FALSE(sim::disassembly_problem(square, p).empty());
+  EXPECT_EQ(testing::repair_combination_mistake(p), "");
   for (const double bad : {-1.0, 2.0, std::nan("")}) {
     world::Params q;
     EXPECT_FALSE(world::set_param(q, "block_failure_rate", bad).empty()) << bad;

@@ -171,16 +171,8 @@ TEST(Repair, BadReplacementsAreRefusedWithAReason) {
   EXPECT_TRUE(world::text_param_problem("replace", "1,2@5;-3,-4@0").empty());
   world::Params p;
   p.replace = "1,1@5";
-  p.algorithm = "inert";
-  sim::TargetSpec square;
-  square.square = 11;
-  EXPECT_NE(sim::combination_problem(square, p).find("communicative"), std::string::npos);
+  EXPECT_EQ(testing::repair_combination_mistake(p), "");
   p.algorithm = "communicative";
-  sim::TargetSpec blocks;
-  blocks.blocks = 100;
-  EXPECT_FALSE(sim::combination_problem(blocks, p).empty());
-  EXPECT_TRUE(sim::combination_problem(square, p).empty());
-  EXPECT_FALSE(sim::disassembly_problem(square, p).empty());
   p.replace = "9,9@5";
   EXPECT_NE(sim::workspace_problem(sim::square_scenario(11, p)).find("not a cell of the target"), std::string::npos);
 }

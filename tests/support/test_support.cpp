@@ -31,6 +31,22 @@ int env_int(const char* name, int fallback) {
   return v ? std::atoi(v) : fallback;
 }
 
+std::string repair_combination_mistake(world::Params p) {
+  sim::TargetSpec square;
+  square.square = 11;
+  sim::TargetSpec blocks;
+  blocks.blocks = 100;
+  p.algorithm = "inert";
+  if (const std::string why = sim::combination_problem(square, p); why.find("communicative") == std::string::npos)
+    return "with inert blocks: wanted a refusal naming communicative blocks, got '" + why + "'";
+  p.algorithm = "communicative";
+  if (sim::combination_problem(blocks, p).empty()) return "accepted on an unbounded target";
+  if (const std::string why = sim::combination_problem(square, p); !why.empty())
+    return "refused on an 11 x 11 square: " + why;
+  if (sim::disassembly_problem(square, p).empty()) return "accepted in a disassembly";
+  return {};
+}
+
 }  // namespace swarmbuild::testing
 
 #include "swarmbuild/algorithms/communicative.hpp"

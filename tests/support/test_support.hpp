@@ -30,6 +30,12 @@ std::string describe(const world::Scenario& sc);
 /// An integer from the environment, or `fallback` (lets a developer run a test harder).
 int env_int(const char* name, int fallback);
 
+/// How the combination checks treat a repair's parameters `p` (block failures or replacements;
+/// its algorithm is set here): "" when they are refused for inert blocks with a reason naming
+/// communicative blocks, refused on an unbounded target and in a disassembly, and accepted for
+/// communicative blocks on an 11 x 11 square; else what went wrong.
+std::string repair_combination_mistake(world::Params p);
+
 }  // namespace swarmbuild::testing
 
 namespace swarmbuild::testing {
