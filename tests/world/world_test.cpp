@@ -1,4 +1,4 @@
-// The world's layers: one index serves both, robots keep their slot through every growth, a
+// The world's layers: block ids in tiles where the blocks are, robots keep their slot through every growth, a
 // robot's 3x3 view read from its slot always equals the bounds-checked view of its cell, and past
 // the layers' budget robots and caches are kept by their cells and seen the same.
 
@@ -42,6 +42,25 @@ void expect_consistent(const Scenario& sc, const World& w) {
       }
     for (const Dir d : lattice::kAllDirs) ASSERT_EQ(w.block_beside(r, d), w.block_at(lattice::neighbour(r.pos, d)));
   }
+}
+
+TEST(World, BlockIdsTakeTilesWhereTheBlocksAreNotTheBoxAroundThem) {
+  World w;
+  const BlockId a = w.add_block(Cell{0, 0});
+  const BlockId b = w.add_block(Cell{100'000, 0});
+  const BlockId c = w.add_block(Cell{100'000, 1});
+  EXPECT_EQ(w.block_at(Cell{0, 0}), a);
+  EXPECT_EQ(w.block_at(Cell{100'000, 0}), b);
+  EXPECT_EQ(w.block_at(Cell{100'000, 1}), c);
+  EXPECT_FALSE(w.block_at(Cell{50'000, 0}).valid());
+  // two 64 x 64 tiles of 4-byte ids and a directory of one int a tile, against 4 bytes a cell
+  // over the layers (at least the 100,009 x 9 cells of the structure's box and margin)
+  EXPECT_LT(w.block_id_bytes(), std::size_t{512} << 10);
+  const lattice::Box box = w.occupancy().allocated();
+  EXPECT_GT(static_cast<std::size_t>(box.width() * box.height()) * sizeof(std::int32_t), w.block_id_bytes() * 10);
+  w.remove_block(b);
+  EXPECT_FALSE(w.block_at(Cell{100'000, 0}).valid());
+  EXPECT_EQ(w.block_at(Cell{100'000, 1}), c);
 }
 
 TEST(World, RobotsWalkingOffTheLayersGrowThemAndKeepTheirSlots) {

@@ -447,10 +447,8 @@ class World {
   static constexpr std::int64_t kLayersPerCoreCell = 16;
   /// The floor of the budget in use (kLayersFloorCells unless a test lowers it).
   std::int64_t layers_floor_cells = kLayersFloorCells;
-  /// Bytes the layers take per cell they cover (the block ids are kept in tiles where there
-  /// are blocks, apart: block_id_bytes()).
-  static constexpr std::int64_t kLayerBytesPerCell = sizeof(std::uint8_t);
-  /// Bytes the block ids take: 64 x 64-cell tiles wherever a block has been, and their directory.
+  /// Bytes the block ids take (apart from the layers, whose one byte a cell is the flags): 64 x 64-cell tiles wherever
+  /// a block has been, and their directory.
   [[nodiscard]] std::size_t block_id_bytes() const { return block_grid_.bytes(); }
   /// Makes `box` (grown by kCoreMargin) part of the core, which the layers always cover.
   void include_in_core(Box box);
