@@ -161,6 +161,17 @@ void check_run_outputs(const RunOptions& o, const std::string& shape, const algo
 }
 
 /// The one-line report of a run (not with --quiet or --json -).
+/// What a run's pictures and report line call it: the target's name, then each target that
+/// takes over, in the order they do ("mit.txt then u.txt at 300").
+std::string run_title(const std::string& name, const world::Params& p) {
+  std::vector<world::ThenShapeAt> later;
+  if (p.then_shape.empty() || !world::parse_then_shapes(p.then_shape, &later).empty()) return name;
+  std::stable_sort(later.begin(), later.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
+  std::string out = name;
+  for (const world::ThenShapeAt& at : later) out += fmt::format(" then {} at {}", at.file, at.step);
+  return out;
+}
+
 void print_report(const std::string& name, const experiments::Summary& s, double seconds) {
   const char* outcome =
       s.completed ? (s.disassembly ? "disassembled" : "completed") : (s.stuck ? "stuck" : "stopped at the step bound");
@@ -279,6 +290,7 @@ int command_run(const RunOptions& o) {
   if (!build_scenario(o, sc, target, error)) return fail(error);
   if (const std::string problem = sim::workspace_problem(sc); !problem.empty()) return fail(as_option_message(problem));
   const std::string name = target.name();
+  const std::string title = run_title(name, sc.params);
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {
@@ -323,12 +335,12 @@ int command_run(const RunOptions& o) {
     if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.structure_cells()));
     if (!o.json_file.empty()) output::write_file_atomic(o.json_file, j.dump(2) + "\n");
     if (!o.series_file.empty()) output::write_file_atomic(o.series_file, experiments::series_csv(series.rows()));
-    if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
+    if (o.render.any()) render::write_outputs(recorder.finish(title, j), o.render, o.quiet);
   } catch (const output::OutputError& e) {
     journal.rollback();
     return fail(e.what());
   }
-  if (!o.quiet && o.json_file != "-") print_report(name, s, seconds);
+  if (!o.quiet && o.json_file != "-") print_report(title, s, seconds);
   return 0;
 }
 

@@ -97,10 +97,14 @@ int RenderCommands::run() const {
                  "note: --series: %s is a trace of format version 1 or 2, which holds no messages or give-ups: "
                  "messages_in_flight and give_ups are left empty\n",
                  trace_file_.c_str());
-  if (!quiet_)
-    std::printf("replayed %s: %lld steps, %zu blocks, %d robots\n",
+  if (!quiet_) {
+    // the blocks in the structure at the end, as the run's report counts them (not those ever placed)
+    std::size_t blocks = 0;
+    for (std::size_t b = 0; b < trace.blocks.size(); ++b) blocks += trace.shows(b, trace.last_step()) ? 1 : 0;
+    std::printf("replayed %s: %lld steps, %zu of %lld blocks, %d robots\n",
                 trace.info.value("name", std::string("trace")).c_str(), static_cast<long long>(trace.last_step()),
-                trace.blocks.size(), trace.robot_count);
+                blocks, static_cast<long long>(trace.goal_at(trace.last_step())), trace.robot_count);
+  }
   return 0;
 }
 

@@ -145,7 +145,8 @@ void RunLoop::end() {
   if (s_.completed)
     for (world::Robot& r : w_.robots) r.phase = world::RobotPhase::idle;
   fill(s_);
-  for (sim::Observer* o : observers_) o->on_finish(sc_, w_);
+  // with the target that holds now (a then_shape's, docs/reuse.md), as every step was
+  for (sim::Observer* o : observers_) o->on_finish(sim::current(sc_, w_), w_);
 }
 
 Summary RunLoop::summary() const {

@@ -92,8 +92,10 @@ void draw_map(cairo_t* cr, const Trace& t, const Frame& f, const ImageStyle& st,
   set_colour(cr, palette::kNever);
   cairo_paint(cr);
   // cells still to be built: dark grey, one rectangle per run of a row
-  if (t.target.bounded()) {
-    const std::vector<Cell>& cells = t.target.cells();
+  // the target of this frame: a later one may have taken over (then_shape)
+  const shape::Shape& target = t.target_at(f.step);
+  if (target.bounded()) {
+    const std::vector<Cell>& cells = target.cells();
     for (std::size_t i = 0; i < cells.size();) {
       std::size_t j = i;
       while (j + 1 < cells.size() && cells[j + 1].y == cells[i].y && cells[j + 1].x == cells[j].x + 1) ++j;
@@ -414,22 +416,26 @@ double legend(cairo_t* cr, const Trace& t, const ImageStyle& st, const std::stri
   return cy - y;
 }
 
+std::string status_text(std::int64_t step, std::size_t blocks, std::int64_t goal, std::int64_t carrying,
+                        std::int32_t sites) {
+  return fmt::format("step {}  \u00b7  {} of {} blocks  \u00b7  {} carrying  \u00b7  {} sites", step, blocks, goal,
+                     carrying, sites);
+}
+
 std::string status_line(const Trace& t, const Frame& f) {
-  return fmt::format("step {}  \u00b7  {} of {} blocks  \u00b7  {} carrying  \u00b7  {} sites", f.step,
-                     f.in_structure(), t.goal_blocks, f.carrying(), f.available_sites);
+  // the goal of the target this frame builds (a later one may have taken over: then_shape)
+  return status_text(f.step, f.in_structure(), t.goal_at(f.step), f.carrying(), f.available_sites);
 }
 
 /// The widest status line any frame of `t` can have, so every snapshot of a run is one size.
 double widest_status(cairo_t* cr, const Trace& t, const ImageStyle& st) {
-  Frame worst;
-  worst.step = t.last_step();
-  worst.blocks =
-      static_cast<std::size_t>(std::max<std::int64_t>(t.goal_blocks, static_cast<std::int64_t>(t.blocks.size())));
-  worst.robots.assign(static_cast<std::size_t>(t.robot_count),
-                      RobotMark{{0, 0}, world::RobotPhase::follow, true, true});
-  worst.available_sites = t.sites.empty() ? 0 : *std::max_element(t.sites.begin(), t.sites.end());
+  std::int64_t goal = t.goal_blocks;
+  for (const Retarget& r : t.retargets) goal = std::max(goal, r.goal_blocks);
+  const auto blocks =
+      static_cast<std::size_t>(std::max<std::int64_t>(goal, static_cast<std::int64_t>(t.blocks.size())));
+  const std::int32_t sites = t.sites.empty() ? 0 : *std::max_element(t.sites.begin(), t.sites.end());
   use_font(cr, st, true);
-  return text_width(cr, status_line(t, worst));
+  return text_width(cr, status_text(t.last_step(), blocks, goal, t.robot_count, sites));
 }
 
 std::string panel_title(const Trace& t) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <thread>
 
+#include "swarmbuild/sim/step.hpp"
+
 namespace swarmbuild::render {
 
 using lattice::Cell;
@@ -55,7 +57,7 @@ std::string terminal_frame(const world::Scenario& sc, const world::World& w, boo
 
 void TerminalWatch::on_start(const world::Scenario& sc, const world::World& w) {
   std::fputs("\x1b[2J", out_);
-  draw(sc, w);
+  draw(sim::current(sc, w), w);
 }
 
 void TerminalWatch::on_step(const world::Scenario& sc, const world::World& w) {

@@ -135,16 +135,45 @@ nlohmann::json target_runs(const shape::Shape& s) {
   return runs;
 }
 
+/// A target read back from target_runs' form, checked to be one the simulator could have built.
+shape::Shape target_from_json(const nlohmann::json& j, const Reader& r) {
+  if (!j.at("bounded").get<bool>()) return shape::Shape::unbounded();
+  std::vector<Cell> cells;
+  for (const auto& run : j.at("runs")) {
+    // read whole, so that nothing is cut to 32 bits before it is checked
+    const auto y = run.at(0).get<std::int64_t>();
+    const auto x0 = run.at(1).get<std::int64_t>();
+    const auto x1 = run.at(2).get<std::int64_t>();
+    // a target the simulator could have built: within its extent and cell count
+    if (std::abs(y) > kMaxTraceCoordinate || std::abs(x0) > kMaxTraceCoordinate || std::abs(x1) > kMaxTraceCoordinate)
+      r.fail("a target run lies beyond the largest target");
+    if (x1 < x0) r.fail("bad target run");
+    if (static_cast<std::int64_t>(cells.size()) + (x1 - x0 + 1) > kMaxTraceTargetCells)
+      r.fail("the target has more cells than the largest target");
+    for (auto x = static_cast<std::int32_t>(x0); x <= x1; ++x) cells.push_back({x, static_cast<std::int32_t>(y)});
+  }
+  bool has_marker = false;
+  for (const Cell c : cells) has_marker = has_marker || c == Cell{0, 0};
+  if (!has_marker) r.fail("target lacks the marker cell");
+  return shape::Shape::from_cells(cells, Cell{0, 0});
+}
+
 /// The last robot phase a trace may name.
 constexpr world::RobotPhase kLastPhase = world::RobotPhase::returning;
 
 /// Walks one frame of robot codes from `pos` (a trace of format `version`), rewriting version 1
 /// state bytes into version 2's layout; returns false when the stream is malformed.
 bool skip_robot_frame(std::vector<std::uint8_t>& s, std::size_t& pos, std::int32_t robots, std::uint32_t version) {
-  const auto varint = [&]() {
-    for (int k = 0; k < 10; ++k) {
+  // a jump's coordinate: a zigzag varint that must fit 32 bits, as TracePlayer reads it
+  const auto coordinate = [&]() {
+    std::uint64_t u = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
       if (pos >= s.size()) return false;
-      if ((s[pos++] & 0x80U) == 0) return true;
+      const std::uint8_t b = s[pos++];
+      u |= std::uint64_t{b & 0x7fU} << shift;
+      if ((b & 0x80U) != 0) continue;
+      const std::int64_t v = static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1U);
+      return v >= std::numeric_limits<std::int32_t>::min() && v <= std::numeric_limits<std::int32_t>::max();
     }
     return false;
   };
@@ -153,7 +182,7 @@ bool skip_robot_frame(std::vector<std::uint8_t>& s, std::size_t& pos, std::int32
     const std::uint8_t code = s[pos++];
     const std::uint8_t move = code & robot_code::kMoveMask;
     if ((code & ~std::uint8_t{15}) != 0 || move > robot_code::kJump) return false;
-    if (move == robot_code::kJump && (!varint() || !varint())) return false;
+    if (move == robot_code::kJump && (!coordinate() || !coordinate())) return false;
     if ((code & robot_code::kState) != 0) {
       if (pos >= s.size()) return false;
       std::uint8_t& st = s[pos++];
@@ -224,8 +253,10 @@ std::string encode_trace(const Trace& t) {
   };
   const std::string messages = differences(t.messages_in_flight);
   const std::string give_ups = differences(t.give_ups);
-  // a trace read from an older version has no counts to write: it is written as version 2
-  const int version = t.has_counts() ? kTraceVersion : 2;
+  // the oldest version that holds what the trace has: a trace read from version 1 or 2 has no
+  // counts to write (version 2); one with a single target is version 3's file, as it always was
+  const int version = !t.has_counts() ? 2 : t.retargets.empty() ? 3 : kTraceVersion;
+  if (version < 3 && !t.retargets.empty()) throw TraceError("trace: later targets need the message counts too");
   // the header says what the body holds
   nlohmann::json h;
   h["format"] = "swarmbuild-trace";
@@ -236,6 +267,14 @@ std::string encode_trace(const Trace& t) {
   h["goal_blocks"] = t.goal_blocks;
   h["has_sides"] = t.has_sides;
   h["target"] = {{"bounded", t.target.bounded()}, {"runs", target_runs(t.target)}};
+  if (version >= 4) {
+    nlohmann::json later = nlohmann::json::array();
+    for (const Retarget& rt : t.retargets)
+      later.push_back({{"frame", rt.frame},
+                       {"goal_blocks", rt.goal_blocks},
+                       {"target", {{"bounded", rt.target.bounded()}, {"runs", target_runs(rt.target)}}}});
+    h["retargets"] = later;
+  }
   nlohmann::json caches = nlohmann::json::array();
   for (const Cell c : t.caches) caches.push_back({c.x, c.y});
   h["caches"] = caches;
@@ -280,34 +319,44 @@ Trace decode_trace(std::string_view bytes, const std::string& where) {
     if (h.at("format") != "swarmbuild-trace") r.fail("wrong format name");
     t.info = h.at("info");
     t.frames = h.at("frames").get<std::int64_t>();
-    t.robot_count = h.at("robots").get<std::int32_t>();
+    const auto robots = h.at("robots").get<std::int64_t>();
+    if (robots < 0 || robots > std::numeric_limits<std::int32_t>::max()) r.fail("robot count out of range");
+    t.robot_count = static_cast<std::int32_t>(robots);
     t.goal_blocks = h.at("goal_blocks").get<std::int64_t>();
     t.has_sides = h.at("has_sides").get<bool>();
     if (t.frames < 1 || t.robot_count < 0) r.fail("no frames");
-    if (h.at("target").at("bounded").get<bool>()) {
-      std::vector<Cell> cells;
-      for (const auto& run : h.at("target").at("runs")) {
-        const auto y = run.at(0).get<std::int32_t>();
-        const auto x0 = run.at(1).get<std::int32_t>();
-        const auto x1 = run.at(2).get<std::int32_t>();
-        if (x1 < x0 || std::int64_t{x1} - x0 > 1'000'000) r.fail("bad target run");
-        // a target the simulator could have built: within its extent and cell count
-        if (std::abs(std::int64_t{y}) > kMaxTraceCoordinate || std::abs(std::int64_t{x0}) > kMaxTraceCoordinate ||
-            std::abs(std::int64_t{x1}) > kMaxTraceCoordinate)
-          r.fail("a target run lies beyond the largest target");
-        if (static_cast<std::int64_t>(cells.size()) + (x1 - x0 + 1) > kMaxTraceTargetCells)
-          r.fail("the target has more cells than the largest target");
-        for (std::int32_t x = x0; x <= x1; ++x) cells.push_back({x, y});
+    t.target = target_from_json(h.at("target"), r);
+    if (version >= 4) {
+      // targets that took over, each after the one before and within the run
+      std::int64_t after = 0;
+      for (const auto& e : h.at("retargets")) {
+        Retarget rt;
+        rt.frame = e.at("frame").get<std::int64_t>();
+        rt.goal_blocks = e.at("goal_blocks").get<std::int64_t>();
+        if (rt.frame <= after || rt.frame >= t.frames) r.fail("a target takes over out of order or after the run");
+        if (rt.goal_blocks < 1 || rt.goal_blocks > kMaxTraceTargetCells) r.fail("a later target's goal out of range");
+        rt.target = target_from_json(e.at("target"), r);
+        if (!rt.target.bounded()) r.fail("a later target is unbounded");
+        after = rt.frame;
+        t.retargets.push_back(std::move(rt));
       }
-      bool has_marker = false;
-      for (const Cell c : cells) has_marker = has_marker || c == Cell{0, 0};
-      if (!has_marker) r.fail("target lacks the marker cell");
-      t.target = shape::Shape::from_cells(cells, Cell{0, 0});
     }
-    for (const auto& c : h.at("caches")) t.caches.push_back({c.at(0).get<std::int32_t>(), c.at(1).get<std::int32_t>()});
+    // a cache's cell is read whole and checked, never cut to 32 bits
+    for (const auto& c : h.at("caches")) {
+      const auto x = c.at(0).get<std::int64_t>();
+      const auto y = c.at(1).get<std::int64_t>();
+      if (std::abs(x) > kMaxTraceCoordinate || std::abs(y) > kMaxTraceCoordinate)
+        r.fail("a cache lies beyond the largest workspace");
+      t.caches.push_back({static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)});
+    }
     const auto& v = h.at("view");
-    t.view = lattice::Box{{v.at(0).get<std::int32_t>(), v.at(1).get<std::int32_t>()},
-                          {v.at(2).get<std::int32_t>(), v.at(3).get<std::int32_t>()}};
+    std::array<std::int32_t, 4> corner{};
+    for (std::size_t i = 0; i < corner.size(); ++i) {
+      const auto c = v.at(i).get<std::int64_t>();
+      if (std::abs(c) > 2 * kMaxTraceCoordinate) r.fail("the view is larger than any run's");
+      corner[i] = static_cast<std::int32_t>(c);
+    }
+    t.view = lattice::Box{{corner[0], corner[1]}, {corner[2], corner[3]}};
     if (t.view.width() > 2 * kMaxTraceCoordinate || t.view.height() > 2 * kMaxTraceCoordinate)
       r.fail("the view is larger than any run's");
     const auto& b = h.at("body");

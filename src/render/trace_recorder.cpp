@@ -1,5 +1,7 @@
 #include "swarmbuild/render/trace_recorder.hpp"
 
+#include <cassert>
+
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/io/summary_json.hpp"
 
@@ -44,7 +46,7 @@ nlohmann::json params_json(const world::Scenario& sc) {
 }
 
 bool counters_moved(const world::Counters& a, const world::Counters& b) {
-  return a.attachments != b.attachments || a.messages_sent != b.messages_sent ||
+  return a.attachments != b.attachments || a.removals != b.removals || a.messages_sent != b.messages_sent ||
          a.messages_delivered != b.messages_delivered || a.refused_attachments != b.refused_attachments;
 }
 
@@ -62,9 +64,10 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   trace_.info["params"] = params_json(sc);
   last_robots_.assign(w.robots.size(), RobotMark{});
   before_last_robots_ = last_robots_;
-  attach_robots_.clear();
+  attached_.clear();
   removed_.clear();
-  blocks_at_start_ = w.block_count();
+  reshaped_ = false;
+  was_repairing_ = false;
   last_blocks_ = 0;
   last_sides_.clear();
   touched_.clear();
@@ -73,17 +76,60 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   frontier_.clear();
   frontier_index_ = lattice::Grid<std::int32_t>(-1);
   last_counters_ = w.counters;
+  // the blocks already there (the marker; a disassembly's whole structure) were placed by nobody
+  for (std::uint32_t b = 0; b < w.block_cells().size(); ++b) attached_.push_back({b, w.block_cells()[b], -1});
+  for (std::uint32_t b = 0; b < w.block_cells().size(); ++b)
+    if (w.removed(world::BlockId{b})) removed_.push_back(b);
   record_frame(sc, w);
 }
 
-void TraceRecorder::on_attach(const world::Scenario& /*sc*/, const world::World& /*w*/, world::RobotId robot,
-                              lattice::Cell /*cell*/) {
-  attach_robots_.push_back(static_cast<std::int32_t>(robot.value));
+void TraceRecorder::on_attach(const world::Scenario& /*sc*/, const world::World& w, world::RobotId robot,
+                              lattice::Cell cell) {
+  const world::BlockId b = w.block_at(cell);
+  assert(b.valid() && b.value + 1 == w.block_cells().size());
+  attached_.push_back({b.value, cell, robot.valid() ? static_cast<std::int32_t>(robot.value) : std::int32_t{-1}});
 }
 
-void TraceRecorder::on_remove(const world::Scenario& /*sc*/, const world::World& /*w*/, world::RobotId /*robot*/,
-                              world::BlockId block, lattice::Cell /*cell*/) {
+void TraceRecorder::on_remove(const world::Scenario& /*sc*/, const world::World& w, world::RobotId /*robot*/,
+                              world::BlockId block, lattice::Cell cell) {
   removed_.push_back(block.value);
+  reshaped_ = true;
+  // the cell emptied may be a site again, and a neighbour that touched only this block no longer
+  // touches the structure (is_site() asks only of cells that do)
+  const auto touches_structure = [&](Cell c) {
+    for (const Dir d : lattice::kAllDirs)
+      if (w.has_block(lattice::neighbour(c, d))) return true;
+    return false;
+  };
+  if (target().contains(cell) && touches_structure(cell)) frontier_add(cell);
+  for (const Dir d : lattice::kAllDirs) {
+    const Cell n = lattice::neighbour(cell, d);
+    if (!touches_structure(n)) frontier_remove(n);
+  }
+}
+
+void TraceRecorder::on_target_changed(const world::Scenario& next, const world::World& w) {
+  // shown from the frame this step ends with
+  trace_.retargets.push_back(Retarget{trace_.frames, next.target, next.goal_blocks()});
+  reshaped_ = true;
+  rebuild_frontier(w);
+}
+
+const shape::Shape& TraceRecorder::target() const {
+  return trace_.retargets.empty() ? trace_.target : trace_.retargets.back().target;
+}
+
+void TraceRecorder::rebuild_frontier(const world::World& w) {
+  for (const Cell c : frontier_) frontier_index_.set(c, -1);
+  frontier_.clear();
+  const shape::Shape& now = target();
+  for (std::uint32_t b = 0; b < w.block_cells().size(); ++b) {
+    if (w.removed(world::BlockId{b})) continue;
+    for (const Dir d : lattice::kAllDirs) {
+      const Cell n = lattice::neighbour(w.block_cells()[b], d);
+      if (!w.has_block(n) && now.contains(n)) frontier_add(n);
+    }
+  }
 }
 
 void TraceRecorder::on_step(const world::Scenario& sc, const world::World& w) { record_frame(sc, w); }
@@ -99,6 +145,10 @@ void TraceRecorder::on_finish(const world::Scenario& /*sc*/, const world::World&
   record_counts(w);
   // the default view: the target, or the structure grown, with the caches and a margin
   lattice::Box view = trace_.target.bounded() ? trace_.target.bounds() : w.structure_bounds();
+  for (const Retarget& r : trace_.retargets) {
+    view.include(r.target.bounds().min);
+    view.include(r.target.bounds().max);
+  }
   for (const Cell c : w.block_cells()) view.include(c);  // removed ones too: they were shown
   for (const Cell c : w.caches) view.include(c);
   trace_.view = view.grown(3);
@@ -112,7 +162,10 @@ Trace TraceRecorder::finish(const std::string& name, const nlohmann::json& summa
 }
 
 void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& w) {
-  const bool changed = trace_.frames == 0 || counters_moved(w.counters, last_counters_);
+  // a repair relearns side states (and so sites) by fiat (§7.2): while one is under way, or just
+  // ended, the frame is looked at afresh
+  const bool changed =
+      trace_.frames == 0 || reshaped_ || was_repairing_ || w.repairing() || counters_moved(w.counters, last_counters_);
   const std::size_t first_new = last_blocks_;
   record_robots(w);
   record_blocks(w);
@@ -126,6 +179,8 @@ void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& 
   record_sites(sc, w, changed);
   record_counts(w);
   last_counters_ = w.counters;
+  reshaped_ = false;
+  was_repairing_ = w.repairing();
   ++trace_.frames;
 }
 
@@ -164,33 +219,41 @@ void TraceRecorder::record_robots(const world::World& w) {
 }
 
 void TraceRecorder::record_blocks(const world::World& w) {
-  for (std::size_t b = last_blocks_; b < w.block_count(); ++b) {
-    const Cell c = w.block_cells()[b];
-    const std::size_t k = b - std::min(b, blocks_at_start_);
-    const std::int32_t robot =
-        b >= blocks_at_start_ && k < attach_robots_.size() ? attach_robots_[k] : std::int32_t{-1};
-    trace_.blocks.push_back(BlockEvent{trace_.frames, c, robot});
+  // the attachments of this step, in the order the world applied them
+  const shape::Shape& now = target();
+  for (const Attached& a : attached_) {
+    assert(a.block == trace_.blocks.size());
+    trace_.blocks.push_back(BlockEvent{trace_.frames, a.cell, a.robot});
     // the new block is no longer a site; its empty target neighbours may become ones
-    frontier_remove(c);
+    frontier_remove(a.cell);
     for (const Dir d : lattice::kAllDirs) {
-      const Cell n = lattice::neighbour(c, d);
-      if (!w.has_block(n) && trace_.target.contains(n)) frontier_add(n);
+      const Cell n = lattice::neighbour(a.cell, d);
+      if (!w.has_block(n) && now.contains(n)) frontier_add(n);
     }
   }
-  last_blocks_ = w.block_count();
+  attached_.clear();
+  last_blocks_ = trace_.blocks.size();
 }
 
 void TraceRecorder::record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new,
                                  bool changed) {
-  last_sides_.resize(w.block_count(), {kUnrecorded, kUnrecorded, kUnrecorded, kUnrecorded});
-  touched_mark_.resize(w.block_count(), 0);
-  if (trace_.frames == 0 || (sc.params.message_delay <= 0 && changed)) {
-    // messages delivered at once may have run anywhere along the rows: look at every block
-    for (std::uint32_t b = 0; b < w.block_count(); ++b) diff_side(w, b);
+  // by block id: removed blocks keep their ids, so there are as many as were ever placed
+  const std::size_t ids = trace_.blocks.size();
+  last_sides_.resize(ids, {kUnrecorded, kUnrecorded, kUnrecorded, kUnrecorded});
+  touched_mark_.resize(ids, 0);
+  // messages delivered at once may have run anywhere along the rows; a removal, a new target
+  // and a repair relearn sides where they will (§7.2, docs/reuse.md): then look at every block
+  const bool everywhere =
+      trace_.frames == 0 || (sc.params.message_delay <= 0 && changed) || reshaped_ || was_repairing_ || w.repairing();
+  if (everywhere) {
+    for (std::uint32_t b = 0; b < ids; ++b)
+      if (!w.removed(world::BlockId{b})) diff_side(w, b);
+    for (const std::uint32_t b : touched_) touched_mark_[b] = 0;
+    touched_.clear();
   } else {
     // a side changes only when a block is attached beside it or a message is delivered to
     // it, and with delay >= 1 every message delivered now was in flight at the last frame
-    for (std::size_t b = first_new; b < w.block_count(); ++b) {
+    for (std::size_t b = first_new; b < ids; ++b) {
       touch(static_cast<std::uint32_t>(b));
       for (const Dir d : lattice::kAllDirs) {
         const world::BlockId n = w.block_at(lattice::neighbour(w.block_cells()[b], d));

@@ -189,6 +189,7 @@ void step(const Scenario& sc, const Algorithm& alg, World& w, std::span<Observer
     const std::size_t i = w.reuse.stage++;
     w.reuse.next_step = i + 1 < sc.then.size() ? sc.then_steps[i + 1] : -1;
     alg.on_target_changed(sc.then[i], w);
+    for (Observer* o : observers) o->on_target_changed(sc.then[i], w);
   }
   alg.step(current(sc, w), w, observers);
 }

@@ -123,6 +123,30 @@ test('a disassembly replays from the whole structure to nothing, the marker last
   await page.close();
 });
 
+test('a target that takes over is drawn from its frame on, and the counter counts toward it', async () => {
+  // a 9 x 9 square, then from step 150 a 3 x 9 bar through the marker (then_shape)
+  const bar = join(work, 'bar.txt');
+  writeFileSync(bar, '#########\n####M####\n#########\n');
+  const reuse = record('reuse', '--square', '9', '--robots', '12', '--seed', '3', '--then-shape', `${bar}@150`);
+  assert.equal(reuse.summary.completed, true);
+  assert.equal(reuse.summary.target_blocks, 27);
+  const { page, errors } = await open(reuse.html);
+  // before the change: the square's cells are still to build, its counter out of 81
+  await api(page, () => window.swarmbuild.seek(100));
+  assert.match(await page.textContent('#c-blocks'), / \/ 81$/);
+  // the square's corner is part of the target then: grey still to build, or white built, never black
+  assert.notDeepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [0, 0, 0]);
+  // at the end: the bar built, the square's corner never to be built (black), out of 27
+  await api(page, () => window.swarmbuild.seek(window.swarmbuild.frames - 1));
+  assert.equal(await page.textContent('#c-blocks'), '27 / 27');
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [0, 0, 0]);
+  assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 0)), [255, 255, 255]);
+  assert.match(await page.textContent('#title'), /square 9 then .*bar\.txt at 150/);
+  await page.screenshot({ path: join(ARTIFACTS, 'replay-then-shape.png') });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('every control responds: steps, scrubber, speed, play, zoom, pan and the toggles', async () => {
   const { page, errors } = await open(square.html);
   const last = square.summary.steps;

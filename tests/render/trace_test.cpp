@@ -370,8 +370,8 @@ int trace_file_version(const std::filesystem::path& path) {
 }
 
 // the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the
-// header checks, of every format version read (v1-*, v2-*: older ones); after a change of the
-// format, record new ones with `swarmbuild run --trace` and keep the old
+// header checks, of every format version read (v1-*, v2-*: older ones; v4-*: a target taking over); after a change of
+// the format, record new ones with `swarmbuild run --trace` and keep the old
 TEST(Trace, TheFuzzersSeedTracesDecodeAndPlay) {
   int seen = 0;
   std::set<int> versions;
@@ -385,7 +385,7 @@ TEST(Trace, TheFuzzersSeedTracesDecodeAndPlay) {
     EXPECT_LT(std::filesystem::file_size(entry.path()), 8192U) << entry.path();
   }
   EXPECT_GE(seen, 3);
-  EXPECT_EQ(versions, (std::set<int>{1, 2, render::kTraceVersion}));
+  EXPECT_EQ(versions, (std::set<int>{1, 2, 3, render::kTraceVersion}));
 }
 
 }  // namespace

@@ -111,4 +111,15 @@ CommandResult run_shell(const std::string& command, const std::filesystem::path&
   return r;
 }
 
+TempDir::TempDir() {
+  std::string name = (std::filesystem::temp_directory_path() / "swarmbuild-test-XXXXXX").string();
+  if (::mkdtemp(name.data()) == nullptr) throw std::runtime_error("cannot make a temporary folder");
+  path_ = name;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
 }  // namespace swarmbuild::testing

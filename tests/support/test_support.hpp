@@ -72,4 +72,17 @@ struct CommandResult {
 /// Runs `command` through the shell, capturing stdout and stderr through files in `scratch`.
 CommandResult run_shell(const std::string& command, const std::filesystem::path& scratch);
 
+/// A fresh folder under the system's temporary folder, removed with what it holds on destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace swarmbuild::testing

@@ -20,10 +20,12 @@
 
 namespace swarmbuild::render {
 
-/// The trace format's version written; decode_trace() reads it, version 2 (before the per-frame
-/// messages in flight and give-ups) and version 1 (before removals: its robot state bytes are read
-/// into version 2's layout).
-inline constexpr int kTraceVersion = 3;
+/// The trace format's newest version; decode_trace() reads it and every older one: version 3
+/// (before targets that take over during the run), version 2 (before the per-frame messages in
+/// flight and give-ups) and version 1 (before removals: its robot state bytes are read into
+/// version 2's layout). encode_trace() writes the oldest version that holds what a trace has, so
+/// a trace of a run with one target is the version 3 file it always was.
+inline constexpr int kTraceVersion = 4;
 
 /// A block attached during the run (the marker is block 0, frame 0, no robot), by world id.
 struct BlockEvent {
@@ -41,6 +43,14 @@ struct SideEvent {
   lattice::Dir dir = lattice::Dir::east;
   world::SideState state = world::SideState::open;
   friend bool operator==(const SideEvent&, const SideEvent&) = default;
+};
+
+/// A target taking over during the run (then_shape, docs/reuse.md): from frame `frame` on, the
+/// run builds `target`, which holds `goal_blocks` blocks (marker included) when complete.
+struct Retarget {
+  std::int64_t frame = 0;
+  shape::Shape target = shape::Shape::unbounded();
+  std::int64_t goal_blocks = 0;
 };
 
 /// Robot stream codes: the low three bits move the robot, bit 3 says a state byte follows.
@@ -89,6 +99,24 @@ struct Trace {
   /// experiments::SeriesRecorder counts them. Version 3; empty in a trace read from version 1 or 2.
   std::vector<std::int64_t> messages_in_flight;
   std::vector<std::int64_t> give_ups;
+
+  /// The targets that took over during the run, in frame order (version 4; none before).
+  std::vector<Retarget> retargets;
+
+  /// The target the run was building at frame `f`: `target`, or the last retarget at or before f.
+  [[nodiscard]] const shape::Shape& target_at(std::int64_t f) const {
+    const shape::Shape* s = &target;
+    for (const Retarget& r : retargets)
+      if (r.frame <= f) s = &r.target;
+    return *s;
+  }
+  /// The blocks a completed structure holds at frame `f` (goal_blocks, or a retarget's).
+  [[nodiscard]] std::int64_t goal_at(std::int64_t f) const {
+    std::int64_t g = goal_blocks;
+    for (const Retarget& r : retargets)
+      if (r.frame <= f) g = r.goal_blocks;
+    return g;
+  }
 
   /// The trace holds messages_in_flight and give_ups (version 3 on).
   [[nodiscard]] bool has_counts() const { return !messages_in_flight.empty(); }

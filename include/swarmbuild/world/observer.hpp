@@ -24,6 +24,9 @@ class Observer {
   /// An attachment at `cell` broke the rule of Fig. 2 (or the fence) and was refused.
   virtual void on_refused(const Scenario& /*sc*/, const World& /*w*/, world::RobotId /*robot*/,
                           lattice::Cell /*cell*/) {}
+  /// The target `next` has just taken over (then_shape, docs/reuse.md), at the start of step
+  /// w.step + 1: from that step's frame on, `next` is the run's target.
+  virtual void on_target_changed(const Scenario& /*next*/, const World& /*w*/) {}
   /// At the end of every step, after messages were delivered.
   virtual void on_step(const Scenario& /*sc*/, const World& /*w*/) {}
   /// A stop condition (experiments::run asks every observer after every step): a non-empty
