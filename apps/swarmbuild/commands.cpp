@@ -301,7 +301,11 @@ int command_run(const RunOptions& o) {
       return fail(e.what());
     }
   }
-  std::FILE* watch_out = o.json_file == "-" ? stderr : stdout;
+  // an output on standard output keeps it for itself: the view and the report go elsewhere or not at all
+  const bool to_stdout = output::own_descriptor(o.json_file) == STDOUT_FILENO ||
+                         output::own_descriptor(o.final_file) == STDOUT_FILENO ||
+                         output::own_descriptor(o.series_file) == STDOUT_FILENO;
+  std::FILE* watch_out = to_stdout ? stderr : stdout;
   render::TerminalWatch watch(watch_out, o.watch_fps, ::isatty(::fileno(watch_out)) != 0);
   std::vector<sim::Observer*> observers;
   if (o.watch) observers.push_back(&watch);
@@ -317,18 +321,18 @@ int command_run(const RunOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json j = io::summary_to_json(s, name, &target);
   if (o.timing) j["wall_seconds"] = seconds;
-  // all the outputs or none: what was written before a failing one is taken back
-  output::Journal journal;
+  // all the outputs or none: each is staged beside its target, then all are renamed into place
   try {
+    output::Transaction outputs;
     if (!o.final_file.empty()) output::write_file_atomic(o.final_file, io::to_text_grid(w.structure_cells()));
     if (!o.json_file.empty()) output::write_file_atomic(o.json_file, j.dump(2) + "\n");
     if (!o.series_file.empty()) output::write_file_atomic(o.series_file, experiments::series_csv(series.rows()));
     if (o.render.any()) render::write_outputs(recorder.finish(name, j), o.render, o.quiet);
+    outputs.commit();
   } catch (const output::OutputError& e) {
-    journal.rollback();
     return fail(e.what());
   }
-  if (!o.quiet && o.json_file != "-") print_report(name, s, seconds);
+  if (!o.quiet && !to_stdout) print_report(name, s, seconds);
   return 0;
 }
 
@@ -354,13 +358,20 @@ std::string run_problem_without_files(const RunOptions& o) {
 int command_demo(const DemoOptions& o) {
   // the MIT logo of Fig. 7, built by 30 robots with communicative blocks
   std::error_code ec;
+  const bool had_folder = std::filesystem::exists(o.out, ec);
   std::filesystem::create_directories(o.out, ec);
   if (ec) return fail(o.out + ": cannot create folder: " + ec.message());
+  // a folder made for files that are then not written is taken back (when still empty)
+  const auto give_up = [&](const std::string& message) {
+    std::error_code rm;
+    if (!had_folder) std::filesystem::remove(o.out, rm);
+    return fail(message);
+  };
   io::LoadedShape loaded;
   try {
     loaded = io::parse_text_grid(kDemoShape, "mit.txt (built in)");
   } catch (const io::ShapeFileError& e) {
-    return fail(e.what());
+    return give_up(e.what());
   }
   world::Params p;
   p.robots = 30;
@@ -371,15 +382,27 @@ int command_demo(const DemoOptions& o) {
   const nlohmann::json j = io::summary_to_json(s, "MIT logo (Fig. 7)");
   const std::string final_path = (std::filesystem::path(o.out) / "final.txt").string();
   const std::string json_path = (std::filesystem::path(o.out) / "summary.json").string();
+  // the files are staged, the report printed, and the files kept only when it arrived
+  std::string why;
   try {
+    output::Transaction outputs;
     output::write_file_atomic(final_path, io::to_text_grid(w.structure_cells()));
     output::write_file_atomic(json_path, j.dump(2) + "\n");
+    std::cout << "swarmbuild demo: 30 robots with communicative blocks build the MIT logo (paper Fig. 7)\n\n"
+              << render::terminal_frame(sc, w, false) << "\n"
+              << j.dump(2) << "\n\nwrote " << final_path << " and " << json_path << "\n";
+    if (output::flush_stdout(why)) outputs.commit();
   } catch (const output::OutputError& e) {
-    return fail(e.what());
+    return give_up(e.what());
   }
-  std::cout << "swarmbuild demo: 30 robots with communicative blocks build the MIT logo (paper Fig. 7)\n\n"
-            << render::terminal_frame(sc, w, false) << "\n"
-            << j.dump(2) << "\n\nwrote " << final_path << " and " << json_path << "\n";
+  // (the staged files are gone by now, and the folder with them)
+  if (!why.empty()) {
+    // said once, here: what stdio still holds for it is dropped
+    std::cout.clear();
+    std::clearerr(stdout);
+    (void)std::freopen("/dev/null", "w", stdout);
+    return give_up("standard output: cannot write: " + why);
+  }
   return s.completed ? 0 : 1;
 }
 

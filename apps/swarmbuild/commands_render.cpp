@@ -2,6 +2,8 @@
 
 #include "validators.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 
 #include "swarmbuild/experiments/series.hpp"
@@ -72,20 +74,16 @@ int RenderCommands::run() const {
   try {
     render::check_outputs(options_, trace.has_sides);
     if (!series_file_.empty()) output::check_writable(series_file_);
-    // all the outputs or none: what was written before a failing one is taken back
-    output::Journal journal;
-    try {
-      if (!series_file_.empty()) {
-        // the seven columns of `run --series`; those an older trace lacks are left empty
-        const std::vector<std::string_view> missing = render::missing_series_columns(trace);
-        output::write_file_atomic(
-            series_file_, experiments::series_csv(render::series_from_trace(trace, series_every_), {}, missing));
-      }
-      if (options_.any()) render::write_outputs(trace, options_, quiet_);
-    } catch (const output::OutputError&) {
-      journal.rollback();
-      throw;
+    // all the outputs or none: each is staged beside its target, then all are renamed into place
+    output::Transaction outputs;
+    if (!series_file_.empty()) {
+      // the seven columns of `run --series`; those an older trace lacks are left empty
+      const std::vector<std::string_view> missing = render::missing_series_columns(trace);
+      output::write_file_atomic(series_file_,
+                                experiments::series_csv(render::series_from_trace(trace, series_every_), {}, missing));
     }
+    if (options_.any()) render::write_outputs(trace, options_, quiet_);
+    outputs.commit();
   } catch (const output::OutputError& e) {
     return fail(e.what());
   } catch (const render::TraceError& e) {
@@ -97,7 +95,7 @@ int RenderCommands::run() const {
                  "note: --series: %s is a trace of format version 1 or 2, which holds no messages or give-ups: "
                  "messages_in_flight and give_ups are left empty\n",
                  trace_file_.c_str());
-  if (!quiet_)
+  if (!quiet_ && output::own_descriptor(series_file_) != STDOUT_FILENO)
     std::printf("replayed %s: %lld steps, %zu blocks, %d robots\n",
                 trace.info.value("name", std::string("trace")).c_str(), static_cast<long long>(trace.last_step()),
                 trace.blocks.size(), trace.robot_count);

@@ -2,29 +2,38 @@
 // scenario through sim/scenarios.hpp, runs it, and writes what was asked for (cli.hpp holds
 // the commands and their options).
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <iostream>
 #include <optional>
+#include <string>
 
 #include "cli.hpp"
+#include "swarmbuild/output/files.hpp"
 #ifdef SWARMBUILD_WITH_MPI
 #include "mpi/mpi_cluster.hpp"
 #endif
 
+namespace {
+
+/// `status`, unless what went to standard output did not all arrive (a full disk, a closed
+/// pipe): then one error line and status 2, for help and version too.
+int checked_exit(int status) {
+  std::string why;
+  if (!swarmbuild::output::flush_stdout(why)) {
+    std::fprintf(stderr, "error: standard output: cannot write: %s\n", why.c_str());
+    return 2;
+  }
+  return status;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // a signal removes the temporaries of outputs not yet in place (docs/decisions/0007-output-transactions.md)
+  swarmbuild::output::install_signal_cleanup();
   swarmbuild::app::Cli cli;
 #ifdef SWARMBUILD_WITH_MPI
   cli.set_cluster_factory(&swarmbuild::app::mpi::start_cluster);
 #endif
-  if (const std::optional<int> done = cli.parse(argc, argv)) return *done;
-  const int status = cli.run();
-  // what went to standard output through stdio must have arrived too
-  std::cout.flush();
-  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || std::cout.fail()) {
-    std::fprintf(stderr, "error: standard output: cannot write: %s\n", std::strerror(errno));
-    return 2;
-  }
-  return status;
+  if (const std::optional<int> done = cli.parse(argc, argv)) return checked_exit(*done);
+  return checked_exit(cli.run());
 }

@@ -9,8 +9,12 @@
 ///   its permission bits;
 /// * a character device or a FIFO (/dev/stdout, /dev/null, a pipe) is written straight to, and
 ///   anything else that is not a regular file (a folder, a socket) is refused;
-/// * every write and the final close is checked ("-" is standard output, checked the same way).
+/// * every write and the final close is checked ("-" is standard output, checked the same way);
+/// * a path that names the process's own standard output or error (/dev/stdout, /dev/fd/1,
+///   /proc/self/fd/2, the file `>>` sends stdout to) is written to that descriptor, not replaced;
+/// * the outputs of one command go through one Transaction: all of them or none.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -34,8 +38,9 @@ void write_file_atomic(const std::string& path, std::string_view content);
 void check_writable(const std::string& path);
 
 /// Refuses two outputs of one command that name the same file (after links and `..` are
-/// resolved): `outputs` are (option, path) pairs; empty paths and "-" are skipped. Throws
-/// OutputError "OPTION: PATH is also where OTHER writes".
+/// resolved), or two that go to the same one of the process's own descriptors ("-" and
+/// /dev/stdout are both standard output, and would interleave): `outputs` are (option, path)
+/// pairs; empty paths are skipped. Throws OutputError "OPTION: PATH is also where OTHER writes".
 void check_distinct(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 /// Writes all of `content` to the open file descriptor `fd` (retrying short writes); throws
@@ -54,33 +59,85 @@ class TempFile {
   [[nodiscard]] const std::string& name() const { return tmp_; }
   /// The descriptor of the open temporary file (closed by commit()).
   [[nodiscard]] int fd() const { return fd_; }
-  /// Closes the file and renames it over the target, keeping an existing file's mode.
+  /// Closes the file and renames it over the target, keeping an existing file's mode (and
+  /// owner and group, as root); under a Transaction, hands the finished file to it instead.
   void commit();
 
  private:
   std::string path_;
   std::string tmp_;
   int fd_ = -1;
+  int slot_ = -1;
   bool committed_ = false;
 };
 
-/// Records every file this thread writes while it lives (write_file_atomic, TempFile::commit),
-/// so that a command that fails half-way can take back what it wrote: rollback() removes them.
-/// Journals nest: the innermost one records.
-class Journal {
+/// The outputs of one command, written together or not at all (docs/decisions/0007-output-transactions.md).
+/// While a transaction lives, write_file_atomic and TempFile::commit on its thread do not touch
+/// the targets: each file is staged, whole, in an exclusive temporary beside its target (with the
+/// target's mode, and its owner and group when running as root), and devices, FIFOs and the
+/// process's own descriptors are held back. commit() then writes the held-back streams and
+/// renames every temporary over its target, with SIGHUP, SIGINT, SIGTERM and SIGPIPE held off
+/// until the group is done. A transaction destroyed without commit() removes its temporaries
+/// and nothing else: every existing file is left exactly as it was. Transactions nest: the
+/// innermost one stages.
+class Transaction {
  public:
-  Journal();
-  ~Journal();
-  Journal(const Journal&) = delete;
-  Journal& operator=(const Journal&) = delete;
-  /// Removes every regular file recorded (devices and standard output are left alone).
-  void rollback();
-  /// Records `path` (done by the writers themselves).
-  static void note(const std::string& path);
+  Transaction();
+  ~Transaction();
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  /// Makes every staged output the target's (throws OutputError; what failed is not written,
+  /// and what is not yet renamed is removed). A no-op the second time. (For tests: with
+  /// SWARMBUILD_TEST_PAUSE_BEFORE_COMMIT=S in the environment it says so on stderr and sleeps S
+  /// seconds first, everything staged.)
+  void commit();
+  /// How many outputs are staged or held back.
+  [[nodiscard]] std::size_t size() const { return files_.size() + streams_.size(); }
+
+  /// Stages `content` for `path` (write_file_atomic does it when a transaction is current).
+  void stage(const std::string& path, std::string_view content);
+  /// The transaction of this thread that stages, or null.
+  [[nodiscard]] static Transaction* current();
 
  private:
-  std::vector<std::string> written_;
-  Journal* outer_ = nullptr;
+  friend class TempFile;
+  struct Staged {
+    std::string path;    // as given, for messages
+    std::string target;  // the file it becomes (links followed)
+    std::string tmp;     // the staged temporary
+    int slot = -1;       // its place in the list the signal handler cleans
+  };
+  struct Held {
+    std::string path;
+    std::string target;  // opened at commit, unless fd >= 0
+    int fd = -1;         // one of the process's own descriptors
+    std::string content;
+  };
+  void adopt(Staged staged) { files_.push_back(std::move(staged)); }
+  std::vector<Staged> files_;
+  std::vector<Held> streams_;
+  bool committed_ = false;
+  Transaction* outer_ = nullptr;
 };
+
+/// Installs handlers for SIGHUP, SIGINT, SIGTERM and SIGPIPE (those not ignored) that remove
+/// every temporary this process has open or staged, then die of the signal as before (status
+/// 128 + the signal's number). For the program's main(); a library embedding swarmbuild keeps
+/// its own handlers.
+void install_signal_cleanup();
+
+/// The descriptor a write to `path` goes to when it names one of this process's own open
+/// descriptors ("-", /dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N, or a file that is
+/// where standard output or standard error already goes), else -1. Such outputs are written
+/// to that descriptor (appending where it appends), never truncated or replaced.
+[[nodiscard]] int own_descriptor(const std::string& path);
+
+/// check_writable, and refuses what is not a regular file or a place for one (a device, a
+/// FIFO, standard output): for writers that need to seek (ffmpeg's mp4).
+void check_seekable_writable(const std::string& path);
+
+/// Flushes standard output (stdio and std::cout) and says whether everything written to it
+/// arrived; `why` gets the reason when not.
+[[nodiscard]] bool flush_stdout(std::string& why);
 
 }  // namespace swarmbuild::output
