@@ -36,11 +36,15 @@ std::string lower_extension(const std::string& path) {
 
 [[noreturn]] void bad(const std::string& message) { throw output::OutputError(message); }
 
-/// A file output must be writable; the message names its option.
+/// A file output must be writable; the message names its option. A video must be a regular
+/// file: ffmpeg seeks back in an mp4 to write its index, which a FIFO or a device cannot take.
 void check_file(const std::string& option, const std::string& path) {
   if (path == "-") bad(option + ": cannot write to standard output; give a file name");
   try {
-    output::check_writable(path);
+    if (option == "--video")
+      output::check_seekable_writable(path);
+    else
+      output::check_writable(path);
   } catch (const output::OutputError& e) {
     bad(option + ": " + e.what());
   }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -104,14 +105,16 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  // a pipe into ffmpeg's standard input
+  // a pipe into ffmpeg's standard input; its messages into a file in memory, reported as one line
   int fds[2];
   if (::pipe(fds) != 0) throw output::OutputError(path + ": cannot write: " + std::strerror(errno));
+  err_fd_ = ::memfd_create("swarmbuild-ffmpeg-stderr", MFD_CLOEXEC);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   posix_spawn_file_actions_addclose(&actions, fds[1]);
+  if (err_fd_ >= 0) posix_spawn_file_actions_adddup2(&actions, err_fd_, STDERR_FILENO);
   const int rc = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[0]);
@@ -125,6 +128,24 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
 
 VideoWriter::~VideoWriter() {
   if (!closed_) abandon();
+  if (err_fd_ >= 0) ::close(err_fd_);
+}
+
+std::string VideoWriter::ffmpeg_said() const {
+  if (err_fd_ < 0) return {};
+  std::string text;
+  char buf[4096];
+  ssize_t n = 0;
+  off_t at = 0;
+  while ((n = ::pread(err_fd_, buf, sizeof buf, at)) > 0 && text.size() < 65536) {
+    text.append(buf, static_cast<std::size_t>(n));
+    at += n;
+  }
+  // its last line that says something
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  const std::size_t start = text.find_last_of("\r\n");
+  std::string line = start == std::string::npos ? text : text.substr(start + 1);
+  return line.empty() ? line : ": " + line;
 }
 
 void VideoWriter::abandon() {
@@ -152,7 +173,7 @@ void VideoWriter::write(const Raster& frame) {
     if (n <= 0) {
       const std::string why = n < 0 ? std::strerror(errno) : "short write";
       abandon();
-      throw output::OutputError(path_ + ": cannot write: ffmpeg stopped reading frames (" + why + ")");
+      throw output::OutputError(path_ + ": cannot write: ffmpeg stopped reading frames (" + why + ")" + ffmpeg_said());
     }
     data += n;
     left -= static_cast<std::size_t>(n);
@@ -171,7 +192,7 @@ void VideoWriter::close() {
     tmp_.reset();
     throw output::OutputError(path_ + ": cannot write: ffmpeg failed (" +
                               (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : "killed") +
-                              ")");
+                              ")" + ffmpeg_said());
   }
   tmp_->commit();
   tmp_.reset();

@@ -34,6 +34,8 @@ class VideoWriter {
 
  private:
   void abandon();
+  /// ": " and the last line ffmpeg wrote to its stderr (kept from the user), or "".
+  [[nodiscard]] std::string ffmpeg_said() const;
   std::string path_;
   /// The file ffmpeg writes, created exclusively beside the target (output/files.hpp).
   std::unique_ptr<output::TempFile> tmp_;
@@ -41,6 +43,8 @@ class VideoWriter {
   int height_;
   int fd_ = -1;
   pid_t pid_ = -1;
+  /// ffmpeg's stderr: a file in memory (memfd), read when it fails.
+  int err_fd_ = -1;
   bool closed_ = false;
 };
 
