@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "commands.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
@@ -23,13 +24,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Makes the output folder (and its parents), or says why it cannot be.
-bool make_out_dir(const std::string& out, std::string& error) {
+/// The folders make_out_dir created, removed again (those still empty, deepest first) unless
+/// keep() is called: a command that is refused leaves no folder behind.
+class MadeFolders {
+ public:
+  MadeFolders() = default;
+  MadeFolders(const MadeFolders&) = delete;
+  MadeFolders& operator=(const MadeFolders&) = delete;
+  ~MadeFolders() {
+    std::error_code ec;
+    for (const fs::path& dir : made_) fs::remove(dir, ec);
+  }
+  void keep() { made_.clear(); }
+  std::vector<fs::path> made_;
+};
+
+/// Makes the output folder (and its parents), or says why it cannot be; `made` learns which
+/// folders were new.
+bool make_out_dir(const std::string& out, std::string& error, MadeFolders* made = nullptr) {
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
     error = "--out: " + out + " exists and is not a folder";
     return false;
   }
+  if (made != nullptr)
+    for (fs::path p = fs::absolute(out, ec).lexically_normal(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+      made->made_.push_back(p);
+      if (p == p.parent_path()) break;
+    }
   fs::create_directories(out, ec);
   if (ec) {
     error = "--out: cannot create folder " + out + ": " + ec.message();
@@ -109,6 +131,16 @@ int draw_figures(const char* name, const std::string& out, bool no_plots) {
 
 }  // namespace
 
+/// An --out folder that already holds a batch command's results (`marker`, not empty) is not
+/// reused without --resume or --force; the message says so, as sweep's does. "" when it may be used.
+std::string out_dir_taken(const std::string& out, const char* marker, const char* what, bool resume, bool force) {
+  std::error_code ec;
+  const fs::path file = fs::path(out) / marker;
+  if (resume || force || !fs::exists(file, ec) || fs::file_size(file, ec) == 0) return {};
+  return "--out: " + out + " already holds " + what + " (" + marker +
+         "); --resume finishes those runs (same options), --force replaces them";
+}
+
 /// What a batch command's shared options say in its help.
 struct BatchHelp {
   const char* out;
@@ -120,13 +152,16 @@ struct BatchHelp {
 /// The options `reproduce` and `faults` share: where they write, how many runs, on how many
 /// threads, resuming, quiet, without plots, and the base seed (`run` their options).
 template <class RunOptions>
-void add_batch_options(CLI::App& cmd, RunOptions& run, bool& quiet, bool& no_plots, const BatchHelp& help) {
+void add_batch_options(CLI::App& cmd, RunOptions& run, bool& quiet, bool& no_plots, bool& force,
+                       const BatchHelp& help) {
   cmd.add_option("--out", run.out, help.out)->required()->check(non_empty());
   cmd.add_option("--runs", run.runs, help.runs)->check(CLI::Range(1, 100'000))->capture_default_str();
   cmd.add_option("--threads", run.threads, "Worker threads (0: every core); results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   cmd.add_flag("--resume", run.resume, "Keep the runs already recorded in --out and run only the missing ones");
+  cmd.add_flag("--force", force,
+               "Replace the results a non-empty --out already holds (without it, only --resume may use it)");
   cmd.add_flag("--quiet", quiet, help.quiet);
   cmd.add_flag("--no-plots", no_plots, "Write the data and the report but do not draw the figures");
   cmd.add_option("--seed", run.seed, help.seed)->check(decimal_u64())->capture_default_str();
@@ -134,7 +169,7 @@ void add_batch_options(CLI::App& cmd, RunOptions& run, bool& quiet, bool& no_plo
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
   add_batch_options(
-      cmd, o.run, o.quiet, o.no_plots,
+      cmd, o.run, o.quiet, o.no_plots, o.force,
       {"Folder for the CSVs, figures, summary.json and REPORT.md", "Runs per experiment and condition (the paper: 100)",
        "No progress bar", "Base seed; each run's seed is a hash of it and the run"});
   cmd.add_option("--dn-max-blocks", o.run.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
@@ -208,7 +243,7 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
 
 void add_faults_options(CLI::App& cmd, FaultsCliOptions& o) {
   add_batch_options(
-      cmd, o.run, o.quiet, o.no_plots,
+      cmd, o.run, o.quiet, o.no_plots, o.force,
       {"Folder for faults.csv, the figures, summary.json and REPORT.md", "Runs per fault, rate and target",
        "No progress bar and no closing lines", "Base seed; each run's seed is a hash of it, the target and the run"});
 }
@@ -217,8 +252,13 @@ int command_faults(const FaultsCliOptions& c) {
   experiments::FaultSweepOptions o = c.run;
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   o.version = std::string(swarmbuild::version());
+  // another run's results are not replaced without a word
+  if (const std::string taken = out_dir_taken(o.out, "manifest.json", "the results of faults", o.resume, c.force);
+      !taken.empty())
+    return fail(taken);
   std::string error;
-  if (!make_out_dir(o.out, error)) return fail(error);
+  MadeFolders made;
+  if (!make_out_dir(o.out, error, &made)) return fail(error);
   experiments::FaultSweepResult r;
   try {
     r = experiments::run_fault_sweep(o);
@@ -227,6 +267,7 @@ int command_faults(const FaultsCliOptions& c) {
   } catch (const std::exception& e) {
     return fail(std::string("faults: ") + e.what());
   }
+  made.keep();
   const int status = draw_figures("plot_faults.py", o.out, c.no_plots);
   if (!c.quiet) {
     const auto& s = r.summary;
@@ -329,8 +370,13 @@ int reproduce_main(const ReproduceCliOptions& c, experiments::JobExecutor* execu
   o.executor = executor;
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   o.version = std::string(swarmbuild::version());
+  // another run's results are not replaced without a word
+  if (const std::string taken = out_dir_taken(o.out, "manifest.json", "the results of reproduce", o.resume, c.force);
+      !taken.empty())
+    return fail(taken);
   std::string error;
-  if (!make_out_dir(o.out, error)) return fail(error);
+  MadeFolders made;
+  if (!make_out_dir(o.out, error, &made)) return fail(error);
   experiments::ReproduceResult r;
   try {
     r = experiments::reproduce(o);
@@ -339,6 +385,7 @@ int reproduce_main(const ReproduceCliOptions& c, experiments::JobExecutor* execu
   } catch (const std::exception& e) {
     return fail(std::string("reproduce: ") + e.what());
   }
+  made.keep();
   const int status = draw_figures("plot_reproduce.py", o.out, c.no_plots);
   if (!c.quiet) {
     const auto& s = r.summary;
@@ -380,6 +427,37 @@ std::string sweep_problem(const SweepCliOptions& c) {
 
 namespace {
 
+/// The per-run series files (series-P-R.csv) in `out`.
+std::vector<fs::path> sweep_series_files(const std::string& out) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    int point = 0;
+    int run = 0;
+    char tail = 0;
+    if (std::sscanf(name.c_str(), "series-%d-%d.cs%c", &point, &run, &tail) == 3 && tail == 'v' &&
+        name == experiments::series_file_name(static_cast<std::size_t>(point), run) && it->is_regular_file(ec))
+      files.push_back(it->path());
+  }
+  return files;
+}
+
+/// Removes those of `old` (the replaced sweep's series files) that this sweep did not write.
+void remove_unwritten_series(const std::vector<fs::path>& old, const experiments::SweepConfig& cfg,
+                             const experiments::Shard& shard, const std::string& out) {
+  std::set<fs::path> written;
+  if (cfg.series) {
+    std::size_t place = 0;
+    for (std::size_t p = 0; p < cfg.points.size(); ++p)
+      for (int r = 0; r < cfg.runs; ++r, ++place)
+        if (shard.holds(place)) written.insert(fs::path(out) / experiments::series_file_name(p, r));
+  }
+  std::error_code ec;
+  for (const fs::path& f : old)
+    if (written.count(f) == 0) fs::remove(f, ec);
+}
+
 int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
   experiments::Shard shard;
   if (!c.shard.empty())
@@ -414,7 +492,10 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
                   "(same config), --force replaces it");
   }
   std::string error;
-  if (!make_out_dir(c.out, error)) return fail(error);
+  MadeFolders made;
+  if (!make_out_dir(c.out, error, &made)) return fail(error);
+  // the series files of the sweep this one replaces, removed once the new results are in place
+  const std::vector<fs::path> old_series = c.resume ? std::vector<fs::path>{} : sweep_series_files(c.out);
   experiments::SweepOptions so;
   so.threads = c.threads;
   so.resume = c.resume;
@@ -428,6 +509,8 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
   } catch (const std::exception& e) {
     return fail(std::string("sweep: ") + e.what());
   }
+  made.keep();
+  remove_unwritten_series(old_series, cfg, shard, c.out);
   if (!c.quiet) {
     if (shard.given)
       std::printf("sweep: shard %d/%d of %zu points x %d runs into %s/results.csv\n", shard.index, shard.count,
@@ -472,7 +555,8 @@ int command_merge(const MergeCliOptions& c) {
       return fail("merge: " + c.out + " already holds a sweep's results (results.csv); --force replaces them");
   }
   std::string error;
-  if (!make_out_dir(c.out, error)) return fail(error);
+  MadeFolders made;
+  if (!make_out_dir(c.out, error, &made)) return fail(error);
   try {
     experiments::merge_sweep_shards(c.out, c.shards);
   } catch (const experiments::SweepError& e) {
@@ -480,6 +564,7 @@ int command_merge(const MergeCliOptions& c) {
   } catch (const std::exception& e) {
     return fail(std::string("merge: ") + e.what());
   }
+  made.keep();
   return 0;
 }
 

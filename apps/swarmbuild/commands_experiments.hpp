@@ -26,6 +26,7 @@ struct ReproduceCliOptions {
   bool quiet = false;
   bool no_plots = false;
   bool mpi = false;
+  bool force = false;
 };
 
 struct SweepCliOptions {
@@ -52,6 +53,7 @@ struct FaultsCliOptions {
   experiments::FaultSweepOptions run;
   bool quiet = false;
   bool no_plots = false;
+  bool force = false;
 };
 
 void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o);

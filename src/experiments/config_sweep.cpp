@@ -14,6 +14,7 @@
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/sim/step.hpp"
+#include "swarmbuild/version.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -115,6 +116,8 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
   nlohmann::json manifest;
   manifest["program"] = "swarmbuild";
   manifest["version"] = version;
+  // the commit the program was built from, as `run --json` records it (git_commit)
+  manifest["commit"] = std::string(git_commit());
   manifest["config"] = cfg.resolved;
   manifest["seeds"] = seeds;
   manifest["seed_rule"] =
@@ -144,13 +147,21 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
                        shard_name(manifest.value("shard", nlohmann::json())) +
                        "; resume it with the same --shard, or use another --out");
   }
+  // the manifest and a fresh results.csv together or neither (a resumed one keeps its rows)
   try {
+    output::Transaction start;
     output::write_file_atomic(manifest_path, manifest.dump(2) + "\n");
+    if (!options.resume || !std::filesystem::exists(table.path, ec))
+      output::write_file_atomic(table.path, table.header + "\n");
+    start.commit();
   } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }
+  // and the finished results.csv with its manifest again, as one transaction
+  SweepOptions with_manifest = options;
+  with_manifest.with_tables.emplace_back(manifest_path, manifest.dump(2) + "\n");
   std::vector<Table> tables{std::move(table)};
-  std::vector<TableRows> done = run_sweep(tables, options);
+  std::vector<TableRows> done = run_sweep(tables, with_manifest);
   return std::move(done.front().rows_by_job);
 }
 

@@ -341,9 +341,12 @@ FaultSweepResult run_fault_sweep(const FaultSweepOptions& o) {
   result.summary["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string summary_path = path_in(o.out, "summary.json");
   const std::string report_path = path_in(o.out, "REPORT.md");
+  // the closing files together or neither
   try {
+    output::Transaction outputs;
     output::write_file_atomic(summary_path, result.summary.dump(2) + "\n");
     output::write_file_atomic(report_path, fault_report_markdown(result.summary));
+    outputs.commit();
   } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }

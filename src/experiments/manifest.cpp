@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/version.hpp"
 #include "text_files.hpp"
 
 namespace swarmbuild::experiments {
@@ -17,6 +18,8 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
   json manifest;
   manifest["program"] = "swarmbuild";
   manifest["version"] = version;
+  // the commit the program was built from, as `run --json` records it (git_commit)
+  manifest["commit"] = std::string(git_commit());
   manifest["conditions"] = conditions;
   const std::string path = manifest_path(out);
   std::error_code ec;

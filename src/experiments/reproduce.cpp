@@ -347,11 +347,14 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   const std::string cells_path = path_in(o.out, "large_n_cells.csv");
   const std::string summary_path = path_in(o.out, "summary.json");
   const std::string report_path = path_in(o.out, "REPORT.md");
+  // the closing files together or none of them
   try {
+    output::Transaction outputs;
     output::write_file_atomic(cells_path, large_n_cells(o, 8));
     output::write_file_atomic(summary_path, result.summary.dump(2) + "\n");
     output::write_file_atomic(report_path, detail::report_markdown(o, result.summary, sensitivity_md));
     if (o.sensitivity) output::write_file_atomic(path_in(o.out, "sensitivity.csv"), sensitivity_csv);
+    outputs.commit();
   } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }

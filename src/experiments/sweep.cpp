@@ -363,16 +363,20 @@ std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions&
   close_all();
   if (failure) std::rethrow_exception(failure);
   // the finished files, rewritten whole in job order: into a temporary file beside each, a job's
-  // rows at a time (no second copy of every row in memory), renamed into place
-  for (std::size_t t = 0; t < tables.size(); ++t) {
-    try {
+  // rows at a time (no second copy of every row in memory), renamed into place together with the
+  // files that go with them
+  try {
+    output::Transaction finished;
+    for (std::size_t t = 0; t < tables.size(); ++t) {
       output::TempFile tmp(tables[t].path, ".csv");
       output::write_all(tmp.fd(), tables[t].header + "\n", tables[t].path);
       for (const std::string& rows : out[t].rows_by_job) output::write_all(tmp.fd(), rows, tables[t].path);
       tmp.commit();
-    } catch (const output::OutputError& e) {
-      throw SweepError(e.what());
     }
+    for (const auto& [path, content] : options.with_tables) output::write_file_atomic(path, content);
+    finished.commit();
+  } catch (const output::OutputError& e) {
+    throw SweepError(e.what());
   }
   return out;
 }

@@ -170,9 +170,12 @@ void merge_sweep_shards(const std::string& out, const std::vector<std::string>& 
       throw SweepError("merge: " + by_index[i]->dir + " (shard " + std::to_string(i) + "/" + std::to_string(k) +
                        ") holds rows that are not runs of its slice");
   }
+  // both files or neither
   try {
+    output::Transaction outputs;
     output::write_file_atomic((fs::path(out) / "results.csv").string(), content);
     output::write_file_atomic((fs::path(out) / "sweep.json").string(), first.manifest.dump(2) + "\n");
+    outputs.commit();
   } catch (const output::OutputError& e) {
     throw SweepError(e.what());
   }

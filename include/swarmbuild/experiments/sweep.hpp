@@ -19,6 +19,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swarmbuild::experiments {
@@ -82,6 +83,9 @@ struct SweepOptions {
   /// Runs the jobs elsewhere (not owned; null: `threads` threads here). The files are still
   /// read, streamed and rewritten by this process alone.
   JobExecutor* executor = nullptr;
+  /// Files (path, content) written with the finished tables, in one output::Transaction: all of
+  /// them or none (a sweep's sweep.json beside its results.csv).
+  std::vector<std::pair<std::string, std::string>> with_tables;
 };
 
 /// What a sweep did, per table: the rows of every job, in job order.
