@@ -108,6 +108,8 @@ Cli::Cli() : app_{"swarmbuild: robot swarms building structures out of blocks (W
       "merge", "Join the shards of a sweep (sweep --shard I/K) into one results.csv, as one process writes it");
   add_merge_options(*merge_, merge_opts_);
   render_commands_ = register_render_commands(app_);
+  // every value of every command: not the next option; numbers in decimal and finite
+  check_every_value(app_);
 }
 
 std::optional<int> Cli::parse(int argc, char** argv) {

@@ -1,5 +1,7 @@
 #include "validators.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -46,6 +48,66 @@ CLI::Validator non_empty() {
   return CLI::Validator(
       [](std::string& text) -> std::string { return text.empty() ? "expected a name, not an empty string" : ""; }, "",
       "non_empty");
+}
+
+namespace {
+
+/// The text of a whole number in decimal, leading zeros dropped ("007" -> "7", "-0" -> "0"), or
+/// the problem with it.
+std::string decimal_integer(std::string& text, bool is_signed) {
+  const auto refuse = [&] {
+    return fmt::format("expected a whole number in decimal{}, not '{}'", is_signed ? "" : " (no sign)", text);
+  };
+  const bool negative = is_signed && !text.empty() && text.front() == '-';
+  const std::size_t first = negative ? 1 : 0;
+  if (first == text.size()) return refuse();
+  for (std::size_t i = first; i < text.size(); ++i)
+    if (text[i] < '0' || text[i] > '9') return refuse();
+  // CLI11 converts with base 0: without the zeros "021" is 21, not 17
+  const std::size_t digit = std::min(text.find_first_not_of('0', first), text.size() - 1);
+  const std::string digits = text.substr(digit);
+  text = negative && digits != "0" ? "-" + digits : digits;
+  return {};
+}
+
+/// The problem with a floating option's text, or "" when it is a finite decimal number.
+std::string finite_decimal(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || text.find_first_of("xX") != std::string::npos ||
+      std::isspace(static_cast<unsigned char>(text.front())) != 0)
+    return "expected a decimal number, not '" + text + "'";
+  if (!std::isfinite(v)) return "expected a finite number, not '" + text + "'";
+  return {};
+}
+
+}  // namespace
+
+void check_every_value(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    // a flag has no value; an option's type name starts with its C++ type's (CLI11's own names)
+    if (opt->get_expected_max() == 0) continue;
+    const std::string type = opt->get_type_name();
+    const std::string base = type.substr(0, type.find(':'));
+    if (base == "INT" || base == "UINT") {
+      const bool is_signed = base == "INT";
+      opt->transform(CLI::Validator([is_signed](std::string& text) { return decimal_integer(text, is_signed); }, "",
+                                    "decimal integer"));
+    } else if (base == "FLOAT") {
+      opt->transform(CLI::Validator([](std::string& text) { return finite_decimal(text); }, "", "finite number"));
+    }
+    // first of all: the value is not the option after this one (a positional takes one only
+    // after "--", which says it is meant)
+    if (opt->nonpositional())
+      opt->transform(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text.rfind("--", 0) != 0) return {};
+            return "expected a value, not the option '" + text + "' (for a file of that name write ./" + text + ")";
+          },
+          "", "not an option"));
+  }
+  for (CLI::App* sub : app.get_subcommands({})) check_every_value(*sub);
 }
 
 int fail(const std::string& message) {

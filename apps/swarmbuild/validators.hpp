@@ -4,6 +4,9 @@
 // range, an empty file name meaning "no file") is refused with the option's name.
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace swarmbuild::app {
 
@@ -15,6 +18,15 @@ namespace swarmbuild::app {
 
 /// Not the empty string (a file or folder name).
 [[nodiscard]] CLI::Validator non_empty();
+
+/// Makes every option of `app` and its subcommands that takes a value, however it was added,
+/// read its text the one way: never the next option (CLI11 takes the argument after an option
+/// as its value even when it is "--quiet": a value beginning with "--" is refused, write
+/// ./--name for such a file); an integer option takes decimal digits only (a '-' first for a
+/// signed one), with leading zeros dropped before CLI11 converts it, since CLI11 reads "021" as
+/// octal 17 and "0x1f" as 31; a floating option takes a finite decimal number (no NaN, no
+/// infinity, no hex). Call it once every option is added.
+void check_every_value(CLI::App& app);
 
 }  // namespace swarmbuild::app
 

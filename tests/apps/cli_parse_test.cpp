@@ -60,4 +60,82 @@ TEST(CliParse, ParsingAndCheckingWriteNothing) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+/// Every option of `app` and its subcommands that takes a value, with the command names that
+/// lead to it ("run", "shape check").
+void options_with_values(CLI::App& app, const std::vector<std::string>& path,
+                         std::vector<std::pair<std::vector<std::string>, CLI::Option*>>& out) {
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_expected_max() > 0 && opt->nonpositional()) out.emplace_back(path, opt);
+  for (CLI::App* sub : app.get_subcommands({})) {
+    std::vector<std::string> deeper = path;
+    deeper.push_back(sub->get_name());
+    options_with_values(*sub, deeper, out);
+  }
+}
+
+/// The parse error of `args` (after the program name), or "" when CLI11 parses it.
+std::string parse_error(swarmbuild::app::Cli& cli, std::vector<std::string> args) {
+  args.insert(args.begin(), "swarmbuild");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  try {
+    cli.app().parse(static_cast<int>(args.size()), argv.data());
+  } catch (const CLI::ParseError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(CliParse, EveryNumberOptionOfEveryCommandReadsDecimalAndFiniteOnly) {
+  swarmbuild::app::Cli all;
+  std::vector<std::pair<std::vector<std::string>, CLI::Option*>> options;
+  options_with_values(all.app(), {}, options);
+  int integers = 0;
+  int reals = 0;
+  for (const auto& [path, opt] : options) {
+    const std::string type = opt->get_type_name();
+    const std::string base = type.substr(0, type.find(':'));
+    const std::string name = opt->get_name();
+    const auto with = [&, p = path](const std::string& value) {
+      std::vector<std::string> args = p;
+      args.push_back(name);
+      args.push_back(value);
+      return args;
+    };
+    if (base == "INT" || base == "UINT") {
+      ++integers;
+      // 010 is ten, in every range an option has, and never octal 8
+      swarmbuild::app::Cli cli;
+      const std::string error = parse_error(cli, with("010"));
+      EXPECT_EQ(error.find("decimal"), std::string::npos) << name << ": " << error;
+      CLI::App* cmd = &cli.app();
+      for (const std::string& sub : path) cmd = cmd->get_subcommand(sub);
+      const CLI::Option* parsed = cmd->get_option_no_throw(name);
+      ASSERT_NE(parsed, nullptr) << name;
+      if (parsed->count() > 0) {
+        EXPECT_EQ(parsed->as<std::int64_t>(), 10) << name;
+      }
+      for (const char* bad : {"0x1f", "0b1", "0o7", "1e3", "+5", " 5", "5 ", "1.0"}) {
+        swarmbuild::app::Cli c;
+        EXPECT_NE(parse_error(c, with(bad)).find("decimal"), std::string::npos) << name << " " << bad;
+      }
+    } else if (base == "FLOAT") {
+      ++reals;
+      for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity", "1e999"}) {
+        swarmbuild::app::Cli c;
+        EXPECT_NE(parse_error(c, with(bad)).find("finite"), std::string::npos) << name << " " << bad;
+      }
+      swarmbuild::app::Cli c;
+      EXPECT_NE(parse_error(c, with("0x1p0")).find("decimal"), std::string::npos) << name;
+    }
+    // no option takes the option after it as its value
+    swarmbuild::app::Cli c;
+    EXPECT_NE(parse_error(c, with("--quiet")).find("expected a value, not the option '--quiet'"), std::string::npos)
+        << name;
+  }
+  // the table's integers and reals are among them (robots, seed, max_steps; message_loss, ...)
+  EXPECT_GT(integers, 40);
+  EXPECT_GT(reals, 15);
+}
+
 }  // namespace
