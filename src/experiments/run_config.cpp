@@ -1,14 +1,14 @@
 #include "swarmbuild/experiments/run_config.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
+#include "swarmbuild/output/input_file.hpp"
+#include "swarmbuild/output/text.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -16,16 +16,13 @@ namespace {
 
 using detail::fail;
 
-/// A file's text, refusing anything but a regular file of sane size.
+constexpr std::uint64_t kMaxConfigBytes = std::uint64_t{64} << 20;
+
+/// A file's text, refusing anything but a regular file of sane size (never waiting on a FIFO).
 std::string read_config_text(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot read: not a regular file");
-  if (std::filesystem::file_size(path, ec) > 64U * 1024U * 1024U) fail(path, "cannot read: larger than 64 MiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  output::InputText in = output::read_input_file(path, kMaxConfigBytes);
+  if (!in.problem.empty()) fail(output::one_line(path), in.problem);
+  return std::move(in.text);
 }
 
 /// The line and column of byte `offset` of `text` (1-based).
@@ -58,10 +55,10 @@ void set_parameter(const std::string& at, RunConfig& c, const std::string& key, 
 
 bool is_target_key(const std::string& k) { return k == "square" || k == "blocks" || k == "shape" || k == "scale"; }
 
-RunConfig load_toml(const std::string& path) {
+RunConfig load_toml(const std::string& path, const std::string& text) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
     if (src.begin.line == 0) fail(path, "cannot read: " + std::string(e.description()));
@@ -158,7 +155,7 @@ RunConfig load_run_config(const std::string& path) {
   const std::string text = read_config_text(path);
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') return load_json(path, text);
-  return load_toml(path);
+  return load_toml(path, text);
 }
 
 }  // namespace swarmbuild::experiments

@@ -8,6 +8,8 @@
 
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
+#include "swarmbuild/output/input_file.hpp"
+#include "swarmbuild/output/text.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 
@@ -17,6 +19,8 @@ namespace {
 
 /// The most points a grid may have.
 constexpr std::size_t kMaxGridPoints = 100'000;
+/// A sweep config is read whole: as large as a run config may be.
+constexpr std::uint64_t kMaxSweepConfigBytes = std::uint64_t{64} << 20;
 
 using world::ParamValue;
 
@@ -114,8 +118,11 @@ world::Scenario SweepPoint::scenario() const {
 SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape,
                               const std::vector<std::string>& overrides) {
   toml::table root;
+  // the one reader of input files: a regular file only, never waiting on a FIFO
+  const output::InputText in = output::read_input_file(path, kMaxSweepConfigBytes);
+  if (!in.problem.empty()) throw ConfigError(output::one_line(path) + ": " + in.problem);
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(in.text, path);
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
     if (src.begin.line == 0) throw ConfigError(path + ": cannot read: " + std::string(e.description()));

@@ -1,19 +1,17 @@
 #include "swarmbuild/io/shape_file.hpp"
 
-#include <fcntl.h>
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <utility>
+
+#include "swarmbuild/output/input_file.hpp"
+#include "swarmbuild/output/text.hpp"
 
 namespace swarmbuild::io {
 
@@ -86,27 +84,11 @@ void check_extent(const Box& box, const std::string& path, std::int64_t line, st
 }
 
 std::string read_bytes(const std::string& path) {
-  // open and read with POSIX calls, so that every failure has its errno
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(path, fmt::format("cannot read: {}", std::strerror(errno)));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  std::string bytes;
-  char buffer[65536];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(path, fmt::format("cannot read: {}", std::strerror(errno)));
-    }
-    if (n == 0) break;
-    if (static_cast<std::int64_t>(bytes.size()) + n > kMaxFileBytes)
-      fail(path, fmt::format("file is larger than the limit of {} bytes", kMaxFileBytes));
-    bytes.append(buffer, static_cast<std::size_t>(n));
-  }
-  return bytes;
+  // the one reader of input files: a regular file only, never waiting on a FIFO or a device
+  output::InputText in = output::read_input_file(path, static_cast<std::uint64_t>(kMaxFileBytes));
+  // the name escaped: one holding a NUL byte would cut a message passed on as C text (Python's)
+  if (!in.problem.empty()) fail(output::one_line(path), in.problem);
+  return std::move(in.text);
 }
 
 bool has_extension(const std::string& path, std::string_view ext) {
