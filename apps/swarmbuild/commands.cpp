@@ -143,19 +143,24 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
   return add_then_shapes(target, sc, error);
 }
 
-/// Every output of a run distinct from the others and from its inputs, and the pictures' options
-/// sound (throws output::OutputError).
-void check_run_outputs(const RunOptions& o, const std::string& shape, const algorithms::Algorithm& alg) {
-  output::check_distinct({{"--json", o.json_file},
-                          {"--final", o.final_file},
-                          {"--series", o.series_file},
-                          {"--html", o.render.html_file},
-                          {"--trace", o.render.trace_file},
-                          {"--panel", o.render.panel_file},
-                          {"--video", o.render.video_file},
-                          {"--snapshots", o.render.snapshots_dir},
-                          {"--config", o.config},
-                          {"--shape", shape}});
+/// Every output of a run distinct from the others and from its inputs (the --config file, the
+/// --shape file and each --then-shape file of `then_shape`), and the pictures' options sound
+/// (throws output::OutputError).
+void check_run_outputs(const RunOptions& o, const std::string& shape, const std::string& then_shape,
+                       const algorithms::Algorithm& alg) {
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"--json", o.json_file},         {"--final", o.final_file},        {"--series", o.series_file},
+      {"--html", o.render.html_file},  {"--trace", o.render.trace_file}, {"--panel", o.render.panel_file},
+      {"--video", o.render.video_file}};
+  std::vector<std::pair<std::string, std::string>> inputs = {{"--config", o.config}, {"--shape", shape}};
+  std::vector<world::ThenShapeAt> then_shapes;
+  if (world::parse_then_shapes(then_shape, &then_shapes).empty())
+    for (const world::ThenShapeAt& at : then_shapes) inputs.emplace_back("--then-shape", at.file);
+  if (const std::string problem = output_overwrites_input(outputs, inputs); !problem.empty())
+    throw output::OutputError(problem);
+  std::vector<std::pair<std::string, std::string>> distinct = outputs;
+  distinct.emplace_back("--snapshots", o.render.snapshots_dir);
+  output::check_distinct(distinct);
   // a structure taken apart shows no side states
   render::check_outputs(o.render, alg.has_side_states() && !o.disassemble);
 }
@@ -282,7 +287,7 @@ int command_run(const RunOptions& o) {
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {
-    check_run_outputs(o, target.shape, alg);
+    check_run_outputs(o, target.shape, sc.params.then_shape, alg);
     if (!o.json_file.empty()) output::check_writable(o.json_file);
     if (!o.final_file.empty()) output::check_writable(o.final_file);
     if (!o.series_file.empty()) output::check_writable(o.series_file);
@@ -344,7 +349,7 @@ std::string run_problem_without_files(const RunOptions& o) {
   }
   const algorithms::Algorithm& alg = algorithms::algorithm_named(o.params.algorithm);
   try {
-    check_run_outputs(o, o.target.shape, alg);
+    check_run_outputs(o, o.target.shape, o.params.then_shape, alg);
   } catch (const output::OutputError& e) {
     return e.what();
   }

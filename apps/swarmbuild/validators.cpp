@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include <fmt/format.h>
@@ -82,7 +83,31 @@ std::string finite_decimal(const std::string& text) {
   return {};
 }
 
+/// `path` made absolute, without `..`, its links followed as far as it exists.
+std::filesystem::path resolved(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path plain = std::filesystem::absolute(path, ec).lexically_normal();
+  std::filesystem::path real = std::filesystem::weakly_canonical(plain, ec);
+  return ec ? plain : real;
+}
+
 }  // namespace
+
+std::string output_overwrites_input(const std::vector<std::pair<std::string, std::string>>& outputs,
+                                    const std::vector<std::pair<std::string, std::string>>& inputs) {
+  for (const auto& [option, out] : outputs) {
+    if (out.empty() || out == "-") continue;
+    const std::filesystem::path out_real = resolved(out);
+    for (const auto& [input, in] : inputs) {
+      if (in.empty() || in == "-") continue;
+      std::error_code ec;
+      if (resolved(in) == out_real || std::filesystem::equivalent(in, out, ec))
+        return fmt::format("{}: {} is the file {} reads ({}); an output may not overwrite an input", option, out, input,
+                           in);
+    }
+  }
+  return {};
+}
 
 void check_every_value(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {

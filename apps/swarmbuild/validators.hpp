@@ -19,6 +19,13 @@ namespace swarmbuild::app {
 /// Not the empty string (a file or folder name).
 [[nodiscard]] CLI::Validator non_empty();
 
+/// The first of `outputs` that names one of `inputs`, both (option, path) pairs, as "OPTION:
+/// PATH is the file INPUT reads (PATH); an output may not overwrite an input", or "" when none
+/// does. Paths are compared resolved (relative paths, `..`, symbolic links, and hard links of
+/// an existing file); empty paths and "-" are skipped.
+[[nodiscard]] std::string output_overwrites_input(const std::vector<std::pair<std::string, std::string>>& outputs,
+                                                  const std::vector<std::pair<std::string, std::string>>& inputs);
+
 /// Makes every option of `app` and its subcommands that takes a value, however it was added,
 /// read its text the one way: never the next option (CLI11 takes the argument after an option
 /// as its value even when it is "--quiet": a value beginning with "--" is refused, write
