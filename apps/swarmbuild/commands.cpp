@@ -92,6 +92,12 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
 /// What is wrong with the resolved target and parameters without reading the shape: not exactly
 /// one target, or a combination `run` refuses; "" when nothing is.
 std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, const world::Params& p) {
+  // the lists as a whole (CLI11 checks a repeated option's items one by one, so a list over its
+  // bound or with an empty item would pass)
+  for (const char* list : {"replace", "then_shape"})
+    if (std::string problem = world::text_param_problem(list, std::get<std::string>(world::get_param(p, list)));
+        !problem.empty())
+      return as_option_message(problem);
   if (o.disassemble) {
     if (target.given() != 1) return "disassemble: give exactly one of --shape FILE or --square N";
     if (std::string problem = sim::disassembly_problem(target, p); !problem.empty()) return as_option_message(problem);
@@ -109,7 +115,11 @@ std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, c
 /// --scale), added to `sc`.
 bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::string& error) {
   std::vector<world::ThenShapeAt> list;
-  if (sc.params.then_shape.empty() || !world::parse_then_shapes(sc.params.then_shape, &list).empty()) return true;
+  if (sc.params.then_shape.empty()) return true;
+  if (const std::string problem = world::parse_then_shapes(sc.params.then_shape, &list); !problem.empty()) {
+    error = "--then-shape: " + problem;
+    return false;
+  }
   for (const world::ThenShapeAt& at : list) {
     const TargetOrError t = load_target(at.file, target.scale);
     if (!t.problems.empty()) {
@@ -187,7 +197,23 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
     if constexpr (std::is_same_v<T, bool>) {
       opt = cmd.add_flag(info.option(), member, help);
     } else {
-      opt = cmd.add_option(info.option(), member, help)->capture_default_str();
+      const bool list = info.name == "replace" || info.name == "then_shape";
+      if constexpr (std::is_same_v<T, std::string>) {
+        // replacements (§7.2) and shapes (reuse) come one an option: repeat it, they are joined
+        // with ';' (not split by CLI11, which drops an empty item and takes the next argument
+        // in its place)
+        if (list)
+          opt = cmd.add_option_function<std::vector<std::string>>(
+                       info.option(),
+                       [&member](const std::vector<std::string>& items) {
+                         member.clear();
+                         for (std::size_t i = 0; i < items.size(); ++i) member += (i > 0 ? ";" : "") + items[i];
+                       },
+                       help)
+                    ->expected(1)
+                    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      }
+      if (opt == nullptr) opt = cmd.add_option(info.option(), member, help)->capture_default_str();
       if constexpr (std::is_same_v<T, std::string>) {
         if (info.name == "algorithm")
           opt->check(CLI::Validator(
@@ -205,9 +231,6 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
                 return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
               },
               std::string(info.unit), "text parameter"));
-        // replacements (§7.2) come one an option: repeat it, they are joined with ';'
-        if (info.name == "replace" || info.name == "then_shape")
-          opt->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(';');
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {
         opt->check(decimal_u64());
       } else if constexpr (std::is_floating_point_v<T>) {

@@ -201,6 +201,9 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     const std::string at = "--set " + o;
     const std::size_t eq = o.find('=');
     if (eq == std::string::npos || eq == 0) fail(at, "expected KEY=VALUE, like runs=2 or robots=[1,5]");
+    // one key and its value: a newline would let the rest be read as more TOML
+    if (std::any_of(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+      fail(at, "expected one KEY=VALUE on one line, without a newline or another control character");
     const std::string key = o.substr(0, eq);
     toml::table t;
     try {
@@ -208,6 +211,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     } catch (const toml::parse_error& e) {
       fail(at, std::string(e.description()));
     }
+    if (t.size() != 1 || !t.contains("v")) fail(at, "expected one KEY=VALUE, like runs=2 or robots=[1,5]");
     const toml::node& node = *t.get("v");
     if (key == "runs" || key == "seed") {
       if (!node.is_integer()) fail(at, key + ": expected an integer");
