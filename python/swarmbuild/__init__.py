@@ -29,11 +29,27 @@ def _toml_value(key, v):
             raise ValueError(f"{key}: {v} is not a finite number")
         return repr(v)
     if isinstance(v, (str, os.PathLike)):
+        text = os.fspath(v)
+        if isinstance(text, bytes):
+            raise ValueError(f"{key}: expected text, not bytes {text!r}")
+        # the system would cut a file name at a NUL byte and open another file
+        if "\0" in text:
+            raise ValueError(f"{key}: {text!r} holds a NUL byte")
         # a JSON string is a TOML basic string
-        return json.dumps(os.fspath(v))
+        return json.dumps(text)
     if isinstance(v, (list, tuple)):
         return "[" + ", ".join(_toml_value(key, e) for e in v) + "]"
     raise ValueError(f"{key}: expected a number, a boolean, text or a list of them, not {type(v).__name__}")
+
+
+def _toml_key(key):
+    """A dict key as a quoted TOML key: a name, never TOML of its own (a key holding a newline or
+    '=' would otherwise add keys to the config)."""
+    if not isinstance(key, str):
+        raise ValueError(f"config: a key must be text, not {type(key).__name__} {key!r}")
+    if key == "" or any(ord(c) < 0x20 or ord(c) == 0x7f for c in key):
+        raise ValueError(f"config: {key!r} is not a key (empty, or holding a newline or another control character)")
+    return json.dumps(key)
 
 
 def _config_text(config):
@@ -43,15 +59,15 @@ def _config_text(config):
         if isinstance(value, dict):
             tables.append((key, value))
         else:
-            lines.append(f"{key} = {_toml_value(key, value)}")
+            lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
     for name, table in tables:
-        lines.append(f"[{name}]")
+        lines.append(f"[{_toml_key(name)}]")
         for key, value in table.items():
             # a shape file is relative to the current folder, not to the temporary file's
             if key == "shape":
                 value = [os.path.abspath(os.fspath(e)) for e in value] if isinstance(value, (list, tuple)) \
                     else os.path.abspath(os.fspath(value))
-            lines.append(f"{json.dumps(str(key))} = {_toml_value(key, value)}")
+            lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
     return "\n".join(lines) + "\n"
 
 

@@ -324,6 +324,35 @@ class Sweep(unittest.TestCase):
             self.assertEqual([r["steps"] for r in py], [int(r["steps"]) for r in cli])
             self.assertEqual([r["seed"] for r in py], [int(r["seed"]) for r in cli])
 
+    def test_a_key_is_a_name_never_toml_of_its_own(self):
+        # unquoted, this key would set runs = 3 and a seed of 1
+        with self.assertRaises(ValueError) as e:
+            swarmbuild.sweep({"runs = 3\nseed": 1, "runs": 1, "target": {"square": 5}})
+        self.assertIn("not a key", str(e.exception))
+        for bad in ({"runs": 1, "target": {"square": 5}, "params": {"robots = 2\n[grid]\nrobots": 1}},
+                    {"runs": 1, "target": {"square": 5}, "params\n[grid]": {"robots": [1, 2]}},
+                    {"runs": 1, 7: 1, "target": {"square": 5}}):
+            with self.assertRaises(ValueError):
+                swarmbuild.sweep(bad)
+        # a key holding '=' or a space is quoted, so it is only an unknown key
+        with self.assertRaises(ValueError) as e:
+            swarmbuild.sweep({"runs = 3 #": 1, "target": {"square": 5}})
+        self.assertIn("unknown", str(e.exception))
+
+    def test_a_name_with_a_nul_byte_is_refused_not_cut(self):
+        with tempfile.TemporaryDirectory() as d:
+            shape = os.path.join(d, "m.txt")
+            with open(shape, "w") as f:
+                f.write("M#\n")
+            # the name cut at the NUL is a good shape file: it must not be the one read
+            for call in (lambda: swarmbuild.run(shape=shape + "\0junk"),
+                         lambda: swarmbuild.World(shape=shape + "\0junk"),
+                         lambda: swarmbuild.sweep({"runs": 1, "target": {"shape": shape + "\0junk"}}),
+                         lambda: swarmbuild.sweep(os.path.join(d, "c.toml") + "\0x")):
+                with self.assertRaises(ValueError) as e:
+                    call()
+                self.assertIn("NUL", str(e.exception))
+
     def test_series_files_land_in_out(self):
         with tempfile.TemporaryDirectory() as d:
             rows = swarmbuild.sweep(dict(self.CONFIG, series=True, series_every=5), out=d)
