@@ -79,6 +79,18 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
     error = e.what();
     return false;
   }
+  // a disassembly's summary re-runs as one, and a build's as a build (a TOML config serves both)
+  if (c.summary && c.disassembly != o.disassemble) {
+    error = c.disassembly ? o.config +
+                                ": the summary of a disassembly (task: disassemble); re-run it with swarmbuild "
+                                "disassemble --config " +
+                                o.config
+                          : "disassemble --config: " + o.config +
+                                " is the summary of a build, not of a disassembly; re-run it with swarmbuild run "
+                                "--config " +
+                                o.config;
+    return false;
+  }
   // an option given on the command line wins over the file
   for (const world::ParamInfo& info : world::param_table()) {
     const auto it = o.param_options.find(std::string(info.name));
@@ -297,6 +309,10 @@ void add_disassemble_options(CLI::App& cmd, RunOptions& o) {
       ->check(non_empty());
   cmd.add_option("--square", o.target.square, "An N x N square structure, marker at its centre")
       ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
+  cmd.add_option("--config", o.config,
+                 "Read the structure and parameters from FILE: a TOML run config or a JSON summary written by "
+                 "disassemble --json (options given here override it)")
+      ->check(non_empty());
   add_common_run_options(cmd, o);
 }
 

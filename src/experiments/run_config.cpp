@@ -108,6 +108,37 @@ bool is_summary_key(const std::string& k) {
   return false;
 }
 
+/// Reads JSON only to find where it cannot be read as a summary: the last key before the first
+/// error, and the byte its token begins at, which nlohmann's own exception for a number beyond a double
+/// ("1e400") does not give.
+class JsonErrorLocator : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string last_key;
+  std::size_t byte = 0;
+  std::string message;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t& k) override {
+    last_key = k;
+    return true;
+  }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) override {
+    // where the token began: the parser stands just past it
+    byte = position >= token.size() ? position - token.size() : 0;
+    message = e.what();
+    return false;
+  }
+};
+
 RunConfig load_json(const std::string& path, const std::string& text) {
   nlohmann::json j;
   try {
@@ -116,10 +147,25 @@ RunConfig load_json(const std::string& path, const std::string& text) {
     const std::string what = e.what();
     const std::size_t cut = what.find("parse error");
     fail(position(path, text, e.byte > 0 ? e.byte - 1 : 0), cut == std::string::npos ? what : what.substr(cut));
+  } catch (const nlohmann::json::exception& e) {
+    // a number beyond a double (1e400): name its key and where it stands
+    JsonErrorLocator at;
+    (void)nlohmann::json::sax_parse(text, &at);
+    std::string what = at.message.empty() ? e.what() : at.message;
+    if (const std::size_t cut = what.find("] "); cut != std::string::npos) what = what.substr(cut + 2);
+    fail(position(path, text, at.byte), at.last_key.empty() ? what : at.last_key + ": " + what);
   }
   if (!j.is_object()) fail(path, "expected a JSON object (a summary written by --json)");
   RunConfig c;
+  c.summary = true;
   for (const auto& [key, value] : j.items()) {
+    // the one task a summary names (a build's summary names none)
+    if (key == "task") {
+      if (!value.is_string() || value.get<std::string>() != "disassemble")
+        fail(path, "task: expected \"disassemble\" (the task of a summary written by swarmbuild disassemble)");
+      c.disassembly = true;
+      continue;
+    }
     world::ParamValue v;
     if (value.is_boolean())
       v = value.get<bool>();

@@ -73,6 +73,14 @@ ShardDir read_shard(const std::string& dir) {
   return s;
 }
 
+/// A manifest without the name its config was given by (`config.file`): shards of one config
+/// named by two paths (cfg.toml and ../sweeps/cfg.toml, from two folders) are of one sweep, as
+/// what the config says (its points, every parameter of each, the seeds) is the same.
+nlohmann::json without_config_name(nlohmann::json manifest) {
+  if (manifest.contains("config") && manifest["config"].is_object()) manifest["config"].erase("file");
+  return manifest;
+}
+
 /// The first top-level key in which two manifests differ, for the message.
 std::string first_difference(const nlohmann::json& a, const nlohmann::json& b) {
   for (auto it = a.begin(); it != a.end(); ++it)
@@ -99,9 +107,10 @@ void merge_sweep_shards(const std::string& out, const std::vector<std::string>& 
   // one sweep: the same manifest (config, seeds, version) and the same K everywhere
   const ShardDir& first = shards.front();
   for (const ShardDir& s : shards) {
-    if (s.manifest != first.manifest)
+    if (without_config_name(s.manifest) != without_config_name(first.manifest))
       throw SweepError("merge: " + s.dir + " is a shard of another sweep than " + first.dir +
-                       " (their sweep.json differ in '" + first_difference(first.manifest, s.manifest) + "')");
+                       " (their sweep.json differ in '" +
+                       first_difference(without_config_name(first.manifest), without_config_name(s.manifest)) + "')");
     if (s.count != first.count)
       throw SweepError("merge: " + s.dir + " is shard " + std::to_string(s.index) + "/" + std::to_string(s.count) +
                        " but " + first.dir + " is shard " + std::to_string(first.index) + "/" +

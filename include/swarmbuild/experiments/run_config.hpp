@@ -29,6 +29,12 @@ struct RunConfig {
   world::Params params;
   /// The names of the parameters the file sets (the others keep their defaults).
   std::vector<std::string> given;
+  /// The file is the JSON summary of a disassembly (its `task` is "disassemble", §7.1), which
+  /// `swarmbuild disassemble --config` re-runs and `run --config` refuses.
+  bool disassembly = false;
+  /// The file is a JSON summary (of a build or a disassembly), not a TOML run config, which
+  /// names no task and serves both.
+  bool summary = false;
 };
 
 /// Reads a TOML run config or a JSON summary (told apart by the first character that is not
