@@ -57,7 +57,8 @@ namespace {
 /// the problem with it.
 std::string decimal_integer(std::string& text, bool is_signed) {
   const auto refuse = [&] {
-    return fmt::format("expected a whole number in decimal{}, not '{}'", is_signed ? "" : " (no sign)", text);
+    return fmt::format("expected a decimal number ({}), not '{}'",
+                       is_signed ? "digits, a '-' first for a negative one" : "digits only", text);
   };
   const bool negative = is_signed && !text.empty() && text.front() == '-';
   const std::size_t first = negative ? 1 : 0;
