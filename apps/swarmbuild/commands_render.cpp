@@ -107,6 +107,14 @@ int RenderCommands::run() const {
 std::string RenderCommands::problem_without_files() const {
   if (!options_.any() && series_file_.empty())
     return "replay: give at least one of --html, --snapshots, --panel, --video or --series";
+  // an output may not overwrite the trace it is made from
+  if (std::string problem = output_overwrites_input({{"--series", series_file_},
+                                                     {"--html", options_.html_file},
+                                                     {"--panel", options_.panel_file},
+                                                     {"--video", options_.video_file}},
+                                                    {{"TRACE", trace_file_}});
+      !problem.empty())
+    return problem;
   try {
     output::check_distinct({{"TRACE", trace_file_},
                             {"--series", series_file_},

@@ -135,6 +135,12 @@ TEST_F(Inputs, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
         << r.err;
     EXPECT_EQ(read_file(dir_ / "b.txt"), "M#\n##\n") << args;
   }
+  // the trace replay reads
+  ASSERT_EQ(run("run --square 3 --trace t.trace --quiet").status, 0);
+  const std::string trace = read_file(dir_ / "t.trace");
+  expect_one_line_error(run("replay t.trace --html ./t.trace"), "--html: ./t.trace is the file TRACE reads (t.trace)");
+  expect_one_line_error(run("replay t.trace --series sub/../t.trace"), "an output may not overwrite an input");
+  EXPECT_EQ(read_file(dir_ / "t.trace"), trace);
   // the config a run reads
   ASSERT_EQ(run("run --square 3 --json c.json --quiet").status, 0);
   const std::string config = read_file(dir_ / "c.json");
