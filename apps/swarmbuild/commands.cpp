@@ -79,6 +79,18 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
     error = e.what();
     return false;
   }
+  // a disassembly's summary re-runs as one, and a build's as a build (a TOML config serves both)
+  if (c.summary && c.disassembly != o.disassemble) {
+    error = c.disassembly ? o.config +
+                                ": the summary of a disassembly (task: disassemble); re-run it with swarmbuild "
+                                "disassemble --config " +
+                                o.config
+                          : "disassemble --config: " + o.config +
+                                " is the summary of a build, not of a disassembly; re-run it with swarmbuild run "
+                                "--config " +
+                                o.config;
+    return false;
+  }
   // an option given on the command line wins over the file
   for (const world::ParamInfo& info : world::param_table()) {
     const auto it = o.param_options.find(std::string(info.name));
@@ -92,6 +104,12 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
 /// What is wrong with the resolved target and parameters without reading the shape: not exactly
 /// one target, or a combination `run` refuses; "" when nothing is.
 std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, const world::Params& p) {
+  // the lists as a whole (CLI11 checks a repeated option's items one by one, so a list over its
+  // bound or with an empty item would pass)
+  for (const char* list : {"replace", "then_shape"})
+    if (std::string problem = world::text_param_problem(list, std::get<std::string>(world::get_param(p, list)));
+        !problem.empty())
+      return as_option_message(problem);
   if (o.disassemble) {
     if (target.given() != 1) return "disassemble: give exactly one of --shape FILE or --square N";
     if (std::string problem = sim::disassembly_problem(target, p); !problem.empty()) return as_option_message(problem);
@@ -109,7 +127,11 @@ std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, c
 /// --scale), added to `sc`.
 bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::string& error) {
   std::vector<world::ThenShapeAt> list;
-  if (sc.params.then_shape.empty() || !world::parse_then_shapes(sc.params.then_shape, &list).empty()) return true;
+  if (sc.params.then_shape.empty()) return true;
+  if (const std::string problem = world::parse_then_shapes(sc.params.then_shape, &list); !problem.empty()) {
+    error = "--then-shape: " + problem;
+    return false;
+  }
   for (const world::ThenShapeAt& at : list) {
     const TargetOrError t = load_target(at.file, target.scale);
     if (!t.problems.empty()) {
@@ -143,19 +165,24 @@ bool build_scenario(const RunOptions& o, world::Scenario& sc, sim::TargetSpec& t
   return add_then_shapes(target, sc, error);
 }
 
-/// Every output of a run distinct from the others and from its inputs, and the pictures' options
-/// sound (throws output::OutputError).
-void check_run_outputs(const RunOptions& o, const std::string& shape, const algorithms::Algorithm& alg) {
-  output::check_distinct({{"--json", o.json_file},
-                          {"--final", o.final_file},
-                          {"--series", o.series_file},
-                          {"--html", o.render.html_file},
-                          {"--trace", o.render.trace_file},
-                          {"--panel", o.render.panel_file},
-                          {"--video", o.render.video_file},
-                          {"--snapshots", o.render.snapshots_dir},
-                          {"--config", o.config},
-                          {"--shape", shape}});
+/// Every output of a run distinct from the others and from its inputs (the --config file, the
+/// --shape file and each --then-shape file of `then_shape`), and the pictures' options sound
+/// (throws output::OutputError).
+void check_run_outputs(const RunOptions& o, const std::string& shape, const std::string& then_shape,
+                       const algorithms::Algorithm& alg) {
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"--json", o.json_file},         {"--final", o.final_file},        {"--series", o.series_file},
+      {"--html", o.render.html_file},  {"--trace", o.render.trace_file}, {"--panel", o.render.panel_file},
+      {"--video", o.render.video_file}};
+  std::vector<std::pair<std::string, std::string>> inputs = {{"--config", o.config}, {"--shape", shape}};
+  std::vector<world::ThenShapeAt> then_shapes;
+  if (world::parse_then_shapes(then_shape, &then_shapes).empty())
+    for (const world::ThenShapeAt& at : then_shapes) inputs.emplace_back("--then-shape", at.file);
+  if (const std::string problem = output_overwrites_input(outputs, inputs); !problem.empty())
+    throw output::OutputError(problem);
+  std::vector<std::pair<std::string, std::string>> distinct = outputs;
+  distinct.emplace_back("--snapshots", o.render.snapshots_dir);
+  output::check_distinct(distinct);
   // a structure taken apart shows no side states
   render::check_outputs(o.render, alg.has_side_states() && !o.disassemble);
 }
@@ -193,7 +220,23 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
     if constexpr (std::is_same_v<T, bool>) {
       opt = cmd.add_flag(info.option(), member, help);
     } else {
-      opt = cmd.add_option(info.option(), member, help)->capture_default_str();
+      const bool list = info.name == "replace" || info.name == "then_shape";
+      if constexpr (std::is_same_v<T, std::string>) {
+        // replacements (§7.2) and shapes (reuse) come one an option: repeat it, they are joined
+        // with ';' (not split by CLI11, which drops an empty item and takes the next argument
+        // in its place)
+        if (list)
+          opt = cmd.add_option_function<std::vector<std::string>>(
+                       info.option(),
+                       [&member](const std::vector<std::string>& items) {
+                         member.clear();
+                         for (std::size_t i = 0; i < items.size(); ++i) member += (i > 0 ? ";" : "") + items[i];
+                       },
+                       help)
+                    ->expected(1)
+                    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      }
+      if (opt == nullptr) opt = cmd.add_option(info.option(), member, help)->capture_default_str();
       if constexpr (std::is_same_v<T, std::string>) {
         if (info.name == "algorithm")
           opt->check(CLI::Validator(
@@ -211,9 +254,6 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
                 return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
               },
               std::string(info.unit), "text parameter"));
-        // replacements (§7.2) come one an option: repeat it, they are joined with ';'
-        if (info.name == "replace" || info.name == "then_shape")
-          opt->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(';');
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {
         opt->check(decimal_u64());
       } else if constexpr (std::is_floating_point_v<T>) {
@@ -280,6 +320,10 @@ void add_disassemble_options(CLI::App& cmd, RunOptions& o) {
       ->check(non_empty());
   cmd.add_option("--square", o.target.square, "An N x N square structure, marker at its centre")
       ->check(CLI::Range(1, sim::TargetSpec::kMaxSquare));
+  cmd.add_option("--config", o.config,
+                 "Read the structure and parameters from FILE: a TOML run config or a JSON summary written by "
+                 "disassemble --json (options given here override it)")
+      ->check(non_empty());
   add_common_run_options(cmd, o);
 }
 
@@ -294,7 +338,7 @@ int command_run(const RunOptions& o) {
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {
-    check_run_outputs(o, target.shape, alg);
+    check_run_outputs(o, target.shape, sc.params.then_shape, alg);
     if (!o.json_file.empty()) output::check_writable(o.json_file);
     if (!o.final_file.empty()) output::check_writable(o.final_file);
     if (!o.series_file.empty()) output::check_writable(o.series_file);
@@ -360,7 +404,7 @@ std::string run_problem_without_files(const RunOptions& o) {
   }
   const algorithms::Algorithm& alg = algorithms::algorithm_named(o.params.algorithm);
   try {
-    check_run_outputs(o, o.target.shape, alg);
+    check_run_outputs(o, o.target.shape, o.params.then_shape, alg);
   } catch (const output::OutputError& e) {
     return e.what();
   }

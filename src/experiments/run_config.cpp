@@ -1,14 +1,14 @@
 #include "swarmbuild/experiments/run_config.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
+#include "swarmbuild/output/input_file.hpp"
+#include "swarmbuild/output/text.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -16,16 +16,13 @@ namespace {
 
 using detail::fail;
 
-/// A file's text, refusing anything but a regular file of sane size.
+constexpr std::uint64_t kMaxConfigBytes = std::uint64_t{64} << 20;
+
+/// A file's text, refusing anything but a regular file of sane size (never waiting on a FIFO).
 std::string read_config_text(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot read: not a regular file");
-  if (std::filesystem::file_size(path, ec) > 64U * 1024U * 1024U) fail(path, "cannot read: larger than 64 MiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  output::InputText in = output::read_input_file(path, kMaxConfigBytes);
+  if (!in.problem.empty()) fail(output::one_line(path), in.problem);
+  return std::move(in.text);
 }
 
 /// The line and column of byte `offset` of `text` (1-based).
@@ -58,10 +55,10 @@ void set_parameter(const std::string& at, RunConfig& c, const std::string& key, 
 
 bool is_target_key(const std::string& k) { return k == "square" || k == "blocks" || k == "shape" || k == "scale"; }
 
-RunConfig load_toml(const std::string& path) {
+RunConfig load_toml(const std::string& path, const std::string& text) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
     if (src.begin.line == 0) fail(path, "cannot read: " + std::string(e.description()));
@@ -111,6 +108,37 @@ bool is_summary_key(const std::string& k) {
   return false;
 }
 
+/// Reads JSON only to find where it cannot be read as a summary: the last key before the first
+/// error, and the byte its token begins at, which nlohmann's own exception for a number beyond a double
+/// ("1e400") does not give.
+class JsonErrorLocator : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string last_key;
+  std::size_t byte = 0;
+  std::string message;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t& k) override {
+    last_key = k;
+    return true;
+  }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) override {
+    // where the token began: the parser stands just past it
+    byte = position >= token.size() ? position - token.size() : 0;
+    message = e.what();
+    return false;
+  }
+};
+
 RunConfig load_json(const std::string& path, const std::string& text) {
   nlohmann::json j;
   try {
@@ -119,10 +147,25 @@ RunConfig load_json(const std::string& path, const std::string& text) {
     const std::string what = e.what();
     const std::size_t cut = what.find("parse error");
     fail(position(path, text, e.byte > 0 ? e.byte - 1 : 0), cut == std::string::npos ? what : what.substr(cut));
+  } catch (const nlohmann::json::exception& e) {
+    // a number beyond a double (1e400): name its key and where it stands
+    JsonErrorLocator at;
+    (void)nlohmann::json::sax_parse(text, &at);
+    std::string what = at.message.empty() ? e.what() : at.message;
+    if (const std::size_t cut = what.find("] "); cut != std::string::npos) what = what.substr(cut + 2);
+    fail(position(path, text, at.byte), at.last_key.empty() ? what : at.last_key + ": " + what);
   }
   if (!j.is_object()) fail(path, "expected a JSON object (a summary written by --json)");
   RunConfig c;
+  c.summary = true;
   for (const auto& [key, value] : j.items()) {
+    // the one task a summary names (a build's summary names none)
+    if (key == "task") {
+      if (!value.is_string() || value.get<std::string>() != "disassemble")
+        fail(path, "task: expected \"disassemble\" (the task of a summary written by swarmbuild disassemble)");
+      c.disassembly = true;
+      continue;
+    }
     world::ParamValue v;
     if (value.is_boolean())
       v = value.get<bool>();
@@ -158,7 +201,7 @@ RunConfig load_run_config(const std::string& path) {
   const std::string text = read_config_text(path);
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') return load_json(path, text);
-  return load_toml(path);
+  return load_toml(path, text);
 }
 
 }  // namespace swarmbuild::experiments
