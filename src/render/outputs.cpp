@@ -174,7 +174,8 @@ void write_video(const Trace& t, const RenderOptions& o) {
 std::vector<std::int64_t> snapshot_steps(std::int64_t last_step, std::int64_t every) {
   if (last_step <= 0) return {0};
   if (every <= 0) every = std::max<std::int64_t>(1, (last_step + kDefaultSnapshots - 1) / kDefaultSnapshots);
-  std::vector<std::int64_t> out;
+  // from step 0 on: the marker alone, or the whole structure a disassembly starts from
+  std::vector<std::int64_t> out = {0};
   for (std::int64_t s = every; s <= last_step; s += every) out.push_back(s);
   if (out.empty() || out.back() != last_step) out.push_back(last_step);
   return out;

@@ -147,6 +147,44 @@ test('a target that takes over is drawn from its frame on, and the counter count
   await page.close();
 });
 
+test('a smaller window fits the structure again, and the side panel stays on screen', async () => {
+  const { page, errors } = await open(square.html);
+  await page.setViewportSize({ width: 800, height: 600 });
+  await page.waitForFunction(() => { const c = document.querySelector('#view'); return c.clientWidth > 0; });
+  await page.waitForTimeout(200);
+  // every corner of the view's box is on the canvas
+  const inside = await api(page, () => {
+    const c = document.querySelector('#view');
+    return [[-10, -10], [10, 10], [-10, 10], [10, -10]].map(([x, y]) => {
+      const p = window.swarmbuild.screenOf(x, y);
+      return p.x >= 0 && p.y >= 0 && p.x <= c.clientWidth && p.y <= c.clientHeight;
+    });
+  });
+  assert.deepEqual(inside, [true, true, true, true]);
+  // the side panel (with the commit hash in it) ends within the window
+  const right = await page.$eval('aside', (e) => e.getBoundingClientRect().right);
+  assert.ok(right <= 800 + 1, `the side panel ends at ${right} px in an 800 px window`);
+  // a zoom of the user's own is kept on the next resize
+  await api(page, () => window.swarmbuild.seek(0));
+  await page.click('#zoom-in').catch(() => page.keyboard.press('+'));
+  const zoomed = (await api(page, () => window.swarmbuild.camera())).scale;
+  await page.setViewportSize({ width: 900, height: 640 });
+  await page.waitForTimeout(200);
+  assert.equal((await api(page, () => window.swarmbuild.camera())).scale, zoomed);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('in the paper palette trails and robots are drawn in colours of their own', async () => {
+  const { page, errors } = await open(square.html);
+  await page.check('#toggle-trails');
+  const key = await page.$$eval('#key .swatch', (els) => els.map((e) => getComputedStyle(e).backgroundColor));
+  const uniq = new Set(key);
+  assert.equal(uniq.size, key.length, `every swatch of the key differs: ${key.join(' ')}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('every control responds: steps, scrubber, speed, play, zoom, pan and the toggles', async () => {
   const { page, errors } = await open(square.html);
   const last = square.summary.steps;

@@ -69,7 +69,8 @@ TEST_F(RenderCli, SnapshotsComeEveryKStepsAndAtTheEndAsPngAndSvg) {
     if (f.rfind("snaps/", 0) == 0) got.push_back(f);
   std::sort(want.begin(), want.end());
   EXPECT_EQ(got, want);
-  EXPECT_EQ(want.front(), "snaps/step-000025.png");
+  EXPECT_EQ(want.front(), "snaps/step-000000.png");
+  EXPECT_EQ(want[2], "snaps/step-000025.png");
   // every PNG is a PNG
   for (const auto& f : want) {
     if (f.ends_with(".png")) {

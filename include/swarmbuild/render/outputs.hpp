@@ -55,8 +55,8 @@ void check_image_size(const RenderOptions& o, lattice::Box view);
 /// unless `quiet`. Throws output::OutputError; each file is written whole or not at all.
 void write_outputs(const Trace& t, const RenderOptions& o, bool quiet);
 
-/// The steps snapshots are taken at: every `every` steps (0: about kDefaultSnapshots over the
-/// run) and the last step.
+/// The steps snapshots are taken at: step 0 (the marker alone, or the structure a disassembly
+/// starts from), every `every` steps (0: about kDefaultSnapshots over the run) and the last step.
 [[nodiscard]] std::vector<std::int64_t> snapshot_steps(std::int64_t last_step, std::int64_t every);
 
 /// The file name of the snapshot at `step` ("step-000120.png"), padded for `last_step`.
