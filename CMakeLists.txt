@@ -54,6 +54,7 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # MPI (OpenMPI from Debian) is optional: without it `sweep` under mpirun says how to get it
 set(SWARMBUILD_WITH_MPI OFF)
 if(SWARMBUILD_MPI)

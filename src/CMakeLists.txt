@@ -29,7 +29,7 @@ target_sources(swarmbuild_core PRIVATE ${SWARMBUILD_VERSION_CPP})
 # rewritten at every commit: in a unity build (scripts/test.sh) it is compiled alone, not in a batch
 set_source_files_properties(${SWARMBUILD_VERSION_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_dependencies(swarmbuild_core swarmbuild_version_info)
-target_link_libraries(swarmbuild_core PRIVATE fmt::fmt)
+target_link_libraries(swarmbuild_core PRIVATE fmt::fmt OpenSSL::Crypto)
 
 # --- experiments (toml++ for sweep and run configs) -----------------------------------------
 swarmbuild_layer(swarmbuild_experiments experiments experiments/*.cpp)

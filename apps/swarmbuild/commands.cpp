@@ -97,6 +97,13 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
     if (it != o.param_options.end() && it->second->count() > 0) continue;
     (void)world::set_param(p, info.name, world::get_param(c.params, info.name));
   }
+  // the files the summary names must be the ones it was built from (unless others are given)
+  const auto then_option = o.param_options.find("then_shape");
+  const bool then_given = then_option != o.param_options.end() && then_option->second->count() > 0;
+  if (std::string changed = c.changed_input(target.given() == 0, !then_given); !changed.empty()) {
+    error = o.config + ": " + changed;
+    return false;
+  }
   if (target.given() == 0) target = c.target;
   return true;
 }

@@ -1,5 +1,8 @@
 #include "swarmbuild/experiments/run_config.hpp"
 
+#include "swarmbuild/output/digest.hpp"
+#include "swarmbuild/world/faults.hpp"
+
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -103,7 +106,8 @@ bool is_summary_key(const std::string& k) {
   for (const char* other :
        {"stuck_reason", "stop_reason", "faults", "target", "version", "git_commit", "wall_seconds", "replaced_blocks",
         "removed_blocks", "rebuilt_blocks", "task", "initial_blocks", "remaining_blocks", "refused_removals",
-        "then_shape_removed_blocks", "then_shape_kept_out_blocks", "then_shape_eroded_blocks"})
+        "then_shape_removed_blocks", "then_shape_kept_out_blocks", "then_shape_eroded_blocks", "shape_sha256",
+        "then_shape_sha256"})
     if (k == other) return true;
   return false;
 }
@@ -177,12 +181,27 @@ RunConfig load_json(const std::string& path, const std::string& text) {
       v = value.get<double>();
     else if (value.is_string())
       v = value.get<std::string>();
-    else if (is_summary_key(key))
+    else if (key == "then_shape_sha256" && value.is_array()) {
+      for (const auto& d : value) {
+        if (!d.is_string()) fail(path, "then_shape_sha256: expected strings");
+        c.then_shape_sha256.push_back(d.get<std::string>());
+      }
+      continue;
+    } else if (is_summary_key(key))
       continue;
     else
       fail(path, key + ": expected a single value");
     if (is_target_key(key)) {
       set_target(path, c.target, key, v);
+      // relative to the summary's folder, as in a TOML config (a summary records it resolved)
+      const std::filesystem::path base = std::filesystem::path(path).parent_path();
+      if (key == "shape" && std::filesystem::path(c.target.shape).is_relative())
+        c.target.shape = (base / c.target.shape).string();
+      continue;
+    }
+    if (key == "shape_sha256") {
+      if (!value.is_string()) fail(path, "shape_sha256: expected a string");
+      c.shape_sha256 = value.get<std::string>();
       continue;
     }
     if (world::find_param(key) != nullptr) {
@@ -202,6 +221,26 @@ RunConfig load_run_config(const std::string& path) {
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') return load_json(path, text);
   return load_toml(path, text);
+}
+
+std::string RunConfig::changed_input(bool shape, bool then_shape) const {
+  const auto differs = [](const std::string& key, const std::string& file, const std::string& recorded) {
+    const std::string now = output::file_sha256(file);
+    if (now == recorded) return std::string();
+    if (now.empty()) return key + ": " + file + " cannot be read (the summary was built from it)";
+    return key + ": " + file + " has changed since the summary was written (SHA-256 " + now.substr(0, 12) +
+           "..., the summary records " + recorded.substr(0, 12) + "...); give --shape to build it as it is now";
+  };
+  if (shape && !shape_sha256.empty() && !target.shape.empty())
+    if (std::string d = differs("shape", target.shape, shape_sha256); !d.empty()) return d;
+  if (then_shape && !then_shape_sha256.empty()) {
+    std::vector<world::ThenShapeAt> list;
+    if (!world::parse_then_shapes(params.then_shape, &list).empty() || list.size() != then_shape_sha256.size())
+      return "then_shape_sha256: does not match the then_shape list";
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (std::string d = differs("then_shape", list[i].file, then_shape_sha256[i]); !d.empty()) return d;
+  }
+  return {};
 }
 
 }  // namespace swarmbuild::experiments

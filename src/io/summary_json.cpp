@@ -1,6 +1,9 @@
 #include "swarmbuild/io/summary_json.hpp"
 
+#include <filesystem>
 #include <type_traits>
+
+#include "swarmbuild/output/digest.hpp"
 
 #include "swarmbuild/version.hpp"
 #include "swarmbuild/world/faults.hpp"
@@ -8,6 +11,13 @@
 namespace swarmbuild::io {
 
 namespace {
+
+/// `file` as an absolute path without `.` or `..` (links kept: the name the user gave, made whole).
+std::string resolved(const std::string& file) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::absolute(file, ec);
+  return ec ? file : p.lexically_normal().string();
+}
 
 template <class T>
 nlohmann::json json_value(const T& v) {
@@ -61,7 +71,31 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
   if (s.params.block_failure_rate > 0.0) j["faults"]["failed_blocks"] = s.blocks_failed;
   params_to_json(s.params, j);
   if (spec) target_to_json(*spec, j);
+  // the files it was built from, resolved and with their digests: `run --config` from any folder
+  // reads these very files, or says they have changed (RunConfig::changed_input)
+  if (spec && !spec->shape.empty()) {
+    j["shape"] = resolved(spec->shape);
+    j["shape_sha256"] = output::file_sha256(spec->shape);
+  }
+  if (std::vector<world::ThenShapeAt> later;
+      !s.params.then_shape.empty() && world::parse_then_shapes(s.params.then_shape, &later).empty()) {
+    std::string list;
+    nlohmann::json digests = nlohmann::json::array();
+    for (const world::ThenShapeAt& at : later) {
+      list += (list.empty() ? "" : ";") + resolved(at.file) + "@" + std::to_string(at.step);
+      digests.push_back(output::file_sha256(at.file));
+    }
+    j["then_shape"] = list;
+    j["then_shape_sha256"] = digests;
+  }
   j["target"] = target;
+  // a target named after its file is named after the file resolved, so that a re-run from another
+  // folder names it alike
+  if (spec && !spec->shape.empty() && target == spec->name()) {
+    sim::TargetSpec named = *spec;
+    named.shape = resolved(spec->shape);
+    j["target"] = named.name();
+  }
   j["version"] = std::string(version());
   j["git_commit"] = std::string(git_commit());
   return j;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -56,6 +57,42 @@ TEST_F(Config, TheSummaryHoldsEveryParameterTheVersionAndTheCommit) {
   EXPECT_FALSE(j.contains("wall_seconds")) << "only with --timing";
   ASSERT_EQ(run("run --square 7 --json t.json --quiet --timing").status, 0);
   EXPECT_TRUE(nlohmann::json::parse(read_file(dir_ / "t.json")).contains("wall_seconds"));
+}
+
+TEST_F(Config, ASummaryNamesItsShapeFilesResolvedWithTheirDigestAndRefusesAChangedOne) {
+  // a relative shape, and a then_shape, in a folder of their own
+  fs::create_directories(dir_ / "shapes");
+  fs::create_directories(dir_ / "elsewhere");
+  fs::copy_file(example("u.txt"), dir_ / "shapes" / "u.txt");
+  std::ofstream(dir_ / "shapes" / "bar.txt") << "###############\n#######M#######\n###############\n";
+  ASSERT_EQ(run("run --shape shapes/u.txt --robots 6 --then-shape shapes/bar.txt@200 --json s.json --quiet").status, 0);
+  const auto j = nlohmann::json::parse(read_file(dir_ / "s.json"));
+  EXPECT_EQ(j["shape"], (fs::absolute(dir_) / "shapes" / "u.txt").lexically_normal().string());
+  EXPECT_EQ(j["shape_sha256"].get<std::string>().size(), 64U);
+  EXPECT_EQ(j["then_shape"], (fs::absolute(dir_) / "shapes" / "bar.txt").lexically_normal().string() + "@200");
+  ASSERT_EQ(j["then_shape_sha256"].size(), 1U);
+  // from another folder, the same run: the same files, not others of those names
+  std::ofstream(dir_ / "elsewhere" / "u.txt") << "M\n";
+  const Result again =
+      swarmbuild::testing::run_shell("cd '" + (dir_ / "elsewhere").string() + "' && " + std::string(SWARMBUILD_BINARY) +
+                                         " run --config ../s.json --json ../again.json --quiet",
+                                     dir_);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_file(dir_ / "s.json"), read_file(dir_ / "again.json"));
+  // a shape file changed since: refused, naming the file; another --shape given is built as it is
+  std::ofstream(dir_ / "shapes" / "u.txt", std::ios::app) << "###############\n";
+  const Result changed = run("run --config s.json --quiet");
+  EXPECT_EQ(changed.status, 2);
+  EXPECT_NE(changed.err.find("shape: "), std::string::npos) << changed.err;
+  EXPECT_NE(changed.err.find("has changed since the summary was written"), std::string::npos) << changed.err;
+  EXPECT_EQ(std::count(changed.err.begin(), changed.err.end(), '\n'), 1) << changed.err;
+  EXPECT_EQ(run("run --config s.json --shape shapes/u.txt --then-shape shapes/bar.txt@200 --quiet").status, 0);
+  // and a changed then_shape file too
+  fs::copy_file(example("u.txt"), dir_ / "shapes" / "u.txt", fs::copy_options::overwrite_existing);
+  std::ofstream(dir_ / "shapes" / "bar.txt") << "#######M#######\n";
+  const Result later = run("run --config s.json --quiet");
+  EXPECT_EQ(later.status, 2);
+  EXPECT_NE(later.err.find("then_shape: "), std::string::npos) << later.err;
 }
 
 TEST_F(Config, OptionsOverrideTheConfigAndATomlConfigWorksToo) {

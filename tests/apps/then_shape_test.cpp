@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -35,7 +37,10 @@ TEST_F(ThenShapeCli, EndsWithExactlyTheLastShapeAndSaysWhatWentAway) {
   EXPECT_EQ(j["structure_blocks"].get<int>(), 25);
   EXPECT_EQ(j["target_blocks"].get<int>(), 25);
   EXPECT_GE(j["steps"].get<int>(), 2500);
-  EXPECT_EQ(j["then_shape"].get<std::string>(), "closed.txt@2000;small.txt@2500");
+  // the files as given, recorded resolved (so a re-run from elsewhere reads them), with their digests
+  const std::string here = std::filesystem::absolute(dir_).lexically_normal().string();
+  EXPECT_EQ(j["then_shape"].get<std::string>(), here + "/closed.txt@2000;" + here + "/small.txt@2500");
+  EXPECT_EQ(j["then_shape_sha256"].size(), 2U);
   EXPECT_GE(j["then_shape_removed_blocks"].get<int>(), 63 - 25);
   EXPECT_EQ(j["removed_blocks"].get<int>(), j["then_shape_removed_blocks"].get<int>());
   // without --then-shape the summary has none of its keys

@@ -12,8 +12,9 @@
 ///     robots = 30
 ///     seed = 7
 ///
-/// A relative shape path is relative to the TOML file's folder; in a JSON summary it is as the
-/// run that wrote it was given it (relative to the current folder).
+/// A relative shape path is relative to the file's folder, TOML or JSON. A JSON summary records
+/// the shape and then_shape files resolved (absolute) with their SHA-256 (`shape_sha256`,
+/// `then_shape_sha256`), and a re-run refuses a file that has changed since (RunConfig::changed_input).
 
 #include <string>
 #include <vector>
@@ -35,6 +36,15 @@ struct RunConfig {
   /// The file is a JSON summary (of a build or a disassembly), not a TOML run config, which
   /// names no task and serves both.
   bool summary = false;
+  /// The SHA-256 a JSON summary records of its shape file, and of each then_shape file in the
+  /// order of its then_shape list (empty: not recorded, as in a TOML config or an older summary).
+  std::string shape_sha256;
+  std::vector<std::string> then_shape_sha256;
+  /// What differs between the files the summary names and the ones there now ("shape: FILE has
+  /// changed since ..."), or the empty string. `shape`: check the shape file (the command line
+  /// did not give another target); `then_shape`: check the then_shape files (it did not give
+  /// another then_shape).
+  [[nodiscard]] std::string changed_input(bool shape, bool then_shape) const;
 };
 
 /// Reads a TOML run config or a JSON summary (told apart by the first character that is not
