@@ -38,7 +38,7 @@ fuzz() {
     >"build-fuzz/${name}.log" 2>&1
 }
 failed=0
-set -- shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli
+set -- shape_file:examples/shapes sweep_config:examples/sweeps trace:fuzz/corpus/trace cli:fuzz/corpus/cli run:fuzz/corpus/run
 while (($#)); do
   pairs=("$1" "${2:-}")
   pids=()
