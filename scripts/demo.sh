@@ -4,4 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
-build/bin/swarmbuild demo
+# the demo writes into build/demo/, which git ignores, so the two commands leave the tree as it was
+build/bin/swarmbuild demo --out build/demo
