@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "instance.hpp"
 #include "swarmbuild/algorithms/baseline.hpp"
 #include "swarmbuild/algorithms/communicative.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
@@ -171,19 +172,42 @@ void register_python_algorithms() {
 ControllerScope::ControllerScope(const py::object* controller) : outer_(t_controller) { t_controller = controller; }
 ControllerScope::~ControllerScope() { t_controller = outer_; }
 
+void prepare_numpy() {
+  // pybind11 looks numpy's C API up once, in a function-local static (npy_api::get()) whose
+  // initialiser imports numpy.core.multiarray: Python code, which may hand the GIL to another
+  // thread. Left to the first array a controller's View makes, on a thread that took the GIL
+  // back inside step(), a second thread holding the GIL would wait on that static's guard
+  // while its first user waits for the GIL. Made here, at import, with the GIL held, no array
+  // made later starts an initialiser.
+  (void)py::array_t<bool>(py::ssize_t{0});
+  (void)py::array_t<std::int64_t>(py::ssize_t{0});
+}
+
 void bind_view(py::module_& m) {
+  // every attribute takes `self` as an object: View.__new__(View) makes one never built
+  const auto view = [](py::handle self) -> const View& { return initialised<View>(self, "View"); };
   py::class_<View>(m, "View",
                    "What a robot at the perimeter, holding a block, senses: the argument of a World's controller")
-      .def_readonly("carrying", &View::carrying, "it holds a block")
-      .def_readonly("at_structure", &View::at_structure, "a block lies on one of its four sides")
-      .def_readonly("attachable", &View::attachable,
-                    "its cell is to be built and Fig. 2 allows a block there now (two adjacent sides free)")
-      .def_readonly("blocks", &View::blocks, "3x3 numpy bool array of blocks around it, north row first")
-      .def_readonly("robots", &View::robots, "3x3 numpy bool array of other robots (and caches) around it")
-      .def_readonly("answers", &View::answers,
-                    "communicative blocks only: {side: 'yes' | 'no' | 'wait' | 'unasked'} for each block it touches "
-                    "(east, north, west, south); empty for blocks that say nothing")
-      .def("__repr__", [](const View& v) {
+      .def_property_readonly(
+          "carrying", [view](py::handle self) { return view(self).carrying; }, "it holds a block")
+      .def_property_readonly(
+          "at_structure", [view](py::handle self) { return view(self).at_structure; },
+          "a block lies on one of its four sides")
+      .def_property_readonly(
+          "attachable", [view](py::handle self) { return view(self).attachable; },
+          "its cell is to be built and Fig. 2 allows a block there now (two adjacent sides free)")
+      .def_property_readonly(
+          "blocks", [view](py::handle self) { return view(self).blocks; },
+          "3x3 numpy bool array of blocks around it, north row first")
+      .def_property_readonly(
+          "robots", [view](py::handle self) { return view(self).robots; },
+          "3x3 numpy bool array of other robots (and caches) around it")
+      .def_property_readonly(
+          "answers", [view](py::handle self) { return view(self).answers; },
+          "communicative blocks only: {side: 'yes' | 'no' | 'wait' | 'unasked'} for each block it touches "
+          "(east, north, west, south); empty for blocks that say nothing")
+      .def("__repr__", [view](py::handle self) {
+        const View& v = view(self);
         return "View(carrying=" + std::string(v.carrying ? "True" : "False") +
                ", at_structure=" + (v.at_structure ? "True" : "False") +
                ", attachable=" + (v.attachable ? "True" : "False") +

@@ -30,6 +30,10 @@ class ControllerScope {
   const pybind11::object* outer_;
 };
 
+/// Looks numpy's C API up (pybind11 keeps it in a function-local static), at import with the
+/// GIL held, so that no array made later, on any thread, runs that static's initialiser.
+void prepare_numpy();
+
 /// Adds the View class (what a controller is given) to the module.
 void bind_view(pybind11::module_& m);
 
