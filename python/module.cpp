@@ -7,13 +7,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <condition_variable>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "controller.hpp"
+#include "instance.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/series.hpp"
@@ -229,29 +233,45 @@ class PyWorld {
     // checked and set while holding the GIL: one thread steps a world at a time
     if (stepping_)
       throw std::runtime_error("World: step() is already running (on another thread, or from its controller)");
-    stepping_ = true;
+    set_stepping(true);
     try {
       bool ended = false;
       {
         py::gil_scoped_release release;
+        const Stepping on_this_thread;
         ControllerScope scope(controller_ ? &controller_ : nullptr);
         ended = loop_->advance(n);
       }
-      stepping_ = false;
+      set_stepping(false);
       return ended;
     } catch (...) {
-      stepping_ = false;
       broken_ = true;
+      set_stepping(false);
       throw;
     }
   }
 
-  [[nodiscard]] std::int64_t steps() const { return w_.step; }
-  [[nodiscard]] bool completed() const { return sim::complete(sc_, w_); }
-  [[nodiscard]] bool stuck() const { return loop_->ended() && loop_->summary().stuck; }
-  [[nodiscard]] bool ended() const { return loop_->ended(); }
+  // the readers: each waits for a step() running on another thread to end (wait_for_step)
 
-  [[nodiscard]] py::array_t<std::int64_t> blocks() const {
+  [[nodiscard]] std::int64_t steps(const char* what) const {
+    wait_for_step(what);
+    return w_.step;
+  }
+  [[nodiscard]] bool completed(const char* what) const {
+    wait_for_step(what);
+    return sim::complete(sc_, w_);
+  }
+  [[nodiscard]] bool stuck(const char* what) const {
+    wait_for_step(what);
+    return loop_->ended() && loop_->summary().stuck;
+  }
+  [[nodiscard]] bool ended(const char* what) const {
+    wait_for_step(what);
+    return loop_->ended();
+  }
+
+  [[nodiscard]] py::array_t<std::int64_t> blocks(const char* what) const {
+    wait_for_step(what);
     const std::vector<lattice::Cell> cells = w_.structure_cells();
     py::array_t<std::int64_t> a({static_cast<py::ssize_t>(cells.size()), py::ssize_t{2}});
     auto m = a.mutable_unchecked<2>();
@@ -262,7 +282,8 @@ class PyWorld {
     return a;
   }
 
-  [[nodiscard]] py::array_t<std::int64_t> robots() const {
+  [[nodiscard]] py::array_t<std::int64_t> robots(const char* what) const {
+    wait_for_step(what);
     py::array_t<std::int64_t> a({static_cast<py::ssize_t>(w_.robots.size()), py::ssize_t{3}});
     auto m = a.mutable_unchecked<2>();
     for (std::size_t i = 0; i < w_.robots.size(); ++i) {
@@ -274,12 +295,52 @@ class PyWorld {
     return a;
   }
 
-  [[nodiscard]] py::dict summary() const {
+  [[nodiscard]] py::dict summary(const char* what) const {
+    wait_for_step(what);
     return to_python(io::summary_to_json(loop_->summary(), target_.name(), &target_)).cast<py::dict>();
   }
-  [[nodiscard]] py::dict series() const { return series_dict(series_->rows()); }
+  [[nodiscard]] py::dict series(const char* what) const {
+    wait_for_step(what);
+    return series_dict(series_->rows());
+  }
 
  private:
+  /// Marks the thread it lives on as inside a World's step(), where Python runs only as a
+  /// controller (thread_local: a controller may read or step other worlds).
+  struct Stepping {
+    Stepping() { ++t_stepping; }
+    ~Stepping() { --t_stepping; }
+    Stepping(const Stepping&) = delete;
+    Stepping& operator=(const Stepping&) = delete;
+  };
+  static thread_local int t_stepping;
+
+  /// Sets stepping_, with the GIL held, and wakes the readers waiting for it to clear.
+  void set_stepping(bool on) {
+    {
+      const std::lock_guard lock(step_mutex_);
+      stepping_ = on;
+    }
+    if (!on) step_done_.notify_all();
+  }
+
+  /// Returns, with the GIL held, once no step() runs: the world is then the world between two
+  /// steps, and stays so while this thread holds the GIL (step() sets stepping_ with the GIL
+  /// held before it touches the world, and clears it with the GIL held after). Waits with the
+  /// GIL released; inside a controller, where waiting could deadlock (the step it waits for
+  /// may wait for this one), raises RuntimeError instead.
+  void wait_for_step(const char* what) const {
+    while (stepping_) {
+      if (t_stepping > 0)
+        throw std::runtime_error(std::string("World.") + what +
+                                 ": the world's step() is running (this is a controller, on its thread or another); "
+                                 "a controller may not read a world that is stepping");
+      py::gil_scoped_release release;
+      std::unique_lock lock(step_mutex_);
+      step_done_.wait(lock, [this] { return !stepping_.load(); });
+    }
+  }
+
   sim::TargetSpec target_;
   world::Scenario sc_;
   world::World w_;
@@ -289,8 +350,15 @@ class PyWorld {
   std::unique_ptr<experiments::RunLoop> loop_;
   py::object controller_;
   bool broken_ = false;
-  bool stepping_ = false;
+  std::atomic<bool> stepping_ = false;  ///< written with the GIL and step_mutex_ held
+  mutable std::mutex step_mutex_;
+  mutable std::condition_variable step_done_;
 };
+
+thread_local int PyWorld::t_stepping = 0;
+
+/// The World behind `self` (TypeError when World.__new__ made it without __init__).
+PyWorld& world_of(py::handle self) { return initialised<PyWorld>(self, "World"); }
 
 // --- sweep() ----------------------------------------------------------------------------------
 
@@ -365,6 +433,7 @@ PYBIND11_MODULE(_core, m) {
   using namespace swarmbuild;
   using namespace swarmbuild::python;
   m.doc() = "swarmbuild: robot swarms building structures (Werfel, Bar-Yam & Nagpal 2005); docs/python.md";
+  prepare_numpy();
   register_python_algorithms();
   bind_view(m);
   m.attr("__version__") = std::string(swarmbuild::version());
@@ -377,21 +446,34 @@ PYBIND11_MODULE(_core, m) {
                       "World(*, square=N | blocks=N | shape=PATH, <any run parameter>=value, controller=None, "
                       "series_every=1)\n\nA run stepped from Python.")
       .def(py::init([](const py::kwargs& kw) { return std::make_unique<PyWorld>(kw); }))
-      .def("step", &PyWorld::step, py::arg("n") = 1,
-           "Advances by up to n steps (fewer when the run ends); returns True once it has ended")
-      .def_property_readonly("steps", &PyWorld::steps, "steps simulated")
-      .def_property_readonly("completed", &PyWorld::completed, "the structure holds every block of the target")
-      .def_property_readonly("stuck", &PyWorld::stuck, "the run ended because it could no longer progress")
-      .def_property_readonly("ended", &PyWorld::ended, "completed, stuck, at max_steps, or stopped")
-      .def("blocks", &PyWorld::blocks,
-           "the structure's cells, numpy int64 array (k, 2): x east, y north, the marker at (0, 0), in placement order")
-      .def("robots", &PyWorld::robots,
-           "numpy int64 array (n, 3), one row per robot: x, y, carrying (1/0); a robot off the grid keeps its last "
-           "cell")
-      .def("summary", &PyWorld::summary, "the summary so far, as run() returns it (the final one once ended)")
-      .def("series", &PyWorld::series,
-           "per-step data so far: {column: numpy int64 array}, a row at step 0, every series_every steps and at the "
-           "last step");
+      .def(
+          "step", [](py::handle self, std::int64_t n) { return world_of(self).step(n); }, py::arg("n") = 1,
+          "Advances by up to n steps (fewer when the run ends); returns True once it has ended")
+      .def_property_readonly(
+          "steps", [](py::handle self) { return world_of(self).steps("steps"); }, "steps simulated")
+      .def_property_readonly(
+          "completed", [](py::handle self) { return world_of(self).completed("completed"); },
+          "the structure holds every block of the target")
+      .def_property_readonly(
+          "stuck", [](py::handle self) { return world_of(self).stuck("stuck"); },
+          "the run ended because it could no longer progress")
+      .def_property_readonly(
+          "ended", [](py::handle self) { return world_of(self).ended("ended"); },
+          "completed, stuck, at max_steps, or stopped")
+      .def(
+          "blocks", [](py::handle self) { return world_of(self).blocks("blocks"); },
+          "the structure's cells, numpy int64 array (k, 2): x east, y north, the marker at (0, 0), in placement order")
+      .def(
+          "robots", [](py::handle self) { return world_of(self).robots("robots"); },
+          "numpy int64 array (n, 3), one row per robot: x, y, carrying (1/0); a robot off the grid keeps its last "
+          "cell")
+      .def(
+          "summary", [](py::handle self) { return world_of(self).summary("summary"); },
+          "the summary so far, as run() returns it (the final one once ended)")
+      .def(
+          "series", [](py::handle self) { return world_of(self).series("series"); },
+          "per-step data so far: {column: numpy int64 array}, a row at step 0, every series_every steps and at the "
+          "last step");
 
   m.def(
       "parameters",
