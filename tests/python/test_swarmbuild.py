@@ -298,6 +298,215 @@ class Controller(unittest.TestCase):
             self.assertEqual(a.blocks().tolist(), b.blocks().tolist())
 
 
+def run_threads(targets, timeout=60):
+    """Starts a daemon thread per function and joins each with a timeout: a deadlock fails the
+    test instead of hanging it. Returns the exceptions the functions raised."""
+    errors = []
+
+    def guarded(f):
+        try:
+            f()
+        except BaseException as e:  # noqa: B902 - reported by the test
+            errors.append(e)
+
+    threads = [threading.Thread(target=guarded, args=(f,), daemon=True) for f in targets]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout)
+    if any(t.is_alive() for t in threads):
+        raise AssertionError(f"threads still running after {timeout} s: a deadlock")
+    return errors
+
+
+# Two threads step their own worlds with Python rules, in a fresh interpreter (numpy not yet
+# imported, nothing of the module used yet): the first arrays the rules' views make must not
+# deadlock the GIL against a static's initialisation guard.
+FRESH_THREADS = """
+import sys, threading
+import swarmbuild
+def rule(view):
+    return "attach" if view.attachable else "follow"
+done = {}
+def go(i):
+    w = swarmbuild.World(square=11, robots=6, seed=i, controller=rule)
+    w.step(100_000)
+    done[i] = w.ended
+threads = [threading.Thread(target=go, args=(i,), daemon=True) for i in range(2)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join(30)
+print(sorted(done.items()))
+sys.stdout.flush()
+"""
+
+
+class Threads(unittest.TestCase):
+    def test_two_threads_step_worlds_with_python_rules_without_deadlock(self):
+        for attempt in range(3):
+            try:
+                r = subprocess.run([sys.executable, "-c", FRESH_THREADS], capture_output=True, text=True,
+                                   timeout=40, env=os.environ)
+            except subprocess.TimeoutExpired:
+                self.fail(f"attempt {attempt}: two worlds with Python rules on two threads deadlocked")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout.strip(), "[(0, True), (1, True)]", r.stderr)
+
+    def test_two_threads_step_worlds_with_python_rules_in_one_interpreter(self):
+        done = {}
+
+        def go(i):
+            w = swarmbuild.World(square=11, robots=6, seed=i, controller=fig2_rule)
+            w.step(100_000)
+            done[i] = w.summary()
+
+        self.assertEqual(run_threads([lambda i=i: go(i) for i in range(3)]), [])
+        for i in range(3):
+            alone = swarmbuild.World(square=11, robots=6, seed=i, controller=fig2_rule)
+            alone.step(100_000)
+            self.assertEqual(done[i], alone.summary())
+
+    def test_two_threads_step_worlds_with_built_in_rules(self):
+        done = {}
+
+        def go(i):
+            w = swarmbuild.World(square=31, robots=40, seed=i)
+            while not w.step(100):
+                pass
+            done[i] = w.summary()
+
+        self.assertEqual(run_threads([lambda i=i: go(i) for i in range(2)]), [])
+        for i in range(2):
+            self.assertEqual(done[i], swarmbuild.run(square=31, robots=40, seed=i))
+
+    def test_a_reader_thread_sees_the_world_only_between_steps(self):
+        # the stepper steps in pieces of 37 while a Python rule hands the GIL back and forth; the
+        # reader hammers every reader: each sees a world between two steps, never one half-way
+        w = swarmbuild.World(square=21, robots=20, seed=5, controller=fig2_rule, series_every=1)
+        stop = threading.Event()
+        seen = []
+
+        def step():
+            try:
+                while not w.step(37):
+                    pass
+            finally:
+                stop.set()
+
+        def read():
+            while not stop.is_set():
+                b = w.blocks()
+                n = w.steps
+                r = w.robots()
+                s = w.summary()
+                ser = w.series()
+                seen.append((n, b.tolist(), r.shape, s["steps"], int(ser["step"][-1]), w.ended))
+
+        self.assertEqual(run_threads([step, read]), [])
+        final = w.blocks().tolist()
+        last = w.steps
+        self.assertTrue(w.ended)
+        self.assertTrue(seen)
+        for n, b, r_shape, s_steps, series_last, ended in seen:
+            self.assertTrue(n % 37 == 0 or n == last, n)
+            self.assertEqual(b, final[:len(b)])  # a prefix of the structure: placement order
+            self.assertEqual(r_shape, (20, 3))
+            self.assertEqual(s_steps, n)
+            self.assertEqual(series_last, n)
+
+    def test_a_reader_waits_for_a_step_running_on_another_thread(self):
+        started = threading.Event()
+        calls = []
+
+        def slow(view):
+            if not calls:
+                started.set()
+                time.sleep(0.2)  # sleeps with the GIL released, half-way through step()
+            calls.append(1)
+            return fig2_rule(view)
+
+        w = swarmbuild.World(square=11, robots=6, seed=1, controller=slow)
+        read = {}
+
+        def reader():
+            started.wait(30)
+            read["steps"], read["blocks"] = w.steps, len(w.blocks())
+
+        self.assertEqual(run_threads([lambda: w.step(100_000), reader]), [])
+        self.assertTrue(w.ended)
+        self.assertEqual(read, {"steps": w.steps, "blocks": len(w.blocks())})
+
+    def test_a_second_step_on_another_thread_is_refused_and_corrupts_nothing(self):
+        started = threading.Event()
+        calls = []
+
+        def slow(view):
+            if not calls:
+                started.set()
+                time.sleep(0.2)
+            calls.append(1)
+            return fig2_rule(view)
+
+        w = swarmbuild.World(square=11, robots=6, seed=1, controller=slow)
+
+        def second():
+            started.wait(30)
+            w.step(100_000)
+
+        errors = run_threads([lambda: w.step(100_000), second])
+        self.assertEqual(len(errors), 1)
+        self.assertIsInstance(errors[0], RuntimeError)
+        self.assertIn("already running", str(errors[0]))
+        same = swarmbuild.World(square=11, robots=6, seed=1, controller=fig2_rule)
+        same.step(100_000)
+        self.assertEqual(w.summary(), same.summary())
+        self.assertEqual(w.blocks().tolist(), same.blocks().tolist())
+
+    def test_a_controller_may_not_read_its_own_stepping_world(self):
+        box = {}
+
+        def rule(view):
+            box["w"].blocks()
+            return "follow"
+
+        box["w"] = swarmbuild.World(square=9, robots=3, controller=rule)
+        with self.assertRaises(RuntimeError) as e:
+            box["w"].step(1000)
+        self.assertIn("World.blocks", str(e.exception))
+
+
+class Uninitialised(unittest.TestCase):
+    def test_a_world_made_by_new_raises_from_every_method(self):
+        w = swarmbuild.World.__new__(swarmbuild.World)
+        calls = [lambda: w.step(5), lambda: w.step(), lambda: w.steps, lambda: w.completed, lambda: w.stuck,
+                 lambda: w.ended, w.blocks, w.robots, w.summary, w.series]
+        for call in calls:
+            with self.assertRaises(TypeError) as e:
+                call()
+            self.assertIn("not initialised", str(e.exception))
+        # __init__ afterwards builds it
+        w.__init__(square=9, robots=3, seed=1)
+        w.step(100_000)
+        self.assertEqual(w.summary(), swarmbuild.run(square=9, robots=3, seed=1))
+
+    def test_a_view_made_by_new_raises_from_every_attribute(self):
+        v = swarmbuild.View.__new__(swarmbuild.View)
+        for name in ["carrying", "at_structure", "attachable", "blocks", "robots", "answers"]:
+            with self.assertRaises(TypeError):
+                getattr(v, name)
+        with self.assertRaises(TypeError):
+            repr(v)
+
+    def test_unbound_methods_refuse_other_objects(self):
+        with self.assertRaises(TypeError):
+            swarmbuild.World.step(object(), 5)
+        with self.assertRaises(TypeError):
+            swarmbuild.World.blocks(swarmbuild.View.__new__(swarmbuild.View))
+        with self.assertRaises(TypeError):
+            swarmbuild.View.carrying.fget(swarmbuild.World(square=9))
+
+
 class Sweep(unittest.TestCase):
     CONFIG = {"runs": 2, "seed": 3, "target": {"square": 7}, "grid": {"robots": [1, 4]}}
 
