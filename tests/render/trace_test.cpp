@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "support/test_support.hpp"
@@ -372,6 +373,91 @@ int trace_file_version(const std::filesystem::path& path) {
 // the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the
 // header checks, of every format version read (v1-*, v2-*: older ones; v4-*: a target taking over); after a change of
 // the format, record new ones with `swarmbuild run --trace` and keep the old
+/// `bytes` (a trace file) with its header JSON changed by `edit`.
+std::string with_header(const std::string& bytes, const std::function<void(nlohmann::json&)>& edit) {
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(bytes[at + i])} << (8 * i);
+    return v;
+  };
+  const std::uint32_t len = u32(12);
+  nlohmann::json h = nlohmann::json::parse(bytes.substr(16, len));
+  edit(h);
+  const std::string header = h.dump();
+  std::string out = bytes.substr(0, 12);
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((header.size() >> (8 * i)) & 0xffU));
+  return out + header + bytes.substr(16 + len);
+}
+
+TEST(Trace, RefusesNumbersBeyondThirtyTwoBitsInTheHeaderAndTheRobotStream) {
+  const render::Trace t = record(sim::square_scenario(5, params("communicative", 3, 1, 1))).trace;
+  const std::string good = render::encode_trace(t);
+  ASSERT_NO_THROW((void)render::decode_trace(good));
+  const auto refused = [](const std::string& bytes, const std::string& why) {
+    EXPECT_THROW((void)render::decode_trace(bytes, "t.swbtrace"), render::TraceError) << why;
+  };
+  // a cache at x = 2^40 was read as 0 (cut to 32 bits) without a word
+  refused(with_header(good, [](nlohmann::json& h) { h["caches"] = {{std::int64_t{1} << 40, 0}}; }), "cache at 2^40");
+  refused(with_header(good, [](nlohmann::json& h) { h["robots"] = (std::int64_t{1} << 32) + 3; }), "2^32 + 3 robots");
+  refused(with_header(good, [](nlohmann::json& h) { h["view"][2] = std::int64_t{1} << 40; }), "view to 2^40");
+  refused(with_header(good,
+                      [](nlohmann::json& h) {
+                        h["target"]["runs"].push_back({0, std::int64_t{1} << 33, (std::int64_t{1} << 33) + 1});
+                      }),
+          "a target run at 2^33");
+  // a robot's jump to x = 2^33: refused by the decoder, as the player refuses it (it was taken by
+  // replay --html, refused by --panel and --series)
+  render::Trace far = t;
+  std::vector<std::uint8_t> stream;
+  const auto zigzag = [&](std::int64_t v) {
+    std::uint64_t u = (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+    while (u >= 0x80U) {
+      stream.push_back(static_cast<std::uint8_t>((u & 0x7fU) | 0x80U));
+      u >>= 7;
+    }
+    stream.push_back(static_cast<std::uint8_t>(u));
+  };
+  far.robot_stream.clear();
+  for (std::int64_t f = 0; f < far.frames; ++f)
+    for (std::int32_t r = 0; r < far.robot_count; ++r) {
+      stream.push_back(f == 1 && r == 0 ? render::robot_code::kJump : render::robot_code::kStay);
+      if (f == 1 && r == 0) {
+        zigzag(std::int64_t{1} << 33);
+        zigzag(0);
+      }
+    }
+  far.robot_stream = stream;
+  refused(render::encode_trace(far), "a robot jump to 2^33");
+}
+
+TEST(Trace, ATargetThatTakesOverIsWrittenAsVersionFourAndReadBack) {
+  world::Params p = params("communicative", 6, 1, 3);
+  p.then_shape = "bar.txt@60";
+  const shape::Shape bar = io::parse_text_grid("#####\n##M##\n#####\n", "bar.txt").shape;
+  const world::Scenario sc = sim::then_shape_scenario(sim::square_scenario(5, p), bar, 60);
+  const Recorded r = record(sc);
+  ASSERT_EQ(r.trace.retargets.size(), 1U);
+  const std::string bytes = render::encode_trace(r.trace);
+  EXPECT_EQ(static_cast<std::uint8_t>(bytes[8]), render::kTraceVersion);
+  const render::Trace back = render::decode_trace(bytes);
+  ASSERT_EQ(back.retargets.size(), 1U);
+  EXPECT_EQ(back.retargets[0].frame, 61);
+  EXPECT_EQ(back.retargets[0].goal_blocks, 15);
+  EXPECT_EQ(back.retargets[0].target.cells(), bar.cells());
+  EXPECT_EQ(&back.target_at(60), &back.target);
+  EXPECT_EQ(back.goal_at(61), 15);
+  // a run of one target stays version 3, byte for byte what it was
+  const std::string one = render::encode_trace(record(sim::square_scenario(5, params("communicative", 3, 1, 1))).trace);
+  EXPECT_EQ(static_cast<std::uint8_t>(one[8]), 3);
+  // and a retarget out of order or after the run is refused
+  const auto refused = [&](const std::function<void(nlohmann::json&)>& edit, const char* why) {
+    EXPECT_THROW((void)render::decode_trace(with_header(bytes, edit)), render::TraceError) << why;
+  };
+  refused([](nlohmann::json& h) { h["retargets"][0]["frame"] = h["frames"]; }, "after the run");
+  refused([](nlohmann::json& h) { h["retargets"][0]["frame"] = 0; }, "at frame 0");
+  refused([](nlohmann::json& h) { h["retargets"][0]["goal_blocks"] = 0; }, "a goal of nothing");
+}
+
 TEST(Trace, TheFuzzersSeedTracesDecodeAndPlay) {
   int seen = 0;
   std::set<int> versions;
