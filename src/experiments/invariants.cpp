@@ -85,13 +85,14 @@ void ConnectivityChecker::on_step(const world::Scenario& /*sc*/, const world::Wo
     if (violations_.size() < 50) violations_.push_back(fmt::format("after step {}: {}", w.step, v));
 }
 
-std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w) {
+std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w, bool contiguity) {
   std::vector<std::string> out;
   const std::vector<Cell> cells = w.structure_cells();
   if (!w.has_block(Cell{0, 0})) out.emplace_back("the marker block is missing");
   // every block in the target, and every segment through it contiguous
   for (const Cell c : cells) {
     if (!sc.target.contains(c)) out.push_back(fmt::format("block at ({}, {}) lies outside the target", c.x, c.y));
+    if (!contiguity) continue;
     for (const Axis a : {Axis::row, Axis::column})
       if (!segment_contiguous(sc, w, c, a))
         out.push_back(
@@ -113,6 +114,7 @@ void InvariantChecker::add(std::string v) {
 
 void InvariantChecker::on_attach(const world::Scenario& sc, const world::World& w, world::RobotId, Cell c) {
   if (!sc.target.contains(c)) add(fmt::format("step {}: block at ({}, {}) outside the target", w.step, c.x, c.y));
+  if (!contiguity_) return;
   for (const Axis a : {Axis::row, Axis::column})
     if (!segment_contiguous(sc, w, c, a))
       add(fmt::format("step {}: attaching at ({}, {}) left a gap in its {}", w.step, c.x, c.y,
@@ -125,11 +127,11 @@ void InvariantChecker::on_refused(const world::Scenario&, const world::World& w,
 
 void InvariantChecker::on_step(const world::Scenario& sc, const world::World& w) {
   if (full_every_ <= 0 || w.step % full_every_ != 0) return;
-  for (auto& v : check_invariants(sc, w)) add(fmt::format("step {}: {}", w.step, v));
+  for (auto& v : check_invariants(sc, w, contiguity_)) add(fmt::format("step {}: {}", w.step, v));
 }
 
 void InvariantChecker::on_finish(const world::Scenario& sc, const world::World& w) {
-  for (auto& v : check_invariants(sc, w)) add(fmt::format("end: {}", v));
+  for (auto& v : check_invariants(sc, w, contiguity_)) add(fmt::format("end: {}", v));
 }
 
 }  // namespace swarmbuild::experiments

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/invariants.hpp"
 #include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/io/shape_file.hpp"
@@ -89,7 +90,9 @@ RecordingResult check_recordings(const world::Scenario& sc, const RecordingCheck
   WatchFile watch_file;
   // no pacing: a frame as fast as the run makes them
   TerminalWatch watch(watch_file.get(), 1e12, false);
-  experiments::InvariantChecker invariants(1);
+  // the segments' contiguity only where the rule promises it (not the baseline's control)
+  experiments::InvariantChecker invariants(
+      1, algorithms::algorithm_named(sc.params.algorithm).keeps_segments_contiguous());
   std::vector<sim::Observer*> observers = {&trace, &series, &tape};
   if (watch_file.get() != nullptr) observers.push_back(&watch);
   // a target that takes over leaves blocks outside it until they are cleared (docs/reuse.md): the

@@ -105,6 +105,14 @@ std::string workspace_problem(const Scenario& sc) {
   // caches and robots take at most half the free cells, so random placement stays quick
   const double room = free_workspace_cells(radius, keep_out.grown(-2)) / 2.0;
   const double wanted = static_cast<double>(sc.params.caches) + static_cast<double>(sc.params.robots);
+  // caches stand farther out (clear of the target by three cells, robots by one): they need room
+  // of their own there, or placing them would never end (the run fuzzer found a disc too small)
+  const double cache_room = free_workspace_cells(radius, keep_out) / 2.0;
+  if (static_cast<double>(sc.params.caches) > cache_room)
+    return fmt::format(
+        "caches: {} caches do not fit in the workspace: the disc of radius {:.1f} holds room for {:.0f} of them "
+        "(at most half its free cells three cells clear of the targets); use fewer, or a larger --entry-radius",
+        sc.params.caches, radius, std::max(0.0, cache_room));
   if (wanted > room)
     return fmt::format(
         "caches: {} caches and {} robots do not fit in the workspace: the disc of radius {:.1f} round the target "

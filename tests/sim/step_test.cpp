@@ -184,3 +184,28 @@ TEST(Crowds, ADenseCrowdOfThousandsKeepsEveryInvariant) {
 
 }  // namespace
 }  // namespace swarmbuild
+
+namespace swarmbuild {
+namespace {
+
+// found by the run fuzzer: caches stand three cells clear of the target, robots one, but the
+// room was counted for both one cell clear, so a small disc passed the check and placing the
+// caches never ended (a hundred million tries, then an uncaught exception)
+TEST(Workspace, CachesThatCannotStandClearOfTheTargetAreRefusedNotSoughtForEver) {
+  world::Params p;
+  p.robots = 1;
+  p.caches = 2;
+  p.entry_radius = 5;  // a 5 x 5 square reaches 2 out: no cell of the disc is 3 clear of it
+  const world::Scenario sc = sim::square_scenario(5, p);
+  const std::string problem = sim::workspace_problem(sc);
+  EXPECT_NE(problem.find("caches: 2 caches do not fit"), std::string::npos) << problem;
+  // with room enough, they are placed
+  p.entry_radius = 12;
+  const world::Scenario roomy = sim::square_scenario(5, p);
+  ASSERT_EQ(sim::workspace_problem(roomy), "");
+  const world::World w = sim::make_world(roomy);
+  EXPECT_EQ(w.caches.size(), 2U);
+}
+
+}  // namespace
+}  // namespace swarmbuild

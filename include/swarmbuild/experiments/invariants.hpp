@@ -11,14 +11,18 @@
 
 namespace swarmbuild::experiments {
 
-/// Every violation of the invariants in the world as it stands, one sentence each.
-[[nodiscard]] std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w);
+/// Every violation of the invariants in the world as it stands, one sentence each; without
+/// `contiguity`, the segments' contiguity is not asked (a rule that does not promise it:
+/// Algorithm::keeps_segments_contiguous).
+[[nodiscard]] std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w,
+                                                        bool contiguity = true);
 
 /// An observer that checks, at each attachment, the segments through the new block (cheap),
 /// and the whole structure every `full_every` steps and at the end. Violations accumulate.
 class InvariantChecker final : public sim::Observer {
  public:
-  explicit InvariantChecker(std::int64_t full_every = 0) : full_every_(full_every) {}
+  explicit InvariantChecker(std::int64_t full_every = 0, bool contiguity = true)
+      : full_every_(full_every), contiguity_(contiguity) {}
   void on_attach(const world::Scenario& sc, const world::World& w, world::RobotId robot, lattice::Cell c) override;
   void on_refused(const world::Scenario& sc, const world::World& w, world::RobotId robot, lattice::Cell c) override;
   void on_step(const world::Scenario& sc, const world::World& w) override;
@@ -28,6 +32,7 @@ class InvariantChecker final : public sim::Observer {
  private:
   void add(std::string v);
   std::int64_t full_every_;
+  bool contiguity_;
   std::vector<std::string> violations_;
 };
 

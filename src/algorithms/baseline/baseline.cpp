@@ -40,6 +40,8 @@ class Baseline final : public Algorithm {
            "no messages; leaves most shapes unfinished";
   }
   [[nodiscard]] bool senses_target() const override { return true; }
+  // no rule but Fig. 2's: gaps arise, which is the point of the control
+  [[nodiscard]] bool keeps_segments_contiguous() const override { return false; }
 
   [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
     const LocalView& view = turn.view;
