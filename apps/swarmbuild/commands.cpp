@@ -20,6 +20,7 @@
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
 #include "swarmbuild/output/files.hpp"
+#include "swarmbuild/output/text.hpp"
 #include "swarmbuild/render/progress.hpp"
 #include "swarmbuild/render/terminal.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
@@ -132,13 +133,32 @@ bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::st
     error = "--then-shape: " + problem;
     return false;
   }
+  std::int64_t cells = sc.target.size();
   for (const world::ThenShapeAt& at : list) {
-    const TargetOrError t = load_target(at.file, target.scale);
+    // a step the run stops before is refused before its shape is read (docs/reuse.md)
+    if (const std::int64_t bound = sim::step_bound(sc); at.step >= bound) {
+      error = fmt::format(
+          "--then-shape: {}@{} is never reached: the run stops at step {} ({}); give a step below it{}",
+          output::one_line(at.file), at.step, bound,
+          sc.params.max_steps > 0 ? "--max-steps" : "--max-steps 0: the automatic bound of the targets before it",
+          sc.params.max_steps > 0 ? " or a larger --max-steps" : ", or --max-steps above it");
+      return false;
+    }
+    TargetOrError t = load_target(at.file, target.scale);
     if (!t.problems.empty()) {
       error = "--then-shape: " + io::one_line(t.problems, at.file);
       return false;
     }
-    sc = sim::then_shape_scenario(std::move(sc), t.shape, at.step);
+    // every target is held for the whole run: a bound on all of them together
+    cells += t.shape.size();
+    if (cells > sim::kMaxRunTargetCells) {
+      error = fmt::format(
+          "--then-shape: {}: the run's targets hold more than {} cells together (sim::kMaxRunTargetCells, four "
+          "of the largest shape); use fewer or smaller targets",
+          output::one_line(at.file), sim::kMaxRunTargetCells);
+      return false;
+    }
+    sc = sim::then_shape_scenario(std::move(sc), std::move(t.shape), at.step);
   }
   return true;
 }

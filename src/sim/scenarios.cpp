@@ -138,11 +138,23 @@ std::int64_t default_max_steps(const world::Scenario& sc) {
   return 100'000 + std::max<std::int64_t>(4'000, crossing) * n + std::min<std::int64_t>(n * n, 50'000'000);
 }
 
+std::int64_t step_bound(const world::Scenario& sc) {
+  return sc.params.max_steps > 0 ? sc.params.max_steps : default_max_steps(sc);
+}
+
 world::Scenario then_shape_scenario(world::Scenario sc, shape::Shape next, std::int64_t step) {
+  // the new target's scenario: `sc`'s parameters, copied without its targets (which may be large)
+  std::vector<world::Scenario> then = std::move(sc.then);
+  std::vector<std::int64_t> then_steps = std::move(sc.then_steps);
+  shape::Shape first = std::move(sc.target);
+  sc.then.clear();
+  sc.then_steps.clear();
+  sc.target = shape::Shape::unbounded();
   world::Scenario later = sc;
   later.target = std::move(next);
-  later.then.clear();
-  later.then_steps.clear();
+  sc.target = std::move(first);
+  sc.then = std::move(then);
+  sc.then_steps = std::move(then_steps);
   // in step order, the order added among equal steps
   const auto at = std::upper_bound(sc.then_steps.begin(), sc.then_steps.end(), step);
   const auto i = at - sc.then_steps.begin();

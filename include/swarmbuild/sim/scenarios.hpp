@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "swarmbuild/shape/validate.hpp"
 #include "swarmbuild/world/scenario.hpp"
 
 namespace swarmbuild::sim {
@@ -54,6 +55,20 @@ struct TargetSpec {
 
 /// The step bound used when params.max_steps is 0.
 [[nodiscard]] std::int64_t default_max_steps(const world::Scenario& sc);
+
+/// The step a run of `sc` stops at unfinished: params.max_steps, or default_max_steps(sc) when
+/// that is 0. A then_shape target that would take over at this step or later is never reached
+/// (a target takes over at the start of a step, and the run ends when its step count reaches the
+/// bound); the CLI refuses one whose step is not below this bound for the targets before it
+/// (docs/reuse.md, "Steps beyond the bound").
+[[nodiscard]] std::int64_t step_bound(const world::Scenario& sc);
+
+/// The most cells all the targets of one run may hold together, the first and every then_shape
+/// target (docs/reuse.md): four of the largest single target (shape::kMaxCells). Each target is
+/// held whole for the run (its cells, 8 bytes each, and its mask, a byte a cell of its bounding
+/// box: some 9 bytes a cell), so this keeps the targets near 600 MB, beside a world of at most
+/// 4 GiB, on the project's 24 GiB machine; twenty targets of 16 M cells each did not fit.
+inline constexpr std::int64_t kMaxRunTargetCells = 4 * shape::kMaxCells;
 
 /// `sc` with one more target to take over (then_shape, docs/reuse.md): from step `step` on the
 /// target is `next`, after those already added with an earlier or equal step. Precondition:
