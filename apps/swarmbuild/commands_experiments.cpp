@@ -464,7 +464,10 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
     if (const std::string problem = experiments::parse_shard(c.shard, shard); !problem.empty()) return fail(problem);
   experiments::SweepConfig cfg;
   try {
-    cfg = experiments::load_sweep_config(c.config, io::load_valid_shape, c.set);
+    // a dry run lists the points: their targets are checked, not kept (docs/performance.md)
+    cfg = experiments::load_sweep_config(
+        c.config, io::load_valid_shape, c.set,
+        c.dry_run ? experiments::SweepTargets::check_only : experiments::SweepTargets::build);
   } catch (const experiments::ConfigError& e) {
     return fail(e.what());
   }

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
@@ -116,7 +117,7 @@ world::Scenario SweepPoint::scenario() const {
 }
 
 SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape,
-                              const std::vector<std::string>& overrides) {
+                              const std::vector<std::string>& overrides, SweepTargets targets) {
   toml::table root;
   // the one reader of input files: a regular file only, never waiting on a FIFO
   const output::InputText in = output::read_input_file(path, kMaxSweepConfigBytes);
@@ -300,6 +301,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     fail(path, fmt::format("{} points x {} runs is more than 10000000 runs", count, cfg.runs));
   // one copy of each target, shared by every point that builds it (a point holds a pointer)
   std::map<std::string, std::shared_ptr<const shape::Shape>> shapes;
+  std::set<std::string> checked_files;
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t index = 0; index < count; ++index) {
@@ -332,9 +334,13 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
            "then_shape: a sweep does not take a structure over for another shape yet; use swarmbuild run");
     point.target_name = spec.name();
     point.params = p;
+    // a check-only load (a listing) builds a target only to check it, and drops it after the point
+    const bool check_only = targets == SweepTargets::check_only;
+    const bool workspace = p.caches > 0 || p.entry_radius > 0.0 || !p.replace.empty();
     if (spec.square > 0) {
       auto& shared = shapes["square:" + std::to_string(spec.square)];
-      if (!shared) shared = std::make_shared<const shape::Shape>(shape::Shape::square(spec.square));
+      if (!shared && (!check_only || workspace))
+        shared = std::make_shared<const shape::Shape>(shape::Shape::square(spec.square));
       point.target = shared;
     } else if (spec.blocks > 0) {
       auto& shared = shapes["unbounded"];
@@ -346,7 +352,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       const std::string file =
           std::filesystem::path(spec.shape).is_absolute() ? spec.shape : (base / spec.shape).string();
       auto& shared = shapes["file:" + file];
-      if (!shared) {
+      // each file is read and checked once, even when it is not kept
+      if (!shared && (!check_only || workspace || checked_files.insert(file).second)) {
         shape::Shape loaded;
         std::string error;
         if (!load_shape(file, loaded, error)) throw ConfigError(sv.where + ": shape: " + error);
@@ -354,11 +361,15 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       }
       point.target = shared;
     }
-    if (p.caches > 0 || p.entry_radius > 0.0 || !p.replace.empty())
+    if (workspace)
       if (const std::string problem = sim::workspace_problem(point.scenario()); !problem.empty()) {
         const std::string named = problem.substr(0, problem.find(':'));
         fail(at.count(named) ? at[named].where : path, problem);
       }
+    if (check_only) {
+      point.target.reset();
+      shapes.clear();
+    }
     // every parameter, for the seed and the resolved config
     nlohmann::json all = nlohmann::json::object();
     for (const char* t : {"square", "blocks", "shape"})

@@ -75,12 +75,23 @@ struct SweepConfig {
 /// full message naming the file) when the shape cannot be built.
 using ShapeLoader = std::function<bool(const std::string& path, shape::Shape& out, std::string& error)>;
 
+/// What load_sweep_config does with the points' targets.
+enum class SweepTargets {
+  /// Build each target once, shared by every point that builds it: a config to run.
+  build,
+  /// Check every target as `build` does (a shape file is read and validated once), but keep none:
+  /// every SweepPoint::target is null, so the config only lists its points (`sweep --dry-run`)
+  /// in the memory of one target at a time, not of all of them.
+  check_only,
+};
+
 /// Parses and checks a sweep config. Shape paths are relative to the config's folder.
 /// `overrides` are `--set KEY=VALUE` texts applied over the file: runs, seed, a target key or a
-/// parameter; a list value (`robots=[1,5]`) sweeps it, a single value fixes it. Throws
-/// ConfigError.
+/// parameter; a list value (`robots=[1,5]`) sweeps it, a single value fixes it. The file must be
+/// a regular file of at most 64 MiB. Throws ConfigError.
 [[nodiscard]] SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_shape,
-                                            const std::vector<std::string>& overrides = {});
+                                            const std::vector<std::string>& overrides = {},
+                                            SweepTargets targets = SweepTargets::build);
 
 /// The names of the parameters a config may set, in their canonical order.
 [[nodiscard]] const std::vector<std::string>& sweep_parameter_names();
