@@ -15,6 +15,7 @@
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/sim/step.hpp"
 #include "swarmbuild/version.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -38,7 +39,8 @@ std::string parse_shard(const std::string& text, Shard& out) {
   int k = 0;
   if (slash == std::string::npos || !number(text.substr(0, slash), i) || !number(text.substr(slash + 1), k))
     return "--shard: '" + text + "' is not I/K (the I-th of K slices, e.g. 2/8)";
-  if (k < 1 || k > 100'000) return "--shard: '" + text + "': the number of slices K must be 1..100000";
+  if (k < 1 || k > Shard::kMaxCount)
+    return "--shard: '" + text + "': the number of slices K must be 1.." + std::to_string(Shard::kMaxCount);
   if (i < 1 || i > k) return "--shard: '" + text + "': the slice I must be 1.." + std::to_string(k) + " (1-based)";
   out = Shard{i, k, true};
   return {};
@@ -127,12 +129,10 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
   // a resumed sweep must be the same sweep
   std::error_code ec;
   if (options.resume && std::filesystem::exists(manifest_path, ec)) {
-    std::ifstream in(manifest_path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    const std::string text = detail::read_bounded_text(manifest_path, detail::kMaxManifestBytes);
     nlohmann::json old;
     try {
-      old = nlohmann::json::parse(ss.str());
+      old = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       throw SweepError(manifest_path + ": not a swarmbuild sweep manifest: " + e.what());
     }

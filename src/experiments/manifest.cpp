@@ -26,7 +26,7 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
   if (!resume || !std::filesystem::exists(path, ec)) return manifest;
   json old;
   try {
-    old = json::parse(detail::read_text(path));
+    old = json::parse(detail::read_bounded_text(path, detail::kMaxManifestBytes));
   } catch (const json::exception& e) {
     throw SweepError(path + ": not a swarmbuild manifest: " + e.what());
   }

@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "swarmbuild/output/files.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -87,14 +88,6 @@ void append_all(int fd, const std::string& path, const std::string& text) {
   }
 }
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SweepError(path + ": cannot read: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// The newline that ends the CSV record starting at `pos` (a newline inside a quoted field is
 /// part of the field), or npos when the record is cut short.
 std::size_t record_end(const std::string& text, std::size_t pos) {
@@ -112,7 +105,7 @@ std::size_t record_end(const std::string& text, std::size_t pos) {
 /// whole jobs. Returns how many jobs were recorded.
 std::size_t load_recorded(const Table& t, const std::unordered_map<std::string, std::size_t>& index,
                           std::vector<std::string>& rows, std::vector<bool>& have) {
-  const std::string text = read_all(t.path);
+  const std::string text = detail::read_bounded_text(t.path, detail::kMaxResultsBytes);
   if (text.empty()) return 0;
   const std::size_t header_end = text.find('\n');
   if (header_end == std::string::npos || text.substr(0, header_end) != t.header)

@@ -1,18 +1,19 @@
 // `swarmbuild merge OUT SHARD_DIR...`: the K shards of one sweep (`sweep --shard I/K`) joined
 // into the results.csv and sweep.json one process writes for the whole sweep.
 
-#include <cerrno>
-#include <cstring>
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/output/files.hpp"
+#include "swarmbuild/output/input_file.hpp"
+#include "text_files.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -20,14 +21,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path, const std::string& dir) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SweepError("merge: " + dir + ": cannot read " + path.filename().string() + ": " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw SweepError("merge: " + dir + ": cannot read " + path.filename().string());
-  return ss.str();
+/// The text of `dir`/`name`: a regular file of at most `max_bytes` (a FIFO or a device is refused,
+/// never waited on).
+std::string read_text(const std::string& dir, const char* name, std::uint64_t max_bytes) {
+  output::InputText in = output::read_input_file((fs::path(dir) / name).string(), max_bytes);
+  // "DIR: cannot read NAME: why", or "DIR: NAME: file is larger than ..."
+  const std::string cannot = "cannot read: ";
+  if (in.problem.rfind(cannot, 0) == 0)
+    throw SweepError("merge: " + dir + ": cannot read " + name + ": " + in.problem.substr(cannot.size()));
+  if (!in.problem.empty()) throw SweepError("merge: " + dir + ": " + name + ": " + in.problem);
+  return std::move(in.text);
 }
 
 /// One shard folder: its manifest (without the shard entry), its place and its rows.
@@ -40,12 +43,14 @@ struct ShardDir {
   std::vector<std::string> rows;
 };
 
-ShardDir read_shard(const std::string& dir) {
+/// Reads the shard folder `dir`; its results.csv may hold at most `results_left` bytes, which it
+/// takes from.
+ShardDir read_shard(const std::string& dir, std::uint64_t& results_left) {
   ShardDir s;
   s.dir = dir;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw SweepError("merge: " + dir + ": not a folder");
-  const std::string text = read_text(fs::path(dir) / "sweep.json", dir);
+  const std::string text = read_text(dir, "sweep.json", detail::kMaxManifestBytes);
   try {
     s.manifest = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
@@ -58,13 +63,28 @@ ShardDir read_shard(const std::string& dir) {
     throw SweepError("merge: " + dir + " holds a whole sweep, not a shard of one (it was run without --shard)");
   const nlohmann::json index = shard.value("index", nlohmann::json());
   const nlohmann::json count = shard.value("count", nlohmann::json());
-  if (!index.is_number_integer() || !count.is_number_integer() || count.get<int>() < 1 || index.get<int>() < 1 ||
-      index.get<int>() > count.get<int>())
-    throw SweepError("merge: " + dir + ": sweep.json's shard is not I/K");
-  s.index = index.get<int>();
-  s.count = count.get<int>();
+  // a count within --shard's bound, before any table is sized by it
+  if (!index.is_number_integer() || !count.is_number_integer() || count.get<std::int64_t>() < 1 ||
+      count.get<std::int64_t>() > Shard::kMaxCount || index.get<std::int64_t>() < 1 ||
+      index.get<std::int64_t>() > count.get<std::int64_t>())
+    throw SweepError("merge: " + dir +
+                     ": sweep.json's shard is not I/K with 1 <= I <= K <= " + std::to_string(Shard::kMaxCount));
+  s.index = static_cast<int>(index.get<std::int64_t>());
+  s.count = static_cast<int>(count.get<std::int64_t>());
   s.manifest.erase("shard");
-  const std::string csv = read_text(fs::path(dir) / "results.csv", dir);
+  // each within the bound of one results.csv, and all of them together too (looked at first
+  // from its size, then from what was read)
+  const auto too_much = [&] {
+    return SweepError("merge: " + dir + ": results.csv: the shards' results.csv hold more than " +
+                      std::to_string(detail::kMaxResultsBytes) + " bytes together, the limit of one results.csv");
+  };
+  std::error_code size_ec;
+  if (const std::uintmax_t size = fs::file_size(fs::path(dir) / "results.csv", size_ec);
+      !size_ec && size <= detail::kMaxResultsBytes && size > results_left)
+    throw too_much();
+  const std::string csv = read_text(dir, "results.csv", detail::kMaxResultsBytes);
+  if (csv.size() > results_left) throw too_much();
+  results_left -= csv.size();
   const std::size_t header_end = csv.find('\n');
   if (header_end == std::string::npos)
     throw SweepError("merge: " + dir + " (" + shard_name(shard) + ") has no results yet; run it with --resume");
@@ -103,14 +123,26 @@ void merge_sweep_shards(const std::string& out, const std::vector<std::string>& 
   if (shard_dirs.empty()) throw SweepError("merge: no shard folders given");
   std::vector<ShardDir> shards;
   shards.reserve(shard_dirs.size());
-  for (const std::string& dir : shard_dirs) shards.push_back(read_shard(dir));
-  // one sweep: the same manifest (config, seeds, version) and the same K everywhere
+  // the shards' results become one results.csv: bounded together as one
+  std::uint64_t results_left = detail::kMaxResultsBytes;
+  nlohmann::json sweep;
+  for (const std::string& dir : shard_dirs) {
+    shards.push_back(read_shard(dir, results_left));
+    // one sweep: the same manifest (config, seeds, version) everywhere; only the first is kept
+    ShardDir& s = shards.back();
+    if (shards.size() == 1) {
+      sweep = without_config_name(s.manifest);
+      continue;
+    }
+    const nlohmann::json b = without_config_name(s.manifest);
+    if (b != sweep)
+      throw SweepError("merge: " + s.dir + " is a shard of another sweep than " + shards.front().dir +
+                       " (their sweep.json differ in '" + first_difference(sweep, b) + "')");
+    s.manifest = nullptr;
+  }
+  // one sweep: the same K everywhere
   const ShardDir& first = shards.front();
   for (const ShardDir& s : shards) {
-    if (without_config_name(s.manifest) != without_config_name(first.manifest))
-      throw SweepError("merge: " + s.dir + " is a shard of another sweep than " + first.dir +
-                       " (their sweep.json differ in '" +
-                       first_difference(without_config_name(first.manifest), without_config_name(s.manifest)) + "')");
     if (s.count != first.count)
       throw SweepError("merge: " + s.dir + " is shard " + std::to_string(s.index) + "/" + std::to_string(s.count) +
                        " but " + first.dir + " is shard " + std::to_string(first.index) + "/" +
@@ -118,8 +150,16 @@ void merge_sweep_shards(const std::string& out, const std::vector<std::string>& 
     if (s.header != first.header)
       throw SweepError("merge: " + s.dir + ": results.csv's header differs from " + first.dir + "'s");
   }
-  // each of the K shards once
+  // each of the K shards once: with fewer folders than K, one is missing (found without a table of K)
   const int k = first.count;
+  if (shards.size() < static_cast<std::size_t>(k)) {
+    std::set<int> given;
+    for (const ShardDir& s : shards) given.insert(s.index);
+    int missing = 1;
+    while (given.count(missing) != 0) ++missing;
+    throw SweepError("merge: shard " + std::to_string(missing) + "/" + std::to_string(k) +
+                     " is missing (give the folders of all " + std::to_string(k) + " shards)");
+  }
   std::vector<const ShardDir*> by_index(static_cast<std::size_t>(k) + 1, nullptr);
   for (const ShardDir& s : shards) {
     const ShardDir*& slot = by_index[static_cast<std::size_t>(s.index)];

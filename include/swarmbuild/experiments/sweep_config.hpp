@@ -104,6 +104,9 @@ namespace swarmbuild::experiments {
 /// the runs whose place in sweep order (point * runs + run, from 0) is I - 1 modulo K, so that
 /// every slice gets runs of every point.
 struct Shard {
+  /// The most slices (`--shard I/K`, a sweep.json's shard count): far more tasks than a job array
+  /// needs; `merge` sizes its tables by K, so it refuses a larger count before sizing them.
+  static constexpr int kMaxCount = 100'000;
   int index = 1;  ///< I, 1-based
   int count = 1;  ///< K
   /// False for a whole sweep (no --shard): its sweep.json records no shard.
