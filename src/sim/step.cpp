@@ -105,6 +105,11 @@ std::string workspace_problem(const Scenario& sc) {
   // caches and robots take at most half the free cells, so random placement stays quick
   const double room = free_workspace_cells(radius, keep_out.grown(-2)) / 2.0;
   const double wanted = static_cast<double>(sc.params.caches) + static_cast<double>(sc.params.robots);
+  if (wanted > room)
+    return fmt::format(
+        "caches: {} caches and {} robots do not fit in the workspace: the disc of radius {:.1f} round the target "
+        "holds room for {:.0f} (at most half its free cells); use fewer, or a larger --entry-radius",
+        sc.params.caches, sc.params.robots, radius, std::max(0.0, room));
   // caches stand farther out (clear of the target by three cells, robots by one): they need room
   // of their own there, or placing them would never end (the run fuzzer found a disc too small)
   const double cache_room = free_workspace_cells(radius, keep_out) / 2.0;
@@ -113,11 +118,6 @@ std::string workspace_problem(const Scenario& sc) {
         "caches: {} caches do not fit in the workspace: the disc of radius {:.1f} holds room for {:.0f} of them "
         "(at most half its free cells three cells clear of the targets); use fewer, or a larger --entry-radius",
         sc.params.caches, radius, std::max(0.0, cache_room));
-  if (wanted > room)
-    return fmt::format(
-        "caches: {} caches and {} robots do not fit in the workspace: the disc of radius {:.1f} round the target "
-        "holds room for {:.0f} (at most half its free cells); use fewer, or a larger --entry-radius",
-        sc.params.caches, sc.params.robots, radius, std::max(0.0, room));
   return {};
 }
 
