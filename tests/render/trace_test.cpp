@@ -221,15 +221,18 @@ render::Trace without_counts(render::Trace t) {
   return t;
 }
 
+/// The little-endian 32-bit number at `at` of trace file bytes.
+std::uint32_t u32_at(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(bytes[at + i])} << (8 * i);
+  return v;
+}
+
 /// `t` in format version 1 (before removals): the state bytes in the old layout, four sections.
 std::string version_one_bytes(const render::Trace& t) {
   const std::string v2 = render::encode_trace(without_counts(t));
   // the header and body of version 2, as written
-  const auto u32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(v2[at + i])} << (8 * i);
-    return v;
-  };
+  const auto u32 = [&](std::size_t at) { return u32_at(v2, at); };
   const std::uint32_t header_len = u32(12);
   nlohmann::json h = nlohmann::json::parse(v2.substr(16, header_len));
   const std::uint32_t raw_len = u32(16 + header_len);
@@ -370,17 +373,9 @@ int trace_file_version(const std::filesystem::path& path) {
   return bytes.size() < 12 ? -1 : static_cast<std::uint8_t>(bytes[8]) | static_cast<std::uint8_t>(bytes[9]) << 8;
 }
 
-// the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the
-// header checks, of every format version read (v1-*, v2-*: older ones; v4-*: a target taking over); after a change of
-// the format, record new ones with `swarmbuild run --trace` and keep the old
 /// `bytes` (a trace file) with its header JSON changed by `edit`.
 std::string with_header(const std::string& bytes, const std::function<void(nlohmann::json&)>& edit) {
-  const auto u32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(bytes[at + i])} << (8 * i);
-    return v;
-  };
-  const std::uint32_t len = u32(12);
+  const std::uint32_t len = u32_at(bytes, 12);
   nlohmann::json h = nlohmann::json::parse(bytes.substr(16, len));
   edit(h);
   const std::string header = h.dump();
@@ -458,6 +453,9 @@ TEST(Trace, ATargetThatTakesOverIsWrittenAsVersionFourAndReadBack) {
   refused([](nlohmann::json& h) { h["retargets"][0]["goal_blocks"] = 0; }, "a goal of nothing");
 }
 
+// the trace fuzzer's seeds (fuzz/corpus/trace/) are valid traces, so that it starts past the
+// header checks, of every format version read (v1-*, v2-*: older ones; v4-*: a target taking over); after a change of
+// the format, record new ones with `swarmbuild run --trace` and keep the old
 TEST(Trace, TheFuzzersSeedTracesDecodeAndPlay) {
   int seen = 0;
   std::set<int> versions;
