@@ -166,9 +166,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (pictures) std::filesystem::remove_all(dir);
   if (!r.problems.empty()) {
-    std::fprintf(stderr, "run_fuzz: %s, %d robots, seed %llu, %s: %zu problems, first: %s\n", p.algorithm.c_str(),
-                 p.robots, static_cast<unsigned long long>(p.seed), apart ? "disassembly" : "build", r.problems.size(),
-                 r.problems.front().c_str());
+    std::fprintf(stderr, "run_fuzz: %s, %d robots, seed %llu, %s: %zu problems, first: %s\nrun_fuzz: target %s, %s\n",
+                 p.algorithm.c_str(), p.robots, static_cast<unsigned long long>(p.seed),
+                 apart ? "disassembly" : "build", r.problems.size(), r.problems.front().c_str(),
+                 kind == 0   ? ("square " + std::to_string(t.square)).c_str()
+                 : kind == 1 ? ("a random shape of " + std::to_string(target.size()) + " cells").c_str()
+                             : ("unbounded, " + std::to_string(t.blocks) + " blocks").c_str(),
+                 world::canonical_text(p).c_str());
     std::abort();
   }
   return 0;

@@ -103,7 +103,7 @@ std::vector<std::string> check_invariants(const world::Scenario& sc, const world
   if (reached != cells.size())
     out.push_back(fmt::format("structure is not connected: {} of {} blocks reach the marker", reached, cells.size()));
   // no refused attachment
-  if (w.counters.refused_attachments > 0)
+  if (contiguity && w.counters.refused_attachments > 0)
     out.push_back(fmt::format("{} attachments broke the rule of Fig. 2", w.counters.refused_attachments));
   return out;
 }
@@ -122,6 +122,7 @@ void InvariantChecker::on_attach(const world::Scenario& sc, const world::World& 
 }
 
 void InvariantChecker::on_refused(const world::Scenario&, const world::World& w, world::RobotId r, Cell c) {
+  if (!contiguity_) return;  // a rule that does not promise it (the baseline)
   add(fmt::format("step {}: robot {} tried an illegal attachment at ({}, {})", w.step, r.value, c.x, c.y));
 }
 

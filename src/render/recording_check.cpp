@@ -92,7 +92,7 @@ RecordingResult check_recordings(const world::Scenario& sc, const RecordingCheck
   TerminalWatch watch(watch_file.get(), 1e12, false);
   // the segments' contiguity only where the rule promises it (not the baseline's control)
   experiments::InvariantChecker invariants(
-      1, algorithms::algorithm_named(sc.params.algorithm).keeps_segments_contiguous());
+      1, algorithms::algorithm_named(sc.params.algorithm).keeps_construction_invariants());
   std::vector<sim::Observer*> observers = {&trace, &series, &tape};
   if (watch_file.get() != nullptr) observers.push_back(&watch);
   // a target that takes over leaves blocks outside it until they are cleared (docs/reuse.md): the

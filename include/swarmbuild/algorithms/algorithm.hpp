@@ -79,10 +79,11 @@ class Algorithm {
   /// fenced square (Algorithm 1 cannot guarantee a shape, §4.1).
   [[nodiscard]] virtual bool builds_shapes() const { return true; }
   /// Its rules keep the placed blocks of every row and column segment of the target contiguous
-  /// (§4-§5: no gap can ever arise), so the construction invariants hold in full; a rule that
-  /// makes no such promise (the baseline, the control with no rules) is checked only for what
-  /// physics demands (Fig. 2, connectivity, the target).
-  [[nodiscard]] virtual bool keeps_segments_contiguous() const { return true; }
+  /// (§4-§5: no gap can ever arise) and never try an attachment Fig. 2 forbids, so the
+  /// construction invariants hold in full; a rule that makes no such promise (the baseline, the
+  /// control with no rules, whose robots act on what they sensed some steps before) is checked
+  /// only for what physics demands (connectivity, the target).
+  [[nodiscard]] virtual bool keeps_construction_invariants() const { return true; }
   /// Blocks keep per-side states (§5.1, Fig. 6), which pictures can draw.
   [[nodiscard]] virtual bool has_side_states() const { return false; }
 

@@ -12,8 +12,8 @@
 namespace swarmbuild::experiments {
 
 /// Every violation of the invariants in the world as it stands, one sentence each; without
-/// `contiguity`, the segments' contiguity is not asked (a rule that does not promise it:
-/// Algorithm::keeps_segments_contiguous).
+/// `contiguity`, neither the segments' contiguity nor the absence of refused attachments is
+/// asked (a rule that does not promise them: Algorithm::keeps_construction_invariants).
 [[nodiscard]] std::vector<std::string> check_invariants(const world::Scenario& sc, const world::World& w,
                                                         bool contiguity = true);
 

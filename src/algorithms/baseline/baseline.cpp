@@ -41,7 +41,7 @@ class Baseline final : public Algorithm {
   }
   [[nodiscard]] bool senses_target() const override { return true; }
   // no rule but Fig. 2's: gaps arise, which is the point of the control
-  [[nodiscard]] bool keeps_segments_contiguous() const override { return false; }
+  [[nodiscard]] bool keeps_construction_invariants() const override { return false; }
 
   [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
     const LocalView& view = turn.view;
