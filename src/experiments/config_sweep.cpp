@@ -119,7 +119,7 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
   manifest["program"] = "swarmbuild";
   manifest["version"] = version;
   // the commit the program was built from, as `run --json` records it (git_commit)
-  manifest["commit"] = std::string(git_commit());
+  manifest["git_commit"] = std::string(git_commit());
   manifest["config"] = cfg.resolved;
   manifest["seeds"] = seeds;
   manifest["seed_rule"] =

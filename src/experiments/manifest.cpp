@@ -19,7 +19,7 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
   manifest["program"] = "swarmbuild";
   manifest["version"] = version;
   // the commit the program was built from, as `run --json` records it (git_commit)
-  manifest["commit"] = std::string(git_commit());
+  manifest["git_commit"] = std::string(git_commit());
   manifest["conditions"] = conditions;
   const std::string path = manifest_path(out);
   std::error_code ec;

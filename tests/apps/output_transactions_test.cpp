@@ -243,9 +243,9 @@ TEST_F(OutputTransactionTest, SweepAndFaultsRecordTheCommitTheyWereBuiltFrom) {
   ASSERT_NE(at, std::string::npos) << j.out;
   const std::string commit = j.out.substr(at + 14, j.out.find('\n', at) - at - 14);
   const std::string value = commit.substr(0, commit.find_last_not_of(',') + 1);
-  EXPECT_NE(read_file(dir_ / "S" / "sweep.json").find("\"commit\": " + value), std::string::npos) << value;
+  EXPECT_NE(read_file(dir_ / "S" / "sweep.json").find("\"git_commit\": " + value), std::string::npos) << value;
   ASSERT_EQ(run("faults --out F --runs 1 --no-plots --quiet").status, 0);
-  EXPECT_NE(read_file(dir_ / "F" / "manifest.json").find("\"commit\":"), std::string::npos);
+  EXPECT_NE(read_file(dir_ / "F" / "manifest.json").find("\"git_commit\":"), std::string::npos);
 }
 
 }  // namespace
