@@ -129,10 +129,13 @@ void expect_true_recordings(const std::vector<const Feature*>& fs, const std::st
 
 TEST(RecordingCombinations, EveryRecorderAgreesWithTheWorldUnderEachFeature) {
   int ran = 0, refused = 0;
-  for (const char* algorithm : {"communicative", "inert"})
+  for (const char* algorithm : {"communicative", "inert"}) {
+    // a plain build first, then each feature
+    expect_true_recordings({}, algorithm, true, ran, refused);
     for (const Feature& f : features()) expect_true_recordings({&f}, algorithm, true, ran, refused);
+  }
   std::printf("[ measure ] single features: %d runs checked, %d combinations refused with a reason\n", ran, refused);
-  EXPECT_GE(ran, 14);
+  EXPECT_GE(ran, 16);
 }
 
 TEST(RecordingCombinations, EveryRecorderAgreesWithTheWorldUnderEveryPairOfFeatures) {
