@@ -63,11 +63,12 @@ bool is_disassembly(const std::vector<const Feature*>& fs) {
 }
 
 /// The scenario of `fs` on `algorithm`, or the reason the combination is refused.
-std::string build(const std::vector<const Feature*>& fs, const std::string& algorithm, world::Scenario& sc) {
+std::string build(const std::vector<const Feature*>& fs, const std::string& algorithm, std::uint64_t seed,
+                  world::Scenario& sc) {
   world::Params p;
   p.algorithm = algorithm;
   p.robots = 8;
-  p.seed = 5;
+  p.seed = seed;
   p.max_steps = 1500;
   p.stall_steps = 600;
   sim::TargetSpec t;
@@ -106,10 +107,10 @@ std::string describe(const std::vector<const Feature*>& fs, const std::string& a
 }
 
 void expect_true_recordings(const std::vector<const Feature*>& fs, const std::string& algorithm, bool pictures,
-                            int& ran, int& refused) {
+                            int& ran, int& refused, std::uint64_t seed = 5) {
   world::Scenario sc;
-  const std::string what = describe(fs, algorithm);
-  if (const std::string why = build(fs, algorithm, sc); !why.empty()) {
+  const std::string what = describe(fs, algorithm) + " (seed " + std::to_string(seed) + ")";
+  if (const std::string why = build(fs, algorithm, seed, sc); !why.empty()) {
     // a refused combination says why, in words
     EXPECT_GT(why.size(), 10U) << what;
     ++refused;
@@ -144,9 +145,10 @@ TEST(RecordingCombinations, EveryRecorderAgreesWithTheWorldUnderEveryPairOfFeatu
   for (const char* algorithm : {"communicative", "inert"})
     for (std::size_t i = 0; i < fs.size(); ++i)
       for (std::size_t j = i + 1; j < fs.size(); ++j)
-        expect_true_recordings({&fs[i], &fs[j]}, algorithm, false, ran, refused);
+        for (const std::uint64_t seed : {5ULL, 6ULL, 7ULL})
+          expect_true_recordings({&fs[i], &fs[j]}, algorithm, false, ran, refused, seed);
   std::printf("[ measure ] pairs of features: %d runs checked, %d combinations refused with a reason\n", ran, refused);
-  EXPECT_GE(ran, 60);
+  EXPECT_GE(ran, 180);
 }
 
 }  // namespace
