@@ -131,12 +131,26 @@ int draw_figures(const char* name, const std::string& out, bool no_plots) {
 
 }  // namespace
 
+/// What stands at a results file of an --out folder: nothing (or an empty file), results, or
+/// something that is not a regular file (a FIFO, a device, a folder), which neither --resume nor
+/// --force may use (reading or writing it could wait for ever).
+enum class OutFile { free, results, strange };
+OutFile out_file(const fs::path& file) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (ec || !fs::exists(st)) return OutFile::free;
+  if (!fs::is_regular_file(st)) return OutFile::strange;
+  const std::uintmax_t size = fs::file_size(file, ec);
+  return !ec && size > 0 ? OutFile::results : OutFile::free;
+}
+
 /// An --out folder that already holds a batch command's results (`marker`, not empty) is not
 /// reused without --resume or --force; the message says so, as sweep's does. "" when it may be used.
 std::string out_dir_taken(const std::string& out, const char* marker, const char* what, bool resume, bool force) {
-  std::error_code ec;
   const fs::path file = fs::path(out) / marker;
-  if (resume || force || !fs::exists(file, ec) || fs::file_size(file, ec) == 0) return {};
+  const OutFile there = out_file(file);
+  if (there == OutFile::strange && !resume) return "--out: " + file.string() + ": cannot write: not a regular file";
+  if (resume || force || there == OutFile::free) return {};
   return "--out: " + out + " already holds " + what + " (" + marker +
          "); --resume finishes those runs (same options), --force replaces them";
 }
@@ -487,9 +501,12 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
   if (c.out.empty()) return fail("sweep: --out DIR is required (or --dry-run)");
   // another sweep's results are not replaced without a word
   {
-    std::error_code ec;
     const fs::path csv = fs::path(c.out) / "results.csv";
-    if (!c.resume && !c.force && fs::exists(csv, ec) && fs::file_size(csv, ec) > 0)
+    const OutFile there = out_file(csv);
+    // (a resumed sweep reads it, and its reader says so)
+    if (there == OutFile::strange && !c.resume)
+      return fail("--out: " + csv.string() + ": cannot write: not a regular file");
+    if (!c.resume && !c.force && there == OutFile::results)
       return fail("--out: " + c.out +
                   " already holds a sweep's results (results.csv); --resume finishes that sweep "
                   "(same config), --force replaces it");
@@ -552,9 +569,10 @@ int command_sweep(const SweepCliOptions& c, const ClusterFactory& start_cluster)
 
 int command_merge(const MergeCliOptions& c) {
   {
-    std::error_code ec;
     const fs::path csv = fs::path(c.out) / "results.csv";
-    if (!c.force && fs::exists(csv, ec) && fs::file_size(csv, ec) > 0)
+    const OutFile there = out_file(csv);
+    if (there == OutFile::strange) return fail("merge: " + csv.string() + ": cannot write: not a regular file");
+    if (!c.force && there == OutFile::results)
       return fail("merge: " + c.out + " already holds a sweep's results (results.csv); --force replaces them");
   }
   std::string error;

@@ -161,4 +161,22 @@ TEST_F(Bounds, AResumedSweepReadsOnlyRegularFiles) {
   fs::resize_file(dir_ / "o" / "results.csv", csv.size());
 }
 
+// a FIFO where a results table would be written: refused at once, not taken for results (nor
+// written into, which would wait for a reader), with or without --force
+TEST_F(Bounds, AResultsFileThatIsAFifoIsRefusedNotTakenForResults) {
+  write("grid.toml", "runs = 1\nseed = 3\n[target]\nsquare = 4\n");
+  fs::create_directories(dir_ / "o");
+  make_fifo(dir_ / "o" / "results.csv");
+  make_shards();
+  for (const std::string force : {"", " --force"}) {
+    expect_one_line_error(run("sweep grid.toml --out o --quiet" + force, 10),
+                          "results.csv: cannot write: not a regular file");
+    expect_one_line_error(run("merge o s1 s2" + force, 10), "results.csv: cannot write: not a regular file");
+  }
+  fs::create_directories(dir_ / "f");
+  make_fifo(dir_ / "f" / "manifest.json");
+  expect_one_line_error(run("faults --out f --runs 1 --no-plots --quiet", 10),
+                        "manifest.json: cannot write: not a regular file");
+}
+
 }  // namespace
