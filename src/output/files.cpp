@@ -286,6 +286,12 @@ Transaction::~Transaction() {
     if (!f.tmp.empty()) ::unlink(f.tmp.c_str());
     unregister_temp(f.slot);
   }
+  // and the folders made for them, innermost first, if nothing else went into them
+  if (!committed_)
+    for (auto it = folders_.rbegin(); it != folders_.rend(); ++it) {
+      std::error_code ec;
+      if (fs::is_empty(*it, ec) && !ec) fs::remove(*it, ec);
+    }
 }
 
 Transaction* Transaction::current() { return current_transaction; }

@@ -108,8 +108,12 @@ std::vector<Frame> frames_at(const Trace& t, const std::vector<std::int64_t>& st
 void write_snapshots(const Trace& t, const RenderOptions& o, const std::vector<std::int64_t>& steps) {
   const ImageStyle style = style_for(t, o, "--snapshots");
   std::error_code ec;
+  const bool existed = fs::exists(o.snapshots_dir, ec);
   fs::create_directories(o.snapshots_dir, ec);
   if (ec) bad("--snapshots: " + o.snapshots_dir + ": cannot create: " + ec.message());
+  // a folder made for this command goes again if the command fails
+  if (!existed && output::Transaction::current() != nullptr)
+    output::Transaction::current()->made_folder(o.snapshots_dir);
   TracePlayer player(t);
   for (const std::int64_t s : steps) {
     player.seek(s);

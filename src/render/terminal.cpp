@@ -27,7 +27,8 @@ std::string terminal_frame(const world::Scenario& sc, const world::World& w, boo
   out.reserve(static_cast<std::size_t>((b.width() * (color ? 12 : 1) + 1) * b.height() + 128));
   const char* reset = color ? "\x1b[0m" : "";
   std::int64_t carrying = 0;
-  for (const world::Robot& r : w.robots) carrying += r.carrying ? 1 : 0;
+  // working robots holding a block, as the series' robots_carrying counts them (not idle ones)
+  for (const world::Robot& r : w.robots) carrying += r.carrying && r.phase != world::RobotPhase::idle ? 1 : 0;
   for (std::int32_t y = b.max.y; y >= b.min.y; --y) {
     for (std::int32_t x = b.min.x; x <= b.max.x; ++x) {
       const Cell c{x, y};

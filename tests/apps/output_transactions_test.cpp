@@ -49,6 +49,19 @@ TEST_F(OutputTransactionTest, AFailedRunCreatesNoneOfItsNewFiles) {
   EXPECT_EQ(temporaries_in(dir_), 0);
 }
 
+TEST_F(OutputTransactionTest, AFailedRunLeavesNoSnapshotFolderItMade) {
+  fs::create_symlink("/dev/full", dir_ / "series.csv");
+  const CommandResult r = run("run --square 5 --robots 3 --snapshots snaps --series series.csv");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "snaps"));
+  // a folder that was there before stays, with what it held
+  fs::create_directories(dir_ / "keep");
+  write("keep/mine.txt", "mine\n");
+  EXPECT_EQ(run("run --square 5 --robots 3 --snapshots keep --series series.csv").status, 2);
+  EXPECT_EQ(read_file(dir_ / "keep" / "mine.txt"), "mine\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "keep"), fs::directory_iterator()), 1);
+}
+
 TEST_F(OutputTransactionTest, ARewrittenFileKeepsItsOwnerGroupAndMode) {
   if (::geteuid() != 0) GTEST_SKIP() << "only root can give a file to another user";
   const fs::path json = write("out.json", "old\n");

@@ -98,6 +98,9 @@ class Transaction {
   void stage(const std::string& path, std::string_view content);
   /// The transaction of this thread that stages, or null.
   [[nodiscard]] static Transaction* current();
+  /// Records a folder created for this transaction's outputs (a --snapshots DIR): removed, if
+  /// empty, when the transaction ends without committing, so a failed command leaves none behind.
+  void made_folder(const std::string& path) { folders_.push_back(path); }
 
  private:
   friend class TempFile;
@@ -116,6 +119,7 @@ class Transaction {
   void adopt(Staged staged) { files_.push_back(std::move(staged)); }
   std::vector<Staged> files_;
   std::vector<Held> streams_;
+  std::vector<std::string> folders_;
   bool committed_ = false;
   Transaction* outer_ = nullptr;
 };
