@@ -91,6 +91,15 @@ Kind kind_of(const fs::path& p, mode_t& mode) {
   return Kind::other;
 }
 
+/// An output at `real` is a stream to write straight to (a device, a FIFO); false for a regular
+/// file or none yet, which is replaced; anything else cannot be written (throws, naming `path`).
+bool is_stream(const fs::path& real, const std::string& path) {
+  mode_t mode = 0;
+  const Kind kind = kind_of(real, mode);
+  if (kind == Kind::other) fail(path, "not a regular file, a device or a FIFO");
+  return kind == Kind::stream;
+}
+
 void close_checked(int fd, const std::string& path) {
   if (::close(fd) != 0) fail(path, std::strerror(errno));
 }
@@ -304,16 +313,9 @@ void Transaction::stage(const std::string& path, std::string_view content) {
     streams_.push_back(Held{path, {}, r.fd, std::string(content)});
     return;
   }
-  mode_t mode = 0;
-  switch (kind_of(r.real, mode)) {
-    case Kind::stream:
-      streams_.push_back(Held{path, r.real.string(), -1, std::string(content)});
-      return;
-    case Kind::other:
-      fail(path, "not a regular file, a device or a FIFO");
-    case Kind::none:
-    case Kind::regular:
-      break;
+  if (is_stream(r.real, path)) {
+    streams_.push_back(Held{path, r.real.string(), -1, std::string(content)});
+    return;
   }
   Staged f{path, r.real.string(), {}, -1};
   const int fd = make_temp(r.real, "", path, f.tmp, f.slot);
@@ -454,17 +456,10 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     write_descriptor(r.fd, content, path);
     return;
   }
-  mode_t mode = 0;
-  switch (kind_of(r.real, mode)) {
-    case Kind::stream:
-      // a device or a FIFO: write to it, never replace it
-      write_stream(r.real, content, path);
-      return;
-    case Kind::other:
-      fail(path, "not a regular file, a device or a FIFO");
-    case Kind::none:
-    case Kind::regular:
-      break;
+  if (is_stream(r.real, path)) {
+    // a device or a FIFO: write to it, never replace it
+    write_stream(r.real, content, path);
+    return;
   }
   TempFile tmp(path, "");
   write_all(tmp.fd(), content, path);
