@@ -139,6 +139,8 @@ test('a target that takes over is drawn from its frame on, and the counter count
   // at the end: the bar built, the square's corner never to be built (black), out of 27
   await api(page, () => window.swarmbuild.seek(window.swarmbuild.frames - 1));
   assert.equal(await page.textContent('#c-blocks'), '27 / 27');
+  // a completed run's robots are idle: none counts as carrying, as in `replay --series`
+  assert.equal(await page.textContent('#c-carrying'), '0');
   assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 4)), [0, 0, 0]);
   assert.deepEqual(await api(page, () => window.swarmbuild.pixelAt(4, 0)), [255, 255, 255]);
   assert.match(await page.textContent('#title'), /square 9 then .*bar\.txt at 150/);

@@ -38,10 +38,10 @@ struct Frame {
   std::vector<std::array<world::SideState, 4>> sides;
   /// Sites where a robot could attach now (Fig. 11's "available sites").
   std::int32_t available_sites = 0;
-  /// Robots holding a block.
+  /// Working robots holding a block (not idle ones), as the series' robots_carrying counts them.
   [[nodiscard]] std::int64_t carrying() const {
     std::int64_t n = 0;
-    for (const RobotMark& r : robots) n += r.carrying ? 1 : 0;
+    for (const RobotMark& r : robots) n += r.carrying && r.phase != world::RobotPhase::idle ? 1 : 0;
     return n;
   }
 };
