@@ -68,7 +68,6 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   removed_.clear();
   reshaped_ = false;
   was_repairing_ = false;
-  last_blocks_ = 0;
   last_sides_.clear();
   touched_.clear();
   touched_mark_.clear();
@@ -162,11 +161,11 @@ Trace TraceRecorder::finish(const std::string& name, const nlohmann::json& summa
 }
 
 void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& w) {
-  // a repair relearns side states (and so sites) by fiat (§7.2): while one is under way, or just
-  // ended, the frame is looked at afresh
-  const bool changed =
-      trace_.frames == 0 || reshaped_ || was_repairing_ || w.repairing() || counters_moved(w.counters, last_counters_);
-  const std::size_t first_new = last_blocks_;
+  // the first frame, a removal, a new target or a repair (§7.2 relearns side states, and so
+  // sites, by fiat) under way or just ended: the frame is looked at afresh, everywhere
+  const bool afresh = trace_.frames == 0 || reshaped_ || was_repairing_ || w.repairing();
+  const bool changed = afresh || counters_moved(w.counters, last_counters_);
+  const std::size_t first_new = trace_.blocks.size();
   record_robots(w);
   record_blocks(w);
   // blocks removed this step leave the picture from this frame on (trace blocks are world ids)
@@ -175,7 +174,7 @@ void TraceRecorder::record_frame(const world::Scenario& sc, const world::World& 
     trace_.has_removals = true;
   }
   removed_.clear();
-  if (trace_.has_sides) record_sides(sc, w, first_new, changed);
+  if (trace_.has_sides) record_sides(sc, w, first_new, changed, afresh);
   record_sites(sc, w, changed);
   record_counts(w);
   last_counters_ = w.counters;
@@ -232,20 +231,17 @@ void TraceRecorder::record_blocks(const world::World& w) {
     }
   }
   attached_.clear();
-  last_blocks_ = trace_.blocks.size();
 }
 
-void TraceRecorder::record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new,
-                                 bool changed) {
+void TraceRecorder::record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new, bool changed,
+                                 bool afresh) {
   // by block id: removed blocks keep their ids, so there are as many as were ever placed
   const std::size_t ids = trace_.blocks.size();
   last_sides_.resize(ids, {kUnrecorded, kUnrecorded, kUnrecorded, kUnrecorded});
   touched_mark_.resize(ids, 0);
-  // messages delivered at once may have run anywhere along the rows; a removal, a new target
-  // and a repair relearn sides where they will (§7.2, docs/reuse.md): then look at every block
-  const bool everywhere =
-      trace_.frames == 0 || (sc.params.message_delay <= 0 && changed) || reshaped_ || was_repairing_ || w.repairing();
-  if (everywhere) {
+  // messages delivered at once may have run anywhere along the rows: then look at every block,
+  // as in a frame looked at afresh
+  if (afresh || (sc.params.message_delay <= 0 && changed)) {
     for (std::uint32_t b = 0; b < ids; ++b)
       if (!w.removed(world::BlockId{b})) diff_side(w, b);
     for (const std::uint32_t b : touched_) touched_mark_[b] = 0;

@@ -40,7 +40,7 @@ class TraceRecorder final : public sim::Observer {
   void record_frame(const world::Scenario& sc, const world::World& w);
   void record_robots(const world::World& w);
   void record_blocks(const world::World& w);
-  void record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new, bool changed);
+  void record_sides(const world::Scenario& sc, const world::World& w, std::size_t first_new, bool changed, bool afresh);
   /// The target the run builds now (the first, or the last that took over).
   [[nodiscard]] const shape::Shape& target() const;
   /// Every empty cell of the target now that touches the structure, as the frontier.
@@ -71,7 +71,6 @@ class TraceRecorder final : public sim::Observer {
   bool reshaped_ = false;
   /// The world was repairing at the last frame (§7.2 relearns side states by fiat).
   bool was_repairing_ = false;
-  std::size_t last_blocks_ = 0;
   /// Side states as last recorded (0xff: not yet recorded).
   std::vector<std::array<std::uint8_t, 4>> last_sides_;
   /// Blocks whose sides may have changed this step, and those messages were travelling to.
