@@ -61,7 +61,7 @@ py::array_t<bool> grid3(F&& has) {
   return a;
 }
 
-class PythonRule final : public algorithms::Algorithm {
+class PythonRule final : public algorithms::Algorithm, public algorithms::BlockRule, public algorithms::LocalSites {
  public:
   explicit PythonRule(bool communicative)
       : communicative_(communicative),
@@ -74,6 +74,10 @@ class PythonRule final : public algorithms::Algorithm {
     return communicative_ ? "A robot rule in Python (swarmbuild.World(controller=f)) with communicative blocks: the "
                             "blocks run Algorithm 2's messages and answer; the rule decides"
                           : "A robot rule in Python (swarmbuild.World(controller=f)) with blocks that say nothing";
+  }
+  [[nodiscard]] const algorithms::BlockRule* blocks() const override { return communicative_ ? this : nullptr; }
+  [[nodiscard]] const algorithms::LocalSites* local_sites() const override {
+    return base_.local_sites() != nullptr ? this : nullptr;
   }
   [[nodiscard]] bool has_side_states() const override { return communicative_; }
 
@@ -130,10 +134,10 @@ class PythonRule final : public algorithms::Algorithm {
 
   // the blocks: Algorithm 2's, or none
   void on_attached(const Scenario& sc, World& w, world::BlockId b) const override {
-    if (communicative_) base_.on_attached(sc, w, b);
+    if (communicative_) base_.blocks()->on_attached(sc, w, b);
   }
   void deliver(const Scenario& sc, World& w) const override {
-    if (communicative_) base_.deliver(sc, w);
+    if (communicative_) base_.blocks()->deliver(sc, w);
   }
 
   // Fig. 11's sites: where the blocks would grant an attachment, or (blocks that say nothing)
@@ -141,12 +145,11 @@ class PythonRule final : public algorithms::Algorithm {
   [[nodiscard]] std::vector<lattice::Cell> sites(const Scenario& sc, const World& w) const override {
     return base_.sites(sc, w);
   }
-  [[nodiscard]] bool sites_are_local() const override { return base_.sites_are_local(); }
   [[nodiscard]] bool is_site(const Scenario& sc, const World& w, lattice::Cell c) const override {
-    return base_.is_site(sc, w, c);
+    return base_.local_sites()->is_site(sc, w, c);
   }
   [[nodiscard]] bool confirm_site(const Scenario& sc, World& w, lattice::Cell site) const override {
-    return base_.confirm_site(sc, w, site);
+    return communicative_ ? base_.blocks()->confirm_site(sc, w, site) : true;
   }
   [[nodiscard]] bool may_progress(const Scenario& sc, const World& w) const override {
     return base_.may_progress(sc, w);

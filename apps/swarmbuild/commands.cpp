@@ -211,7 +211,7 @@ void check_run_outputs(const RunOptions& o, const std::string& shape, const std:
   distinct.emplace_back("--snapshots", o.render.snapshots_dir);
   output::check_distinct(distinct);
   // a structure taken apart shows no side states
-  render::check_outputs(o.render, alg.has_side_states() && !o.disassemble);
+  render::check_outputs(o.render, algorithms::has_side_states(alg) && !o.disassemble);
 }
 
 /// The one-line report of a run (not with --quiet or --json -).

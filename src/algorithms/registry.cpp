@@ -44,6 +44,8 @@ const char* to_string(Action a) {
       return "leave";
     case Action::remove:
       return "remove";
+    case Action::leave_to_remove:
+      return "leave_to_remove";
   }
   return "?";
 }

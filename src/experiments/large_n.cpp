@@ -19,6 +19,7 @@ std::vector<LargeNStep> large_n_growth(const std::string& algorithm, std::int64_
   p.message_delay = 0;
   const world::Scenario sc = sim::unbounded_scenario(max_blocks, p);
   const algorithms::Algorithm& alg = algorithms::algorithm_named(algorithm);
+  const algorithms::BlockRule* blocks = alg.blocks();
   world::World w = sim::make_world(sc, alg);
   if (observer) observer->on_start(sc, w);
   std::vector<LargeNStep> out;
@@ -35,9 +36,9 @@ std::vector<LargeNStep> large_n_growth(const std::string& algorithm, std::int64_
     s.sites = static_cast<std::int64_t>(sites.size());
     for (const Cell c : sites) {
       if (!sim::attachment_legal(w, c)) continue;
-      if (!alg.confirm_site(sc, w, c)) continue;
+      if (blocks != nullptr && !blocks->confirm_site(sc, w, c)) continue;
       const world::BlockId b = w.add_block(c);
-      alg.on_attached(sc, w, b);
+      if (blocks != nullptr) blocks->on_attached(sc, w, b);
       ++s.attached;
       if (observer) observer->on_attach(sc, w, world::RobotId{}, c);
     }

@@ -248,6 +248,7 @@ std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::sp
       w.put_robot(world::RobotId{0}, contact);
       robot.origin = entry;
       robot.phase = world::RobotPhase::approach;
+      w.memory.clear(0);  // it sets out afresh, as the engine's robots do
       robot.carrying = true;
       robot.stuck = 0;
       robot.wall_mode = false;

@@ -14,7 +14,7 @@ WorldFrame FrameTape::capture(const world::Scenario& sc, const world::World& w) 
   WorldFrame f;
   f.step = w.step;
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
-  const bool sides = alg.has_side_states() && !sc.disassemble;
+  const bool sides = algorithms::has_side_states(alg) && !sc.disassemble;
   for (std::uint32_t b = 0; b < w.block_cells().size(); ++b) {
     if (w.removed(world::BlockId{b})) continue;
     f.blocks.emplace_back(b, w.block_cells()[b]);

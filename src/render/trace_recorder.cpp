@@ -60,7 +60,7 @@ void TraceRecorder::on_start(const world::Scenario& sc, const world::World& w) {
   trace_.goal_blocks = sc.goal_blocks();
   alg_ = &algorithms::algorithm_named(sc.params.algorithm);
   // a structure taken apart has no side states to show (the blocks never built it)
-  trace_.has_sides = alg_->has_side_states() && !sc.disassemble;
+  trace_.has_sides = algorithms::has_side_states(*alg_) && !sc.disassemble;
   trace_.info["params"] = params_json(sc);
   last_robots_.assign(w.robots.size(), RobotMark{});
   before_last_robots_ = last_robots_;
@@ -297,9 +297,9 @@ void TraceRecorder::record_sites(const world::Scenario& sc, const world::World& 
   }
   std::int32_t n = 0;
   const algorithms::Algorithm& alg = *alg_;
-  if (alg.sites_are_local()) {
+  if (const algorithms::LocalSites* local = alg.local_sites()) {
     // a site is a property of its own cell (Algorithm 2: every adjacent block would grant it)
-    for (const Cell site : frontier_) n += alg.is_site(sc, w, site) ? 1 : 0;
+    for (const Cell site : frontier_) n += local->is_site(sc, w, site) ? 1 : 0;
   } else {
     n = static_cast<std::int32_t>(alg.sites(sc, w).size());
   }

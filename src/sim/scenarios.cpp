@@ -54,7 +54,7 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   if (t.blocks > 0 && p.caches > 0)
     return "caches: caches need a finite target (square or shape); unbounded growth (blocks) would engulf them";
   if (!p.replace.empty()) {
-    if (!alg->repairs())
+    if (alg->repair() == nullptr)
       return "replace: algorithm " + p.algorithm +
              " cannot replace a block; error correction needs communicative blocks (§7.2: with inert blocks there is "
              "no straightforward way)";
@@ -62,7 +62,7 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
     if (p.literal_rules) return "replace: error correction keeps the segment-scoped rules; drop literal_rules";
   }
   if (!p.then_shape.empty()) {
-    if (!alg->reuses())
+    if (alg->reuse() == nullptr)
       return "then_shape: algorithm " + p.algorithm +
              " cannot take a structure over for another shape; reuse needs communicative blocks (docs/reuse.md)";
     if (t.blocks > 0) return "then_shape: reuse needs a finite first target (square or shape), not blocks N";
@@ -72,7 +72,7 @@ std::string combination_problem(const TargetSpec& t, const world::Params& p) {
   }
   // a silent block is replaced through error correction (docs/faults.md, "Silent blocks")
   if (p.block_failure_rate > 0.0) {
-    if (!alg->repairs())
+    if (alg->repair() == nullptr)
       return "block_failure_rate: algorithm " + p.algorithm +
              " cannot replace a silent block; error correction needs communicative blocks (§7.2: with inert blocks "
              "there is no straightforward way)";
@@ -92,7 +92,7 @@ std::string disassembly_problem(const TargetSpec& t, const world::Params& p) {
   if (t.given() != 1 || t.blocks > 0) return "give exactly one structure to take apart: square N or a shape file";
   const algorithms::Algorithm* alg = algorithms::find_algorithm(p.algorithm);
   if (alg == nullptr) return algorithms::algorithm_problem(p.algorithm);
-  if (!alg->disassembles())
+  if (alg->disassembly() == nullptr)
     return "algorithm " + p.algorithm + ": its robots cannot take a structure apart; use communicative or inert";
   // every fault of §8 is modelled (docs/disassembly.md): a failing robot lets go of the block it
   // pulls, and late or lost messages leave the pins safe

@@ -148,7 +148,7 @@ World make_world(const Scenario& sc, const Algorithm& alg, std::int64_t layers_f
   if (sc.target.bounded()) w.reserve_blocks(static_cast<std::size_t>(std::max<std::int64_t>(1, sc.goal_blocks())));
   // the marker is the seed block of the structure
   const world::BlockId marker = w.add_block(Cell{0, 0});
-  alg.on_attached(sc, w, marker);
+  if (const auto* blocks = alg.blocks()) blocks->on_attached(sc, w, marker);
   // a disassembly starts from the completed structure (§7.1)
   if (sc.disassemble)
     for (const Cell c : sc.target.cells())
@@ -196,7 +196,7 @@ void step(const Scenario& sc, const Algorithm& alg, World& w, std::span<Observer
   if (w.reuse.next_step >= 0 && w.step >= w.reuse.next_step && w.reuse.stage < sc.then.size()) {
     const std::size_t i = w.reuse.stage++;
     w.reuse.next_step = i + 1 < sc.then.size() ? sc.then_steps[i + 1] : -1;
-    alg.on_target_changed(sc.then[i], w);
+    if (const auto* reuse = alg.reuse()) reuse->on_target_changed(sc.then[i], w);
     for (Observer* o : observers) o->on_target_changed(sc.then[i], w);
   }
   alg.step(current(sc, w), w, observers);

@@ -184,14 +184,14 @@ const std::vector<Cell> kFig12 = {{0, 0}, {1, 0}, {2, 0}, {1, 1}, {2, 1}, {3, 1}
 
 /// A controller without the coordination of §7.1: it removes any block that meets the criteria
 /// when it decides, and never looks again.
-class Naive final : public algorithms::Algorithm {
+class Naive final : public algorithms::Algorithm, public algorithms::Disassembly {
  public:
   [[nodiscard]] std::string_view name() const override { return "naive-removal"; }
   [[nodiscard]] std::string_view description() const override { return "test only"; }
   [[nodiscard]] algorithms::Action at_perimeter(algorithms::RobotTurn&) const override {
     return algorithms::Action::follow;
   }
-  [[nodiscard]] bool disassembles() const override { return true; }
+  [[nodiscard]] const algorithms::Disassembly* disassembly() const override { return this; }
   [[nodiscard]] algorithms::Action at_perimeter_empty(algorithms::RobotTurn& turn) const override {
     for (const Dir d : lattice::kAllDirs) {
       if (!turn.view.block(d)) continue;

@@ -7,6 +7,7 @@
 
 #include "support/test_support.hpp"
 #include "swarmbuild/algorithms/baseline.hpp"
+#include "swarmbuild/algorithms/inert.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/invariants.hpp"
 #include "swarmbuild/experiments/run.hpp"
@@ -22,7 +23,14 @@ TEST(Registry, ListsTheBuiltInAlgorithmsInOrder) {
   EXPECT_EQ(all[2]->name(), "baseline");
   EXPECT_EQ(find_algorithm("inert"), all[1]);
   EXPECT_EQ(find_algorithm("lazy"), nullptr);
-  EXPECT_TRUE(all[0]->has_side_states());
+  EXPECT_TRUE(has_side_states(*all[0]));
+  EXPECT_FALSE(has_side_states(*all[1]));
+  EXPECT_NE(all[0]->repair(), nullptr);
+  EXPECT_EQ(all[1]->repair(), nullptr);
+  EXPECT_NE(all[1]->disassembly(), nullptr);
+  EXPECT_EQ(all[2]->disassembly(), nullptr);
+  EXPECT_EQ(all[1]->robot_memory(), memory_layout<inert::Memory>());
+  EXPECT_EQ(all[0]->robot_memory().size, 0U);
   EXPECT_FALSE(all[1]->builds_shapes());
   EXPECT_TRUE(all[1]->senses_target());
 }
@@ -48,11 +56,16 @@ class Forwarding : public Algorithm {
   [[nodiscard]] std::string_view description() const override { return "forwards to a built-in algorithm"; }
   [[nodiscard]] bool senses_target() const override { return inner_.senses_target(); }
   [[nodiscard]] bool builds_shapes() const override { return inner_.builds_shapes(); }
-  [[nodiscard]] bool has_side_states() const override { return inner_.has_side_states(); }
+  [[nodiscard]] MemoryLayout robot_memory() const override { return inner_.robot_memory(); }
   [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override { return inner_.at_perimeter(turn); }
   void signal_attach(const Scenario& sc, World& w, const Robot& r) const override { inner_.signal_attach(sc, w, r); }
-  void on_attached(const Scenario& sc, World& w, BlockId b) const override { inner_.on_attached(sc, w, b); }
-  void deliver(const Scenario& sc, World& w) const override { inner_.deliver(sc, w); }
+  // the inner algorithm's capabilities, handed out as they are (a capability need not be
+  // implemented by the algorithm object itself)
+  [[nodiscard]] const BlockRule* blocks() const override { return inner_.blocks(); }
+  [[nodiscard]] const Disassembly* disassembly() const override { return inner_.disassembly(); }
+  [[nodiscard]] const Repair* repair() const override { return inner_.repair(); }
+  [[nodiscard]] const Reuse* reuse() const override { return inner_.reuse(); }
+  [[nodiscard]] const LocalSites* local_sites() const override { return inner_.local_sites(); }
   [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
     return inner_.sites(sc, w);
   }
@@ -65,13 +78,21 @@ class Forwarding : public Algorithm {
   std::string name_;
 };
 
-/// Attaches at every perimeter cell, whatever Fig. 2 says: the world must refuse.
+/// Attaches at every perimeter cell, whatever Fig. 2 says: the world must refuse. It tries each
+/// cell once, remembering in its robots' memory where it last tried.
 class Reckless final : public Algorithm {
  public:
+  struct Memory {
+    std::int64_t tried_at = 0;  ///< one more than perimeter_moves at the last try
+  };
   [[nodiscard]] std::string_view name() const override { return "test-reckless"; }
   [[nodiscard]] std::string_view description() const override { return "attaches everywhere"; }
+  [[nodiscard]] MemoryLayout robot_memory() const override { return memory_layout<Memory>(); }
   [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
-    return turn.robot.evaluated_here ? Action::follow : Action::attach;
+    Memory& m = turn.memory<Memory>();
+    if (m.tried_at == turn.robot.perimeter_moves + 1) return Action::follow;
+    m.tried_at = turn.robot.perimeter_moves + 1;
+    return Action::attach;
   }
   [[nodiscard]] std::vector<Cell> sites(const Scenario&, const World&) const override { return {}; }
 };

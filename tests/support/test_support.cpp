@@ -62,7 +62,7 @@ world::World bare_world(const world::Scenario& sc) {
 
 world::BlockId place(const world::Scenario& sc, world::World& w, lattice::Cell c) {
   const world::BlockId b = w.add_block(c);
-  algorithms::algorithm_named(sc.params.algorithm).on_attached(sc, w, b);
+  if (const auto* blocks = algorithms::algorithm_named(sc.params.algorithm).blocks()) blocks->on_attached(sc, w, b);
   return b;
 }
 

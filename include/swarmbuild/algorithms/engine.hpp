@@ -205,8 +205,7 @@ class StepRunner {
           std::any_of(made.begin(), made.end(), [c](Cell m) { return lattice::manhattan(m, c) <= 2; });
       if (legal_at_start[k] != 0 && (near_made || !attachment_legal(w_, c) || !sc_.target.contains(c))) {
         r.phase = RobotPhase::follow;
-        r.evaluated_here = false;
-        r.passed_left_corner = false;
+        w_.memory.clear(id.value);
         continue;
       }
       const auto before = w_.counters.attachments;
@@ -239,7 +238,7 @@ class StepRunner {
         if (--r.timer <= 0) finish_or_defer(id);
         return;
       case RobotPhase::picking:
-        if (--r.timer <= 0) picked(r);
+        if (--r.timer <= 0) picked(id);
         return;
       case RobotPhase::to_cache:
       case RobotPhase::returning:
@@ -277,12 +276,14 @@ class StepRunner {
     take(c);
     if (same_point_) w_.entry_angles[id.value] = theta;
     r.origin = c;
+    // it sets out afresh: its algorithm's memory starts at zero (MemoryLayout)
+    w_.memory.clear(id.value);
     // builders fetch a block first; in a disassembly robots come empty-handed (and one that
     // gave up holding a removed block takes it to a cache)
     // in a repair (§7.2) some come empty-handed to take the quadrant away; with L = 0 the others
     // take a block at the circle
     bool remover = false;
-    if (sc_.disassemble || !alg_.wants_removers(w_)) {
+    if (sc_.disassemble || !wants_removers()) {
       r.switching = false;
     } else if (w_.caches.empty()) {
       // one that left a repair to switch roles comes back to remove; others may
@@ -302,15 +303,18 @@ class StepRunner {
     if (!to_structure) r.cache = nearest_cache(w_, c);
   }
 
-  /// Done at a cache: a builder has picked a block up, a remover has put its block down.
-  void picked(Robot& r) {
+  /// Done at a cache: a builder has picked a block up, a remover has put its block down; it
+  /// sets out afresh (its algorithm's memory starts at zero).
+  void picked(RobotId id) {
+    Robot& r = w_.robots[id.value];
+    w_.memory.clear(id.value);
     if (r.carrying) {
       // put down: a removed block, or a builder's that switched to removing (§7.2)
       r.carrying = false;
       r.switching = false;
     } else {
       // picked up, unless a repair wants it to come empty-handed
-      r.carrying = !sc_.disassemble && !(alg_.wants_removers(w_) && w_.rng.uniform() < sc_.params.repair_removers);
+      r.carrying = !sc_.disassemble && !(wants_removers() && w_.rng.uniform() < sc_.params.repair_removers);
     }
     r.phase = RobotPhase::approach;
   }
@@ -376,8 +380,6 @@ class StepRunner {
       // reached the perimeter: start following it, and look at this very cell
       r.phase = r.carrying ? RobotPhase::follow : RobotPhase::seek;
       r.heading = algorithms::arrival_heading(view);
-      r.evaluated_here = false;
-      r.passed_left_corner = false;
       r.perimeter_moves = 0;
       if (r.carrying)
         follow(id);
@@ -407,7 +409,7 @@ class StepRunner {
   /// The algorithm's robot rule at the current perimeter cell, then one counter-clockwise move.
   void follow(RobotId id) {
     Robot& r = w_.robots[id.value];
-    algorithms::RobotTurn turn{sc_, w_, r, look(r)};
+    algorithms::RobotTurn turn{sc_, w_, r, id, look(r)};
     const LocalView& view = turn.view;
     switch (alg_.at_perimeter(turn)) {
       case Action::attach:
@@ -416,6 +418,11 @@ class StepRunner {
       case Action::wait:
         return;
       case Action::leave:
+        leave(id);
+        return;
+      case Action::leave_to_remove:
+        // it comes back empty-handed to take a repair's blocks away (§7.2)
+        r.switching = true;
         leave(id);
         return;
       case Action::follow:
@@ -444,7 +451,6 @@ class StepRunner {
       assert(moved_there);  // the view said the cell is free, and nothing has moved since
     }
     r.heading = d;
-    r.evaluated_here = false;
     ++r.perimeter_moves;
     moved(r);
   }
@@ -453,7 +459,7 @@ class StepRunner {
   /// to remove a block it touches.
   [[gnu::noinline]] void seek(RobotId id) {
     Robot& r = w_.robots[id.value];
-    algorithms::RobotTurn turn{sc_, w_, r, look(r)};
+    algorithms::RobotTurn turn{sc_, w_, r, id, look(r)};
     const LocalView& view = turn.view;
     if (!view.sees_block()) {
       // the blocks beside it were taken away: it heads for the marker's signal again from its
@@ -463,13 +469,15 @@ class StepRunner {
       r.origin = r.pos;
       return;
     }
-    switch (alg_.at_perimeter_empty(turn)) {
+    const auto* dis = capability<Disassembly>(&Algorithm::disassembly);
+    switch (dis != nullptr ? dis->at_perimeter_empty(turn) : Action::follow) {
       case Action::remove:
         begin_remove(id, turn.remove_dir);
         return;
       case Action::wait:
         return;
       case Action::leave:
+      case Action::leave_to_remove:  // it is empty-handed already
         leave(id);
         return;
       case Action::follow:
@@ -509,15 +517,15 @@ class StepRunner {
     assert(b.valid());
     w_.removal[b.value].gripped = false;
     // the world: it must still slide out; the algorithm: it must still be safe to take
-    if (!removal_legal(w_, c) || !alg_.confirm_removal(sc_, w_, b)) {
+    const auto* dis = capability<Disassembly>(&Algorithm::disassembly);
+    if (!removal_legal(w_, c) || (dis != nullptr && !dis->confirm_removal(sc_, w_, b))) {
       r.phase = RobotPhase::seek;
-      r.evaluated_here = false;
       return;
     }
     w_.remove_block(b);
     ++w_.counters.removals;
     w_.counters.last_remove_step = w_.step;
-    alg_.on_removed(sc_, w_, b);
+    if (const auto* blocks = capability<BlockRule>(&Algorithm::blocks)) blocks->on_removed(sc_, w_, b);
     notify_remove(obs_, sc_, w_, id, b, c);
     // carry it away: off the grid at once (L = 0), or to the nearest cache
     r.stuck = 0;
@@ -542,7 +550,6 @@ class StepRunner {
     w_.lift_robot(id);
     ++w_.counters.give_ups;
     r.phase = RobotPhase::outside;
-    r.passed_left_corner = false;
     r.stuck = 0;
   }
 
@@ -560,9 +567,9 @@ class StepRunner {
     // a block that takes more than a step to slide in is pulled back when the blocks it would
     // touch refuse by now (also when the target has changed under it, docs/reuse.md)
     const bool fits = attachment_legal(w_, c);
-    if (fits && sc_.params.attach_time > 1 && !alg_.still_accepts(sc_, w_, c)) {
+    const auto* blocks = capability<BlockRule>(&Algorithm::blocks);
+    if (fits && sc_.params.attach_time > 1 && blocks != nullptr && !blocks->still_accepts(sc_, w_, c)) {
       r.phase = RobotPhase::follow;
-      r.evaluated_here = true;
       return;
     }
     // the world enforces Fig. 2 and the target, whatever the algorithm decided
@@ -570,7 +577,6 @@ class StepRunner {
       ++w_.counters.refused_attachments;
       for (Observer* o : obs_) o->on_refused(sc_, w_, id, c);
       r.phase = RobotPhase::follow;
-      r.evaluated_here = true;
       return;
     }
     alg_.signal_attach(sc_, w_, r);
@@ -580,7 +586,7 @@ class StepRunner {
     ++w_.counters.attachments;
     w_.counters.last_attach_step = w_.step;
     w_.counters.perimeter_moves_at_attach += r.perimeter_moves;
-    alg_.on_attached(sc_, w_, b);
+    if (blocks != nullptr) blocks->on_attached(sc_, w_, b);
     notify_attach(obs_, sc_, w_, id, c);
     leave_after_attach(id, c);
   }
@@ -589,7 +595,6 @@ class StepRunner {
   /// off the new block and head for the nearest cache.
   [[gnu::noinline]] void leave_after_attach(RobotId id, Cell c) {
     Robot& r = w_.robots[id.value];
-    r.passed_left_corner = false;
     r.stuck = 0;
     r.wall_mode = false;
     if (same_point_) w_.entry_angles[id.value] = kNoAngle;  // a new trip: a new point
@@ -624,7 +629,7 @@ class StepRunner {
       r.timer = sc_.params.pickup_time;
       r.wall_mode = false;
       r.origin = r.pos;
-      if (r.timer <= 0) picked(r);
+      if (r.timer <= 0) picked(id);
       return;
     }
     const LocalView view = look(r);
@@ -676,6 +681,28 @@ class StepRunner {
     moved(r);
   }
 
+  /// The algorithm as capability `Cap` (its getter's answer), through its own class when that
+  /// class implements `Cap`, so that a final class's hooks are called directly.
+  template <class Cap>
+  [[nodiscard]] auto capability(const Cap* (Algorithm::*get)() const) const {
+    if constexpr (std::is_base_of_v<Cap, A>)
+      return (alg_.*get)() != nullptr ? static_cast<const A*>(&alg_) : nullptr;
+    else
+      return (alg_.*get)();
+  }
+  /// A repair wants robots setting out to come empty-handed (Repair::wants_removers).
+  [[nodiscard]] bool wants_removers() const {
+    const auto* repair = capability<Repair>(&Algorithm::repair);
+    return repair != nullptr && repair->wants_removers(w_);
+  }
+
+ public:
+  /// The message phase of the step (BlockRule::deliver), for engine_step.
+  void deliver() {
+    if (const auto* blocks = capability<BlockRule>(&Algorithm::blocks)) blocks->deliver(sc_, w_);
+  }
+
+ private:
   const Scenario& sc_;
   const A& alg_;
   World& w_;
@@ -750,8 +777,11 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // blocks that fall silent, and those whose neighbours find out (their own stream)
   if (w.faults.blocks) [[unlikely]]
     world::apply_block_faults(sc, w);
-  // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
+  // the algorithm's memory beside each robot (zeroed when first made)
   const auto n = static_cast<std::uint32_t>(w.robots.size());
+  const MemoryLayout memory = alg.robot_memory();
+  w.memory.fit(n, memory.size, memory.align);
+  // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
   thread_local std::vector<std::uint32_t> order;
   order.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
@@ -788,7 +818,7 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // synchronous update: the attachments and removals due this step, at its end
   runner.finish_deferred();
   // deliver the block-to-block messages due this step
-  alg.deliver(sc, w);
+  runner.deliver();
   // the stall clock runs only while nothing is attached and nothing is in flight
   if (w.counters.last_attach_step == w.step || w.counters.last_remove_step == w.step)
     w.counters.quiet_steps = 0;

@@ -3,6 +3,7 @@
 /// Algorithm 1 (§4.1): a robot holding an inert block follows the perimeter counter-clockwise
 /// and attaches at a right corner, or at a left corner reached after passing a left corner.
 
+#include <cstdint>
 #include <vector>
 
 #include "swarmbuild/algorithms/algorithm.hpp"
@@ -15,9 +16,13 @@ namespace swarmbuild::algorithms::inert {
 /// What the robot does at its current cell.
 enum class Decision : std::uint8_t { attach, move };
 
-/// The robot's memory for Algorithm 1.
+/// The robot's memory for Algorithm 1 (its robot_memory(), kept by the engine beside each
+/// robot and zeroed as it sets out, so each trip starts with no corner passed).
 struct Memory {
   bool passed_left_corner = false;
+  /// One more than the robot's perimeter_moves when the corner rule was last applied: the rule
+  /// is applied once per cell visited, and waiting there does not apply it again.
+  std::int64_t evaluated_at = 0;
 };
 
 /// Applies Algorithm 1's corner rule at the robot's cell, once per cell visited.

@@ -18,6 +18,7 @@
 #include "swarmbuild/world/ids.hpp"
 #include "swarmbuild/world/reuse.hpp"
 #include "swarmbuild/world/rng.hpp"
+#include "swarmbuild/world/robot_memory.hpp"
 #include "swarmbuild/world/rules.hpp"
 #include "swarmbuild/world/scenario.hpp"
 #include "swarmbuild/world/survey.hpp"
@@ -133,9 +134,10 @@ enum class RobotHealth : std::uint8_t {
 };
 [[nodiscard]] const char* to_string(RobotHealth h);
 
-/// One robot's body and memory. Controllers read only the memory and a local view.
-/// A robot is one cache line, aligned to one, so the engine prefetches one line a robot
-/// (docs/performance.md, "One line a robot").
+/// One robot's body and what the engine keeps of it (its phase, its leg, its timers). What an
+/// algorithm remembers lives apart, in World::memory (world/robot_memory.hpp); controllers read
+/// this state, their own memory and a local view. A robot is one cache line, aligned to one, so
+/// the engine prefetches one line a robot (docs/performance.md, "One line a robot").
 struct alignas(64) Robot {
   Cell pos{0, 0};
   /// The storage index of `pos` in the world's layers while on the grid with its 3x3 in storage,
@@ -149,14 +151,11 @@ struct alignas(64) Robot {
   bool carrying = false;
   /// Standing on the grid (put_robot) rather than off it (outside, or lifted to attach).
   bool on_grid = false;
-  /// Algorithm 1's passed-left-corner flag.
-  bool passed_left_corner = false;
-  /// The corner rule has been applied at the current cell (so waiting does not re-apply it).
-  bool evaluated_here = false;
   /// Navigation: following a wall around the structure (Bug-style) and the distance at which it began.
   bool wall_mode = false;
   RobotHealth health = RobotHealth::working;
-  /// It left the structure to come back empty-handed and take a repair's blocks away (§7.2).
+  /// It left the structure to come back empty-handed and take a repair's blocks away (§7.2;
+  /// its algorithm said so with Action::leave_to_remove).
   bool switching = false;
   int wall_start_distance = 0;
   int wall_steps = 0;
@@ -328,6 +327,14 @@ class World {
   /// index: kept only when a robot that gives up comes back at the same point (reenter =
   /// same_point), empty otherwise.
   std::vector<double> entry_angles;
+  /// What the algorithm's robots remember, by robot index, sized by the engine from the
+  /// algorithm's robot_memory() (algorithms/algorithm.hpp).
+  RobotMemory memory;
+  /// Robot `r`'s memory as the algorithm's struct `T` (RobotMemory::as).
+  template <class T>
+  [[nodiscard]] T& memory_of(RobotId r) {
+    return memory.as<T>(r.value);
+  }
   /// The robot standing at `c`, or an invalid id. A scan of the robots (for drawing and tests;
   /// the simulation itself only asks has_robot, from the occupancy layer).
   [[nodiscard]] RobotId robot_at(Cell c) const {
@@ -382,6 +389,7 @@ class World {
   /// Asks the processor to bring robot `r`'s memory into its cache (a hint: it changes nothing).
   void prefetch_robot(RobotId r) const {
     __builtin_prefetch(robots.data() + r.value);  // one line (Robot's alignment)
+    memory.prefetch(r.value);
   }
   /// Asks the processor to bring the occupancy of robot `r`'s 3x3 neighbourhood into its cache,
   /// if it stands on the grid (a hint: it changes nothing).

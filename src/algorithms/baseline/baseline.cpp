@@ -29,7 +29,7 @@ std::vector<Cell> open_sites(const Scenario& sc, const World& w) {
 
 namespace {
 
-class Baseline final : public Algorithm {
+class Baseline final : public Algorithm, public LocalSites {
  public:
   void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const override {
     engine_step(*this, sc, w, observers);
@@ -50,7 +50,7 @@ class Baseline final : public Algorithm {
   }
 
   [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override { return open_sites(sc, w); }
-  [[nodiscard]] bool sites_are_local() const override { return true; }
+  [[nodiscard]] const LocalSites* local_sites() const override { return this; }
   [[nodiscard]] bool is_site(const Scenario& sc, const World& w, Cell c) const override {
     return !w.has_block(c) && sc.target.contains(c) && attachable(look(sc, w, c, false));
   }

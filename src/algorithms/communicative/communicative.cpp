@@ -423,14 +423,18 @@ namespace {
   if (!repair_wants_removers(turn.world)) return false;
   for (int i = 0; i < n; ++i)
     if (repair_wants_removed(turn.world, blocks[i])) {
-      turn.robot.switching = turn.world.rng.uniform() < turn.scenario.params.repair_removers;
-      return turn.robot.switching;
+      return turn.world.rng.uniform() < turn.scenario.params.repair_removers;
     }
   return false;
 }
 
 /// Algorithm 2 as a controller: part B for the robots, part A and the messages for the blocks.
-class Communicative final : public Algorithm {
+class Communicative final : public Algorithm,
+                            public BlockRule,
+                            public Disassembly,
+                            public Repair,
+                            public Reuse,
+                            public LocalSites {
  public:
   void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const override {
     engine_step(*this, sc, w, observers);
@@ -459,7 +463,7 @@ class Communicative final : public Algorithm {
     // one switch roles, leaving to put their block down and come back empty-handed
     if ((turn.world.survey.stage == world::Survey::Stage::decided || turn.world.reuse.clearing) &&
         switches_role(turn, blocks, n))
-      return Action::leave;
+      return Action::leave_to_remove;
     // a refusal from any block settles it before anyone starts consulting its row (every
     // block refuses a site outside the target)
     if (!turn.scenario.target.contains(turn.robot.pos)) return Action::follow;
@@ -483,7 +487,11 @@ class Communicative final : public Algorithm {
     return Action::follow;
   }
 
-  [[nodiscard]] bool disassembles() const override { return true; }
+  [[nodiscard]] const BlockRule* blocks() const override { return this; }
+  [[nodiscard]] const Disassembly* disassembly() const override { return this; }
+  [[nodiscard]] const Repair* repair() const override { return this; }
+  [[nodiscard]] const Reuse* reuse() const override { return this; }
+  [[nodiscard]] const LocalSites* local_sites() const override { return this; }
   /// Disassembly (§7.1): ask the blocks it touches, the one on its left first, whether they
   /// may be removed; the first that does not refuse settles it.
   [[nodiscard]] Action at_perimeter_empty(RobotTurn& turn) const override {
@@ -513,8 +521,6 @@ class Communicative final : public Algorithm {
     if (!sc.disassemble && !repair_wants_removed(w, b)) return false;
     return removal_granted(sc, w, b);
   }
-  [[nodiscard]] bool repairs() const override { return true; }
-  [[nodiscard]] bool reuses() const override { return true; }
   void on_target_changed(const Scenario& next, World& w) const override { start_reuse(next, w); }
   [[nodiscard]] bool wants_removers(const World& w) const override { return repair_wants_removers(w); }
   void on_removed(const Scenario& sc, World& w, BlockId b) const override {
@@ -538,7 +544,6 @@ class Communicative final : public Algorithm {
   [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
     return grantable_sites(sc, w);
   }
-  [[nodiscard]] bool sites_are_local() const override { return true; }
   [[nodiscard]] bool is_site(const Scenario& sc, const World& w, Cell site) const override {
     if (w.has_block(site) || !sc.target.contains(site)) return false;
     for (const Dir e : lattice::kAllDirs) {

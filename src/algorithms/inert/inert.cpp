@@ -66,7 +66,7 @@ namespace swarmbuild::algorithms::inert {
 namespace {
 
 /// Algorithm 1 as a controller: the corner rule once per perimeter cell, the flag reset.
-class Inert final : public Algorithm {
+class Inert final : public Algorithm, public Disassembly {
  public:
   void step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const override {
     engine_step(*this, sc, w, observers);
@@ -79,14 +79,15 @@ class Inert final : public Algorithm {
   [[nodiscard]] bool senses_target() const override { return true; }
   [[nodiscard]] bool builds_shapes() const override { return false; }
 
+  [[nodiscard]] MemoryLayout robot_memory() const override { return memory_layout<Memory>(); }
+
   [[nodiscard]] Action at_perimeter(RobotTurn& turn) const override {
-    world::Robot& r = turn.robot;
+    const world::Robot& r = turn.robot;
+    Memory& mem = turn.memory<Memory>();
     // the corner rule, once per cell visited (waiting there does not apply it again)
-    if (r.evaluated_here) return Action::follow;
-    r.evaluated_here = true;
-    Memory mem{r.passed_left_corner};
+    if (mem.evaluated_at == r.perimeter_moves + 1) return Action::follow;
+    mem.evaluated_at = r.perimeter_moves + 1;
     const Decision d = decide(turn.view, r.heading, mem, turn.world.rules.inert_fence);
-    r.passed_left_corner = mem.passed_left_corner;
     return d == Decision::attach ? Action::attach : Action::follow;
   }
 
@@ -94,16 +95,18 @@ class Inert final : public Algorithm {
   /// they passed. Signalled when a robot decides to attach and again when its block is in place,
   /// so robots that closed up during a long attachment (A > 1) are told too.
   void signal_attach(const Scenario& /*sc*/, World& w, const world::Robot& robot) const override {
-    for (world::Robot& o : w.robots)
+    for (std::uint32_t i = 0; i < w.robots.size(); ++i) {
+      const world::Robot& o = w.robots[i];
       if (&o != &robot && o.phase == world::RobotPhase::follow && lattice::manhattan(o.pos, robot.pos) <= 2)
-        o.passed_left_corner = false;
+        w.memory_of<Memory>(world::RobotId{i}).passed_left_corner = false;
+    }
   }
 
   [[nodiscard]] std::vector<Cell> sites(const Scenario& sc, const World& w) const override {
     return permissible_sites(sc, w);
   }
 
-  [[nodiscard]] bool disassembles() const override { return true; }
+  [[nodiscard]] const Disassembly* disassembly() const override { return this; }
   /// Disassembly (§7.1): sense the eight cells around each block it touches, the one on its
   /// left first, and remove the first that meets the three criteria.
   [[nodiscard]] Action at_perimeter_empty(RobotTurn& turn) const override {
