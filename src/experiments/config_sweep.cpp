@@ -54,7 +54,7 @@ nlohmann::json sweep_seeds(const SweepConfig& cfg) {
   for (const SweepPoint& point : cfg.points) {
     nlohmann::json point_seeds = nlohmann::json::array();
     for (int r = 0; r < cfg.runs; ++r)
-      point_seeds.push_back(run_seed(cfg.seed, "sweep", point.canonical, static_cast<std::uint64_t>(r)));
+      point_seeds.push_back(run_seed(cfg.seed, "sweep", point.seed_text, static_cast<std::uint64_t>(r)));
     seeds.push_back(point_seeds);
   }
   return seeds;
@@ -78,7 +78,7 @@ Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const S
       std::string key = std::to_string(p);
       for (const std::string& v : point.values) key.append(",").append(csv_field(v));
       key.append(",").append(std::to_string(r));
-      const std::uint64_t seed = run_seed(cfg.seed, "sweep", point.canonical, static_cast<std::uint64_t>(r));
+      const std::uint64_t seed = run_seed(cfg.seed, "sweep", point.seed_text, static_cast<std::uint64_t>(r));
       Job j;
       j.key = key;
       j.expected_rows = 1;
@@ -123,8 +123,8 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
   manifest["config"] = cfg.resolved;
   manifest["seeds"] = seeds;
   manifest["seed_rule"] =
-      "seeds[point][run] = run_seed(seed, \"sweep\", canonical parameters of the point, run) "
-      "(include/swarmbuild/experiments/seeds.hpp)";
+      "seeds[point][run] = run_seed(seed, \"sweep\", canonical parameters of the point but those in config.pair, "
+      "run) (include/swarmbuild/experiments/seeds.hpp)";
   if (shard.given) manifest["shard"] = {{"index", shard.index}, {"count", shard.count}};
   // a resumed sweep must be the same sweep
   std::error_code ec;
@@ -137,6 +137,15 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
       throw SweepError(manifest_path + ": not a swarmbuild sweep manifest: " + e.what());
     }
     if (!old.is_object()) throw SweepError(manifest_path + ": not a swarmbuild sweep manifest (not a JSON object)");
+    // a sweep from before `pair` hashed the algorithm into its seeds: finished with those seeds
+    // (pair = []) or not at all
+    const bool before_pair = !old.contains("config") || !old["config"].is_object() || !old["config"].contains("pair");
+    if (before_pair && old.value("seeds", nlohmann::json()) != manifest["seeds"])
+      throw SweepError("--resume: " + out + " holds a sweep made by swarmbuild " +
+                       old.value("version", nlohmann::json("?")).dump() +
+                       ", whose seeds hashed every parameter; seeds now leave out the config's pair list (default "
+                       "[\"algorithm\"]). Add pair = [] to the config to finish it with its own seeds, or use "
+                       "another --out");
     if (old.value("seeds", nlohmann::json()) != manifest["seeds"] || !old.contains("config") ||
         old["config"].value("points", nlohmann::json()) != manifest["config"]["points"])
       throw SweepError("--resume: " + out +

@@ -97,7 +97,51 @@ nlohmann::json json_of(const Value& v) { return json_of(v.v); }
 
 std::int64_t integer_of(const Value& v) { return std::get<std::int64_t>(v.v); }
 
+/// Reads a `pair` list (the file's, or a --set's) into `out`: each entry a name pair_problem
+/// accepts, at most once. `at`, when given, names the place instead of each node's position.
+void read_pair(const std::string& file, const toml::node& node, std::vector<std::string>& out,
+               const std::string* at = nullptr) {
+  const auto place = [&](const toml::node& n) { return at != nullptr ? *at : where(file, n.source()); };
+  out.clear();
+  const auto add = [&](const toml::node& e) {
+    if (!e.is_string())
+      fail(place(e), "pair: expected a list of parameter names, like [\"algorithm\", \"hesitant.p\"]");
+    const std::string name = e.as_string()->get();
+    if (const std::string problem = pair_problem(name); !problem.empty()) fail(place(e), problem);
+    if (std::find(out.begin(), out.end(), name) != out.end()) fail(place(e), "pair: '" + name + "' is listed twice");
+    out.push_back(name);
+  };
+  if (const toml::array* list = node.as_array()) {
+    for (const toml::node& e : *list) add(e);
+  } else if (at != nullptr && node.is_string()) {
+    // --set pair=algorithm: a list of one
+    add(node);
+  } else {
+    fail(place(node), "pair: expected a list of parameter names, like [\"algorithm\", \"hesitant.p\"]");
+  }
+}
+
 }  // namespace
+
+std::string pair_problem(const std::string& name) {
+  if (name == "seed") return "pair: 'seed' is the sweep's base seed, never part of a point; pair names run parameters";
+  if (const Key* k = find_key(name)) {
+    if (k->target) return "pair: '" + name + "' is a target, not a run parameter: runs on two targets do not pair";
+    return {};
+  }
+  // an algorithm's own parameter: NAME.KEY (whether the algorithm declares KEY is not known here)
+  const auto word = [](std::string_view w) {
+    return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    });
+  };
+  const std::size_t dot = name.find('.');
+  if (dot != std::string::npos && word(std::string_view(name).substr(0, dot)) &&
+      word(std::string_view(name).substr(dot + 1)))
+    return {};
+  return "pair: unknown parameter '" + name +
+         "' (a run parameter, like algorithm or robots, or an algorithm's own as NAME.KEY, like hesitant.p)";
+}
 
 const std::vector<std::string>& sweep_parameter_names() {
   static const std::vector<std::string> names = [] {
@@ -164,6 +208,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       if (every < 1 || every > 1'000'000'000'000)
         fail(where(path, node.source()), fmt::format("series_every: {} is out of range 1..1000000000000", every));
       cfg.series_every = every;
+    } else if (key == "pair") {
+      read_pair(path, node, cfg.pair);
     } else if (key == "target" || key == "params") {
       if (!node.is_table()) fail(at, "[" + key + "] must be a table");
       for (auto&& [pk, pnode] : *node.as_table())
@@ -194,7 +240,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       }
     } else {
       fail(at, "unknown key '" + key +
-                   "' (a sweep config has runs, seed, series, series_every, [target], [params] and [grid])");
+                   "' (a sweep config has runs, seed, series, series_every, pair, [target], [params] and [grid])");
     }
   }
   // overrides from the command line (--set KEY=VALUE) replace what the file says
@@ -239,9 +285,15 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       cfg.series_every = every;
       continue;
     }
+    // the parameters left out of the seeds, as the file's pair list
+    if (key == "pair") {
+      read_pair(path, node, cfg.pair, &at);
+      continue;
+    }
     const Key* spec = find_key(key);
     if (!spec)
-      fail(at, "unknown parameter '" + key + "' (known: runs, seed, series, series_every, " + known_names() + ")");
+      fail(at,
+           "unknown parameter '" + key + "' (known: runs, seed, series, series_every, pair, " + known_names() + ")");
     std::erase_if(grid, [&](const auto& g) { return g.first == key; });
     fixed.erase(key);
     if (const toml::array* list = node.as_array()) {
@@ -377,6 +429,8 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
         point.canonical += std::string(t) + "=" + text_of(at[t]) + ";";
         all[t] = json_of(at[t]);
       }
+    // the seed's text leaves the paired parameters out; the target's part is never paired
+    point.seed_text = point.canonical + world::canonical_text(p, cfg.pair);
     point.canonical += world::canonical_text(p);
     world::for_each_param(p, [&](const world::ParamInfo& info, const auto& member) {
       if (info.name != "seed") all[std::string(info.name)] = member;
@@ -387,6 +441,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
   cfg.resolved["file"] = path;
   cfg.resolved["runs"] = cfg.runs;
   cfg.resolved["seed"] = cfg.seed;
+  cfg.resolved["pair"] = cfg.pair;
   nlohmann::json fixed_json = nlohmann::json::object();
   for (const auto& [name, v] : fixed) fixed_json[name] = json_of(v);
   cfg.resolved["fixed"] = fixed_json;

@@ -1,5 +1,6 @@
 #include "swarmbuild/world/params.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -208,6 +209,46 @@ std::string canonical_text(const Params& p) {
     out += fmt::format("{}={};", info.name, value_text(v));
   });
   return out;
+}
+
+namespace {
+
+/// Whether `text` at `at` opens an item: a name of letters, digits, '_', '-' and '.', then '='.
+bool opens_item(std::string_view text, std::size_t at) {
+  std::size_t end = at;
+  while (end < text.size()) {
+    const char c = text[end];
+    if (c == '=') break;
+    const bool name_char =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    if (!name_char) return false;
+    ++end;
+  }
+  return end > at && end < text.size();
+}
+
+}  // namespace
+
+std::string without_params(std::string_view text, std::span<const std::string> leave_out) {
+  if (leave_out.empty()) return std::string(text);
+  std::string out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    // the item runs to the ';' before the next item, or to the end
+    std::size_t end = text.find(';', start);
+    while (end != std::string_view::npos && end + 1 < text.size() && !opens_item(text, end + 1))
+      end = text.find(';', end + 1);
+    end = end == std::string_view::npos ? text.size() : end + 1;
+    const std::string_view item = text.substr(start, end - start);
+    const std::string_view name = item.substr(0, item.find('='));
+    if (std::find(leave_out.begin(), leave_out.end(), name) == leave_out.end()) out += item;
+    start = end;
+  }
+  return out;
+}
+
+std::string canonical_text(const Params& p, std::span<const std::string> leave_out) {
+  return without_params(canonical_text(p), leave_out);
 }
 
 }  // namespace swarmbuild::world

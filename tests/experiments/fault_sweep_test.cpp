@@ -9,6 +9,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include "support/test_support.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
@@ -82,6 +85,17 @@ TEST(FaultSweep, WritesTheRunsTheSummaryAndTheReportTheSameWithOneAndTwoThreads)
         "fig_message_jitter.png", "**silent blocks**", "## block_failure_rate", "fig_block_failure_rate.png"})
     EXPECT_NE(report.find(s), std::string::npos) << s;
   EXPECT_FALSE(read_file(a / "manifest.json").empty());
+  // paired: run r on a shape has one seed whatever the fault and its rate (common random numbers)
+  std::map<std::string, std::set<std::string>> seeds;
+  std::istringstream csv(read_file(a / "faults.csv"));
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> f = experiments::split_csv(line);
+    seeds[f[1] + "," + f[3]].insert(f[4]);
+  }
+  EXPECT_EQ(seeds.size(), 2U) << "two shapes, one run each";
+  for (const auto& [shape_run, used] : seeds) EXPECT_EQ(used.size(), 1U) << shape_run;
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -7,6 +7,7 @@
 ///     seed = 1                  # base seed: each run's seed is run_seed(seed, "sweep", point, run)
 ///     series = false            # true: per-step data of every run beside results.csv
 ///     series_every = 1          # a series row every K steps (and at the last step)
+///     pair = ["algorithm"]      # parameters left out of the seeds: their values share seeds
 ///     [target]                  # exactly one of: square = N, blocks = N, shape = "FILE"
 ///     square = 21
 ///     [params]                  # fixed run parameters (world::Params names)
@@ -51,8 +52,11 @@ struct SweepPoint {
   [[nodiscard]] world::Scenario scenario() const;
   /// The grid's values at this point, in the grid's order, as CSV text.
   std::vector<std::string> values;
-  /// Every parameter of the point, "key=value" joined by ';' in a fixed order (hashed for seeds).
+  /// Every parameter of the point, "key=value" joined by ';' in a fixed order.
   std::string canonical;
+  /// `canonical` without the parameters of SweepConfig::pair: what each run's seed hashes, so
+  /// points that differ only in paired parameters run on the same seeds.
+  std::string seed_text;
   /// A name for the target ("square 21", "unbounded, 500 blocks", the shape file).
   std::string target_name;
 };
@@ -65,6 +69,9 @@ struct SweepConfig {
   /// results.csv, a row every series_every steps.
   bool series = false;
   std::int64_t series_every = 1;
+  /// The parameters left out of the seeds (`pair = [...]`, default ["algorithm"]): run
+  /// parameters and algorithms' own "NAME.KEY" parameters, each at most once.
+  std::vector<std::string> pair{"algorithm"};
   std::vector<std::string> grid_keys;
   std::vector<SweepPoint> points;
   /// The fully resolved config: every parameter at every point, defaults filled in.
@@ -95,6 +102,11 @@ enum class SweepTargets {
 
 /// The names of the parameters a config may set, in their canonical order.
 [[nodiscard]] const std::vector<std::string>& sweep_parameter_names();
+
+/// What is wrong with `name` as an entry of a config's `pair` list, or "": it must be a run
+/// parameter (not the seed, nor a target) or an algorithm's parameter, "NAME.KEY" (letters,
+/// digits, '_' and '-' either side of one dot; the parameter itself is not looked up).
+[[nodiscard]] std::string pair_problem(const std::string& name);
 
 }  // namespace swarmbuild::experiments
 

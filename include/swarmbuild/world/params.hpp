@@ -141,6 +141,17 @@ using ParamValue = std::variant<std::int64_t, std::uint64_t, double, bool, std::
 /// differ from their default, so adding one keeps the seeds of older sweeps.
 [[nodiscard]] std::string canonical_text(const Params& p);
 
+/// `text`, a canonical text, without the items whose name is in `leave_out`: a table parameter
+/// ("algorithm") or any other "NAME=value;" item, such as an algorithm's own "hesitant.p". An item
+/// begins at the text's start or after a ';' with a name (letters, digits, '_', '-' and '.') and
+/// '='; a piece of a value that holds ';' (replace's "3,3@9;4,4@9") is not one, so an item left out
+/// goes whole. A sweep hashes what is left into its seeds, so that every value of a parameter named
+/// in its `pair` list runs on the same seeds (common random numbers; docs/reproduce.md).
+[[nodiscard]] std::string without_params(std::string_view text, std::span<const std::string> leave_out);
+
+/// canonical_text(p) without the parameters named in `leave_out` (without_params).
+[[nodiscard]] std::string canonical_text(const Params& p, std::span<const std::string> leave_out);
+
 /// Calls `f(info, member)` for every parameter of `p`, in table order (member is a reference
 /// of the parameter's own type).
 template <class P, class F>
