@@ -84,9 +84,9 @@ std::string notes(const ReproduceOptions& o, const json& s) {
       "paper's 5 gridlocked runs in 200 at N = 84 and 100 lie in between: its robots must have given up too, but "
       "not by this rule with any scale: a sweep of the scale (measured separately, 100 runs a point; "
       "`swarmbuild sweep examples/sweeps/gridlock_give_up_scale.toml`) finds no gridlocked run at N = 50, 70 or 84 "
-      "for any scale from 50 to 5000 steps, and at N = 100 only with 5000 (11 of 100), where an inert build takes "
-      "27,500 steps on average against 1,300 with 50. Coming back at the same point of the circle after giving up, "
-      "or a synchronous update, does not give it either: no gridlocked run under either or both (100 runs a point; "
+      "for any scale from 50 to 5000 steps, and at N = 100 only with 5000 (9 of 100), where a completed inert build "
+      "takes 27,600 steps on average against 1,300 with 50. Coming back at the same point of the circle after giving "
+      "up, or a synchronous update, does not give it either: no gridlocked run under either or both (100 runs a point; "
       "`--reenter same_point`, `--update-order synchronous`; the sensitivity section). Rare gridlock at both 84 and "
       "100 robots with the paper's moderate slow-down needs another give-up or entry rule, which the paper does not "
       "give.\n\n",
