@@ -73,7 +73,7 @@ def _config_text(config):
 
 def sweep(config, threads=None, out=None):
     """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
-    series_every, target, params, grid) through the sweep engine and returns results.csv's rows
+    series_every, pair, target, params, grid) through the sweep engine and returns results.csv's rows
     as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
     results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):
