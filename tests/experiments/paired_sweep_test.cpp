@@ -66,7 +66,8 @@ class InertTwin final : public Algorithm {
   [[nodiscard]] std::string_view description() const override { return "inert, under another name"; }
   [[nodiscard]] bool senses_target() const override { return inner().senses_target(); }
   [[nodiscard]] bool builds_shapes() const override { return inner().builds_shapes(); }
-  [[nodiscard]] bool has_side_states() const override { return inner().has_side_states(); }
+  [[nodiscard]] algorithms::MemoryLayout robot_memory() const override { return inner().robot_memory(); }
+  [[nodiscard]] const algorithms::Disassembly* disassembly() const override { return inner().disassembly(); }
   [[nodiscard]] algorithms::Action at_perimeter(algorithms::RobotTurn& turn) const override {
     return inner().at_perimeter(turn);
   }
