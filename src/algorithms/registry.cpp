@@ -3,6 +3,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "swarmbuild/algorithms/parameters.hpp"
+
 namespace swarmbuild::algorithms {
 
 #define SWARMBUILD_ALGORITHM(ns) \
@@ -89,6 +91,9 @@ void register_algorithm(std::shared_ptr<const Algorithm> algorithm) {
   if (!algorithm || algorithm->name().empty()) throw std::invalid_argument("register_algorithm: no name");
   if (find_algorithm(algorithm->name()) != nullptr)
     throw std::invalid_argument("register_algorithm: '" + std::string(algorithm->name()) + "' is already registered");
+  // the parameters it declares must read as the table's do
+  if (const std::string problem = declaration_problem(*algorithm); !problem.empty())
+    throw std::invalid_argument("register_algorithm: " + problem);
   Added& more = added();
   const std::lock_guard lock(more.mutex);
   more.list.push_back(std::move(algorithm));

@@ -1,6 +1,8 @@
 #include "swarmbuild/world/params.hpp"
 
+#include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -60,19 +62,23 @@ const char* kind_name(ParamKind k) {
   return "?";
 }
 
-std::string range_problem(const ParamInfo& info, const std::string& shown) {
-  return fmt::format("{}: {} is out of range {}", info.name, shown, info.range_text());
+std::string range_problem(const ParamInfo& info, std::string_view name, const std::string& shown) {
+  return fmt::format("{}: {} is out of range {}", name, shown, info.range_text());
 }
 
-/// Reads `v` into `out` (a member of the parameter's type), checking kind and range.
+/// Reads `v` into `out` (a member of the parameter's type), checking kind and range (a number
+/// without a range is any finite one), naming the parameter `name`. `table_text`: a text value
+/// is checked as the table's text parameters are (world/faults.hpp's text_param_problem).
 template <class T>
-std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
+std::string assign(const ParamInfo& info, std::string_view name, const ParamValue& v, T& out, bool table_text) {
   if constexpr (std::is_same_v<T, bool>) {
-    if (!std::holds_alternative<bool>(v)) return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+    if (!std::holds_alternative<bool>(v)) return fmt::format("{}: expected {}", name, kind_name(info.kind));
     out = std::get<bool>(v);
   } else if constexpr (std::is_same_v<T, std::string>) {
-    if (!std::holds_alternative<std::string>(v)) return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
-    if (std::string problem = text_param_problem(info.name, std::get<std::string>(v)); !problem.empty()) return problem;
+    if (!std::holds_alternative<std::string>(v)) return fmt::format("{}: expected {}", name, kind_name(info.kind));
+    if (table_text)
+      if (std::string problem = text_param_problem(info.name, std::get<std::string>(v)); !problem.empty())
+        return problem;
     out = std::get<std::string>(v);
   } else if constexpr (std::is_floating_point_v<T>) {
     double x = 0.0;
@@ -83,8 +89,10 @@ std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
     else if (const auto* r = std::get_if<double>(&v))
       x = *r;
     else
-      return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
-    if (!(x >= info.lowest && x <= info.highest)) return range_problem(info, fmt::format("{}", x));
+      return fmt::format("{}: expected {}", name, kind_name(info.kind));
+    if (info.ranged() ? !(x >= info.lowest && x <= info.highest) : !std::isfinite(x))
+      return info.ranged() ? range_problem(info, name, fmt::format("{}", x))
+                           : fmt::format("{}: expected a finite number, not {}", name, x);
     out = x;
   } else {
     // integers: exact, whatever the source's width
@@ -101,15 +109,23 @@ std::string assign(const ParamInfo& info, const ParamValue& v, T& out) {
       negative = *r < 0;
       magnitude = static_cast<std::uint64_t>(std::fabs(*r));
     } else {
-      return fmt::format("{}: expected {}", info.name, kind_name(info.kind));
+      return fmt::format("{}: expected {}", name, kind_name(info.kind));
     }
     const std::string shown = fmt::format("{}{}", negative ? "-" : "", magnitude);
     const double as_double = negative ? -static_cast<double>(magnitude) : static_cast<double>(magnitude);
-    if (as_double < info.lowest || as_double > info.highest) return range_problem(info, shown);
-    if (negative && !std::is_signed_v<T>) return range_problem(info, shown);
-    if (!negative && magnitude > static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
-      return range_problem(info, shown);
-    out = negative ? static_cast<T>(-static_cast<std::int64_t>(magnitude)) : static_cast<T>(magnitude);
+    // without a range, only the type's own limits
+    const auto beyond = [&] {
+      return info.ranged() ? range_problem(info, name, shown)
+                           : fmt::format("{}: {} is beyond {}", name, shown,
+                                         std::is_signed_v<T> ? "a 64-bit integer" : "a non-negative 64-bit integer");
+    };
+    if (info.ranged() && (as_double < info.lowest || as_double > info.highest)) return beyond();
+    if (negative && !std::is_signed_v<T>) return beyond();
+    if (negative && magnitude > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) + 1U)
+      return beyond();
+    if (!negative && magnitude > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) return beyond();
+    out =
+        negative ? static_cast<T>(static_cast<std::int64_t>(std::uint64_t{0} - magnitude)) : static_cast<T>(magnitude);
   }
   return {};
 }
@@ -168,7 +184,7 @@ std::string set_param(Params& p, std::string_view name, const ParamValue& v) {
   std::string problem;
   Params copy = p;
   for_each_param(copy, [&](const ParamInfo& info, auto& member) {
-    if (info.name == name) problem = assign(info, v, member);
+    if (info.name == name) problem = assign(info, info.name, v, member, true);
   });
   if (problem.empty()) p = std::move(copy);
   return problem;
@@ -180,6 +196,90 @@ ParamValue get_param(const Params& p, std::string_view name) {
     if (info.name == name) out = value_of(member);
   });
   return out;
+}
+
+std::string check_param_value(const ParamInfo& info, std::string_view name, const ParamValue& v, ParamValue& out) {
+  // each kind read into a value of its own type, then held as that alternative
+  const auto read = [&](auto held) {
+    std::string problem = assign(info, name, v, held, false);
+    if (problem.empty()) out = std::move(held);
+    return problem;
+  };
+  switch (info.kind) {
+    case ParamKind::integer:
+      return read(std::int64_t{0});
+    case ParamKind::unsigned_integer:
+      return read(std::uint64_t{0});
+    case ParamKind::real:
+      return read(0.0);
+    case ParamKind::boolean:
+      return read(false);
+    case ParamKind::text:
+      return read(std::string());
+  }
+  return fmt::format("{}: unknown kind", name);
+}
+
+std::string param_value_from_text(const ParamInfo& info, std::string_view name, std::string_view text,
+                                  ParamValue& out) {
+  const auto expected = [&] { return fmt::format("{}: expected {}, not '{}'", name, kind_name(info.kind), text); };
+  ParamValue v;
+  switch (info.kind) {
+    case ParamKind::integer:
+    case ParamKind::unsigned_integer: {
+      // decimal digits with an optional '-', nothing else
+      const bool negative = !text.empty() && text.front() == '-';
+      std::uint64_t magnitude = 0;
+      const char* first = text.data() + (negative ? 1 : 0);
+      const char* last = text.data() + text.size();
+      const auto [end, ec] = std::from_chars(first, last, magnitude);
+      if (first == last || end != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+        return expected();
+      if (ec == std::errc::result_out_of_range) return fmt::format("{}: {} is beyond a 64-bit integer", name, text);
+      if (!negative) {
+        v = magnitude;
+      } else if (magnitude > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) + 1U) {
+        return fmt::format("{}: {} is beyond a 64-bit integer", name, text);
+      } else {
+        v = static_cast<std::int64_t>(std::uint64_t{0} - magnitude);
+      }
+      break;
+    }
+    case ParamKind::real: {
+      double x = 0.0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+      if (text.empty() || end != text.data() + text.size() || ec != std::errc() || !std::isfinite(x)) return expected();
+      v = x;
+      break;
+    }
+    case ParamKind::boolean:
+      if (text != "true" && text != "false") return expected();
+      v = text == "true";
+      break;
+    case ParamKind::text:
+      v = std::string(text);
+      break;
+  }
+  return check_param_value(info, name, v, out);
+}
+
+const ParamValue* AlgorithmParams::find(std::string_view name) const {
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), name,
+                                   [](const Entry& e, std::string_view n) { return e.first < n; });
+  return it != entries_.end() && it->first == name ? &it->second : nullptr;
+}
+
+void AlgorithmParams::set(std::string_view name, ParamValue v) {
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), name,
+                                   [](const Entry& e, std::string_view n) { return e.first < n; });
+  if (it != entries_.end() && it->first == name)
+    it->second = std::move(v);
+  else
+    entries_.emplace(it, std::string(name), std::move(v));
+}
+
+void AlgorithmParams::erase(std::string_view name) {
+  std::erase_if(entries_, [&](const Entry& e) { return e.first == name; });
 }
 
 std::string value_text(const ParamValue& v) {
@@ -207,6 +307,8 @@ std::string canonical_text(const Params& p) {
     if (index > kLastAlwaysCanonical && v == get_param(defaults, info.name)) return;
     out += fmt::format("{}={};", info.name, value_text(v));
   });
+  // the algorithms' own parameters held (none at its default), in name order
+  for (const auto& [name, v] : p.algorithm_params) out += fmt::format("{}={};", name, value_text(v));
   return out;
 }
 

@@ -70,6 +70,10 @@ class Algorithm {
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// One line for `swarmbuild algorithms`.
   [[nodiscard]] virtual std::string_view description() const = 0;
+  /// The parameters it declares itself (algorithms/parameters.hpp), in the form of the run
+  /// parameter table; each name is the short key ("p"), the full name "ALGORITHM.KEY". Default:
+  /// none. The span must stay valid while the algorithm is registered.
+  [[nodiscard]] virtual std::span<const world::ParamInfo> parameters() const { return {}; }
 
   // --- what the robots sense and what the algorithm can build
   /// Robots sense the edge of a finite target in their local view (Algorithm 1's fence,

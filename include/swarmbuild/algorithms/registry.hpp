@@ -29,7 +29,8 @@ namespace swarmbuild::algorithms {
 [[nodiscard]] std::string algorithm_names();
 
 /// Registers a program's own algorithm under its name(). Throws std::invalid_argument when the
-/// name is taken or empty. Thread-safe; registered algorithms live until the program ends.
+/// name is taken or empty, or its parameters are ill-declared (algorithms/parameters.hpp's
+/// declaration_problem). Thread-safe; registered algorithms live until the program ends.
 void register_algorithm(std::shared_ptr<const Algorithm> algorithm);
 
 }  // namespace swarmbuild::algorithms

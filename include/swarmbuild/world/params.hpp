@@ -14,7 +14,9 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
+#include <vector>
 
 // clang-format off
 // X(type, member, default, lowest, highest, unit, help)
@@ -91,11 +93,46 @@
 
 namespace swarmbuild::world {
 
-/// Every run parameter, one member per row of SWARMBUILD_RUN_PARAMETERS, with its default.
+/// A parameter's value, as read from a config file or the command line.
+using ParamValue = std::variant<std::int64_t, std::uint64_t, double, bool, std::string>;
+
+/// The values of the parameters an algorithm declares itself (algorithms/parameters.hpp), by
+/// full name "ALGORITHM.KEY" ("hesitant.p"), sorted by name. Only values that differ from their
+/// declared default are held, so that an empty set is every default and setting a default
+/// changes no seed; algorithms::set_algorithm_param keeps it so.
+class AlgorithmParams {
+ public:
+  using Entry = std::pair<std::string, ParamValue>;
+  /// The value held for `name`, or nullptr (the declared default applies).
+  [[nodiscard]] const ParamValue* find(std::string_view name) const;
+  /// Holds `v` for `name`, replacing any value held.
+  void set(std::string_view name, ParamValue v);
+  /// Drops the value held for `name`, if any.
+  void erase(std::string_view name);
+  /// Drops every value for which `drop(entry)` is true.
+  template <class F>
+  void erase_if(F&& drop) {
+    std::erase_if(entries_, drop);
+  }
+  [[nodiscard]] bool empty() const { return entries_.empty(); }
+  [[nodiscard]] std::size_t size() const { return entries_.size(); }
+  [[nodiscard]] std::vector<Entry>::const_iterator begin() const { return entries_.begin(); }
+  [[nodiscard]] std::vector<Entry>::const_iterator end() const { return entries_.end(); }
+  friend bool operator==(const AlgorithmParams&, const AlgorithmParams&) = default;
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+/// Every run parameter, one member per row of SWARMBUILD_RUN_PARAMETERS, with its default, and
+/// the values of the parameters algorithms declare.
 struct Params {
 #define SWARMBUILD_PARAM_MEMBER(type, member, def, lo, hi, unit, help) type member = def;
   SWARMBUILD_RUN_PARAMETERS(SWARMBUILD_PARAM_MEMBER)
 #undef SWARMBUILD_PARAM_MEMBER
+  /// The algorithms' own parameters ("hesitant.p"), outside the table: for_each_param does not
+  /// visit them.
+  AlgorithmParams algorithm_params;
   friend bool operator==(const Params&, const Params&) = default;
 };
 
@@ -123,22 +160,33 @@ struct ParamInfo {
 /// The row named `name`, or nullptr.
 [[nodiscard]] const ParamInfo* find_param(std::string_view name);
 
-/// A parameter's value, as read from a config file or the command line.
-using ParamValue = std::variant<std::int64_t, std::uint64_t, double, bool, std::string>;
-
 /// Sets parameter `name` of `p` to `v`, converting integers to reals where the kind is real.
 /// Returns the empty string, or the problem ("robots: 0 is out of range 1..100000"); `p` is
 /// unchanged on a problem.
 [[nodiscard]] std::string set_param(Params& p, std::string_view name, const ParamValue& v);
 /// The value of parameter `name` of `p`.
 [[nodiscard]] ParamValue get_param(const Params& p, std::string_view name);
+/// Checks `v` against the kind and range of `info` (a number without a range is any finite
+/// one), converting integers to reals where the kind is real: `out` is set to the value as the
+/// kind's own alternative (std::int64_t, std::uint64_t, double, bool or std::string). Returns
+/// the empty string, or the problem, named `name` ("hesitant.p: 2 is out of range 0..1").
+/// set_param checks the table's values with it; algorithms check their own parameters with it.
+[[nodiscard]] std::string check_param_value(const ParamInfo& info, std::string_view name, const ParamValue& v,
+                                            ParamValue& out);
+/// Reads `text` as a value of `info`'s kind (a decimal integer, a number, true or false, or the
+/// text as it is) and checks it as check_param_value does: a command line's `--param
+/// hesitant.p=0.5`, an algorithm's declared default.
+[[nodiscard]] std::string param_value_from_text(const ParamInfo& info, std::string_view name, std::string_view text,
+                                                ParamValue& out);
 /// A value as text: integers in decimal, reals in the shortest form that reads back exactly,
 /// booleans as true/false, text as it is.
 [[nodiscard]] std::string value_text(const ParamValue& v);
 
 /// Every parameter of `p` as "name=value;" in table order, seed left out (the sweep hashes it
 /// into each run's seed). Parameters declared after `literal_rules` appear only when they
-/// differ from their default, so adding one keeps the seeds of older sweeps.
+/// differ from their default, so adding one keeps the seeds of older sweeps. The algorithms'
+/// own parameters follow as "ALGORITHM.KEY=value;", in name order, for each value held (none
+/// at its default), so that a run without them keeps its seed.
 [[nodiscard]] std::string canonical_text(const Params& p);
 
 /// Calls `f(info, member)` for every parameter of `p`, in table order (member is a reference
