@@ -4,10 +4,12 @@
 #include "swarmbuild/world/faults.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "config_values.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/output/input_file.hpp"
@@ -45,6 +47,13 @@ std::string position(const std::string& path, const std::string& text, std::size
 
 void set_target(const std::string& at, sim::TargetSpec& t, const std::string& key, const world::ParamValue& v) {
   if (const std::string problem = sim::set_target_key(t, key, v); !problem.empty()) fail(at, problem);
+}
+
+/// Sets an algorithm's own parameter ("hesitant.p"; algorithms/parameters.hpp).
+void set_algorithm_parameter(const std::string& at, RunConfig& c, const std::string& name, const world::ParamValue& v) {
+  if (const std::string problem = algorithms::set_algorithm_param(c.params, name, v); !problem.empty())
+    fail(at, problem);
+  c.given.push_back(name);
 }
 
 void set_parameter(const std::string& at, RunConfig& c, const std::string& key, const world::ParamValue& v) {
@@ -86,6 +95,21 @@ RunConfig load_toml(const std::string& path, const std::string& text) {
         set_target(vat, c.target, name, *v);
         if (name == "shape" && std::filesystem::path(c.target.shape).is_relative())
           c.target.shape = (base / c.target.shape).string();
+        continue;
+      }
+      // an algorithm's own parameters: [params.hesitant] (a table of its keys) or "hesitant.p"
+      if (const toml::table* own = pnode.as_table()) {
+        for (auto&& [ak, anode] : *own) {
+          const std::string full = name + "." + std::string(ak.str());
+          const std::optional<world::ParamValue> av = detail::toml_value(anode);
+          if (!av) fail(detail::where(path, anode.source()), full + ": expected a single value");
+          set_algorithm_parameter(detail::where(path, anode.source()), c, full, *av);
+        }
+        continue;
+      }
+      if (name.find('.') != std::string::npos) {
+        if (!v) fail(vat, name + ": expected a single value");
+        set_algorithm_parameter(vat, c, name, *v);
         continue;
       }
       if (world::find_param(name) == nullptr)
@@ -143,6 +167,16 @@ class JsonErrorLocator : public nlohmann::json_sax<nlohmann::json> {
   }
 };
 
+/// A JSON scalar as a parameter value; nothing for null, arrays and objects.
+std::optional<world::ParamValue> json_scalar(const nlohmann::json& value) {
+  if (value.is_boolean()) return value.get<bool>();
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_number_integer()) return value.get<std::int64_t>();
+  if (value.is_number_float()) return value.get<double>();
+  if (value.is_string()) return value.get<std::string>();
+  return std::nullopt;
+}
+
 RunConfig load_json(const std::string& path, const std::string& text) {
   nlohmann::json j;
   try {
@@ -170,17 +204,24 @@ RunConfig load_json(const std::string& path, const std::string& text) {
       c.disassembly = true;
       continue;
     }
+    // the algorithm's own parameters: {"hesitant": {"p": 0.5}}
+    if (key == "params") {
+      if (!value.is_object())
+        fail(path, "params: expected an object of algorithms' parameters, like {\"hesitant\": {\"p\": 0.5}}");
+      for (const auto& [algorithm, own] : value.items()) {
+        if (!own.is_object()) fail(path, "params." + algorithm + ": expected an object of its parameters");
+        for (const auto& [k, av] : own.items()) {
+          const std::string full = algorithm + "." + k;
+          const std::optional<world::ParamValue> pv = json_scalar(av);
+          if (!pv) fail(path, full + ": expected a single value");
+          set_algorithm_parameter(path, c, full, *pv);
+        }
+      }
+      continue;
+    }
     world::ParamValue v;
-    if (value.is_boolean())
-      v = value.get<bool>();
-    else if (value.is_number_unsigned())
-      v = value.get<std::uint64_t>();
-    else if (value.is_number_integer())
-      v = value.get<std::int64_t>();
-    else if (value.is_number_float())
-      v = value.get<double>();
-    else if (value.is_string())
-      v = value.get<std::string>();
+    if (const std::optional<world::ParamValue> scalar = json_scalar(value))
+      v = *scalar;
     else if (key == "then_shape_sha256" && value.is_array()) {
       for (const auto& d : value) {
         if (!d.is_string()) fail(path, "then_shape_sha256: expected strings");

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "config_values.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/output/input_file.hpp"
 #include "swarmbuild/output/text.hpp"
@@ -31,6 +32,8 @@ struct Key {
   std::string name;
   bool target = false;
   const world::ParamInfo* param = nullptr;
+  /// An algorithm's own parameter ("hesitant.p"; algorithms/parameters.hpp).
+  bool algorithm_param = false;
 };
 
 const std::vector<Key>& keys() {
@@ -47,6 +50,14 @@ const Key* find_key(std::string_view name) {
   for (const Key& k : keys())
     if (k.name == name) return &k;
   return nullptr;
+}
+
+/// The key `name` names: a target, a run parameter, or (with a '.') an algorithm's own
+/// parameter, whose name read_value checks; nothing for another name.
+std::optional<Key> key_named(std::string_view name) {
+  if (const Key* k = find_key(name)) return *k;
+  if (name.find('.') != std::string_view::npos) return Key{std::string(name), false, nullptr, true};
+  return std::nullopt;
 }
 
 std::string known_names() {
@@ -76,6 +87,11 @@ Value read_value(const std::string& file, const Key& key, const toml::node& node
     if (const std::string problem = sim::set_target_key(scratch, key.name, *raw); !problem.empty())
       fail(v.where, problem);
     v.v = *raw;
+    return v;
+  }
+  if (key.algorithm_param) {
+    if (const std::string problem = algorithms::check_algorithm_param(key.name, *raw, v.v); !problem.empty())
+      fail(v.where, problem);
     return v;
   }
   world::Params scratch;
@@ -135,7 +151,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
   std::vector<std::pair<std::string, std::vector<Value>>> grid;
   const auto add_fixed = [&](const std::string& key, const toml::node& node, const std::string& at, bool target_table) {
     if (key == "seed") fail(at, "seed: a sweep's base seed is a top-level key (seed = 1), not a run parameter");
-    const Key* spec = find_key(key);
+    const std::optional<Key> spec = key_named(key);
     if (!spec) fail(at, "unknown parameter '" + key + "' (known: " + known_names() + ")");
     if (target_table && !spec->target) fail(at, "'" + key + "' is a run parameter: put it in [params], not [target]");
     if (!target_table && spec->target) fail(at, "'" + key + "' is a target: put it in [target], not [params]");
@@ -166,8 +182,15 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       cfg.series_every = every;
     } else if (key == "target" || key == "params") {
       if (!node.is_table()) fail(at, "[" + key + "] must be a table");
-      for (auto&& [pk, pnode] : *node.as_table())
+      for (auto&& [pk, pnode] : *node.as_table()) {
+        // [params.hesitant]: an algorithm's own parameters, "hesitant.KEY"
+        if (const toml::table* own = pnode.as_table(); own && key == "params") {
+          for (auto&& [ak, anode] : *own)
+            add_fixed(std::string(pk.str()) + "." + std::string(ak.str()), anode, where(path, ak.source()), false);
+          continue;
+        }
         add_fixed(std::string(pk.str()), pnode, where(path, pk.source()), key == "target");
+      }
     } else if (key == "grid") {
       if (!node.is_table()) fail(at, "[grid] must be a table");
       // in the order the file lists them (toml++ keeps a table's keys sorted)
@@ -184,7 +207,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
         const std::string name(gk.str());
         const std::string gat = where(path, gk.source());
         if (name == "seed") fail(gat, "seed: a sweep's base seed is a top-level key (seed = 1), not a grid key");
-        const Key* spec = find_key(name);
+        const std::optional<Key> spec = key_named(name);
         if (!spec) fail(gat, "unknown parameter '" + name + "' (known: " + known_names() + ")");
         if (!gnode.is_array() || gnode.as_array()->empty())
           fail(where(path, gnode.source()), "grid." + name + ": expected a non-empty list of values, like [1, 2, 3]");
@@ -239,7 +262,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       cfg.series_every = every;
       continue;
     }
-    const Key* spec = find_key(key);
+    const std::optional<Key> spec = key_named(key);
     if (!spec)
       fail(at, "unknown parameter '" + key + "' (known: runs, seed, series, series_every, " + known_names() + ")");
     std::erase_if(grid, [&](const auto& g) { return g.first == key; });
@@ -304,6 +327,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
   std::set<std::string> checked_files;
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   nlohmann::json points = nlohmann::json::array();
+  std::set<std::string> algorithms_run;
   for (std::size_t index = 0; index < count; ++index) {
     std::map<std::string, Value> at = fixed;
     SweepPoint point;
@@ -315,8 +339,15 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     }
     for (const auto& [name, values] : grid) point.values.push_back(text_of(at[name]));
     world::Params p;
-    for (const auto& [name, v] : at)
-      if (!find_key(name)->target) (void)world::set_param(p, name, v.v);
+    for (const auto& [name, v] : at) {
+      if (name.find('.') != std::string::npos)
+        (void)algorithms::set_algorithm_param(p, name, v.v);
+      else if (!find_key(name)->target)
+        (void)world::set_param(p, name, v.v);
+    }
+    // a point runs with its own algorithm's parameters only (another's would change its seed, not its runs)
+    algorithms::keep_own_algorithm_params(p);
+    algorithms_run.insert(p.algorithm);
     // the target, and the combinations the CLI refuses too
     sim::TargetSpec spec;
     if (at.count("square")) spec.square = static_cast<int>(integer_of(at["square"]));
@@ -381,9 +412,21 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     world::for_each_param(p, [&](const world::ParamInfo& info, const auto& member) {
       if (info.name != "seed") all[std::string(info.name)] = member;
     });
+    // its algorithm's own parameters, every one (as a summary lists them), when it declares any
+    const algorithms::Algorithm& alg = algorithms::algorithm_named(p.algorithm);
+    for (const world::ParamInfo& info : alg.parameters())
+      all["params"][std::string(alg.name())][std::string(info.name)] =
+          json_of(algorithms::algorithm_param_value(alg, p, info));
     points.push_back({{"index", index}, {"parameters", all}});
     cfg.points.push_back(std::move(point));
   }
+  // an algorithm's parameter is for a point that runs it
+  for (const auto& [name, v] : fixed)
+    if (name.find('.') != std::string::npos && !algorithms_run.count(name.substr(0, name.find('.'))))
+      fail(v.where, name + ": no point of the sweep runs " + name.substr(0, name.find('.')));
+  for (const auto& [name, values] : grid)
+    if (name.find('.') != std::string::npos && !algorithms_run.count(name.substr(0, name.find('.'))))
+      fail(values.front().where, name + ": no point of the sweep runs " + name.substr(0, name.find('.')));
   cfg.resolved["file"] = path;
   cfg.resolved["runs"] = cfg.runs;
   cfg.resolved["seed"] = cfg.seed;

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <type_traits>
 
+#include "swarmbuild/algorithms/parameters.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/output/digest.hpp"
 
 #include "swarmbuild/version.hpp"
@@ -29,6 +31,12 @@ nlohmann::json json_value(const T& v) {
 void params_to_json(const world::Params& p, nlohmann::json& j) {
   world::for_each_param(p,
                         [&](const world::ParamInfo& info, const auto& member) { j[std::string(info.name)] = member; });
+  // the algorithm's own parameters, every one it declares (defaults too), under its name; no
+  // key at all for an algorithm that declares none
+  if (const algorithms::Algorithm* a = algorithms::find_algorithm(p.algorithm))
+    for (const world::ParamInfo& info : a->parameters())
+      j["params"][std::string(a->name())][std::string(info.name)] =
+          std::visit([](const auto& v) { return nlohmann::json(v); }, algorithms::algorithm_param_value(*a, p, info));
 }
 
 void target_to_json(const sim::TargetSpec& t, nlohmann::json& j) {

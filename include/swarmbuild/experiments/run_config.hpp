@@ -11,6 +11,12 @@
 ///     [params]          # any parameter of world/params.hpp
 ///     robots = 30
 ///     seed = 7
+///     [params.hesitant] # an algorithm's own parameters (algorithms/parameters.hpp)
+///     p = 0.5
+///
+/// A JSON summary holds an algorithm's own parameters as "params": {"hesitant": {"p": 0.5}}.
+/// The file may set parameters of an algorithm other than its own `algorithm`; the command that
+/// runs it refuses them once the algorithm is settled (algorithms::foreign_param_problem).
 ///
 /// A relative shape path is relative to the file's folder, TOML or JSON. A JSON summary records
 /// the shape and then_shape files resolved (absolute) with their SHA-256 (`shape_sha256`,
@@ -28,7 +34,8 @@ namespace swarmbuild::experiments {
 struct RunConfig {
   sim::TargetSpec target;
   world::Params params;
-  /// The names of the parameters the file sets (the others keep their defaults).
+  /// The names of the parameters the file sets (the others keep their defaults), an
+  /// algorithm's own under their full name ("hesitant.p").
   std::vector<std::string> given;
   /// The file is the JSON summary of a disassembly (its `task` is "disassemble", §7.1), which
   /// `swarmbuild disassemble --config` re-runs and `run --config` refuses.

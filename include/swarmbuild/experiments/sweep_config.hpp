@@ -10,11 +10,16 @@
 ///     [target]                  # exactly one of: square = N, blocks = N, shape = "FILE"
 ///     square = 21
 ///     [params]                  # fixed run parameters (world::Params names)
-///     algorithm = "inert"
+///     algorithm = "hesitant"
+///     [params.hesitant]         # an algorithm's own parameters (algorithms/parameters.hpp)
+///     p = 0.5
 ///     [grid]                    # lists of values; the sweep is their Cartesian product
 ///     robots = [1, 5, 10]
+///     "hesitant.p" = [0.1, 1.0] # an algorithm's own parameter, by its full name
 ///
-/// A target key may also be swept in [grid]. Every problem is reported with the file, line and
+/// A target key may also be swept in [grid]. A point holds the parameters of its own algorithm
+/// only (a grid over algorithm = ["inert", "hesitant"] gives inert none of hesitant's); a
+/// parameter of an algorithm no point runs is refused. Every problem is reported with the file, line and
 /// column of the value at fault.
 
 #include <cstdint>
