@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/version.hpp"
 #include "validators.hpp"
 
@@ -95,7 +96,19 @@ Cli::Cli() : app_{"swarmbuild: robot swarms building structures out of blocks (W
   algorithms_ = app_.add_subcommand("algorithms", "List the registered construction algorithms, one line each");
   params_ = app_.add_subcommand("params", "List every run parameter: option, default, range, unit and help");
   params_->add_flag("--markdown", params_markdown_, "As the Markdown table of docs/cli.md");
-  params_->add_flag("--results", params_results_, "The results a summary and a sweep's results.csv hold, instead");
+  CLI::Option* results =
+      params_->add_flag("--results", params_results_, "The results a summary and a sweep's results.csv hold, instead");
+  params_
+      ->add_option("--algorithm", params_algorithm_,
+                   "The parameters algorithm NAME declares itself (--param NAME.KEY=VALUE), instead")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            // the shared message, less its "algorithm: " (CLI11 names the option)
+            const std::string problem = algorithms::algorithm_problem(name);
+            return problem.empty() ? problem : problem.substr(problem.find(": ") + 2);
+          },
+          "NAME", "registered algorithm"))
+      ->excludes(results);
 
   reproduce_ = app_.add_subcommand("reproduce", "Reproduce every figure and table of the paper's §6 into a folder");
   add_reproduce_options(*reproduce_, reproduce_opts_);
@@ -147,7 +160,7 @@ int Cli::run() {
   if (demo_->parsed()) return command_demo(demo_opts_);
   if (check_->parsed()) return command_shape_check(check_file_);
   if (algorithms_->parsed()) return command_algorithms();
-  if (params_->parsed()) return command_params(params_markdown_, params_results_);
+  if (params_->parsed()) return command_params(params_markdown_, params_results_, params_algorithm_);
   if (reproduce_->parsed()) return command_reproduce(reproduce_opts_, cluster_factory_);
   if (faults_->parsed()) return command_faults(faults_opts_);
   if (sweep_->parsed()) return command_sweep(sweep_opts_, cluster_factory_);

@@ -53,6 +53,7 @@ class Cli {
   std::string check_file_;
   bool params_markdown_ = false;
   bool params_results_ = false;
+  std::string params_algorithm_;
   ReproduceCliOptions reproduce_opts_;
   SweepCliOptions sweep_opts_;
   MergeCliOptions merge_opts_;

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "demo_shape.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/run_config.hpp"
@@ -68,11 +69,30 @@ std::string as_option_message(const std::string& problem) {
   return problem;
 }
 
+/// The --param values over `p`, and the check that every algorithm parameter `p` holds is one of
+/// its algorithm's (`from`: where the others came from, when not from --param).
+std::string apply_param_options(const RunOptions& o, world::Params& p, const std::string& from) {
+  for (const std::string& assignment : o.param_assignments)
+    if (std::string problem = algorithms::set_algorithm_param_text(p, assignment); !problem.empty())
+      return "--param " + output::one_line(problem);
+  if (std::string problem = algorithms::foreign_param_problem(p); !problem.empty()) {
+    // named by the option or the file that gave it
+    const std::string name = problem.substr(0, problem.find(':'));
+    bool given = false;
+    for (const std::string& assignment : o.param_assignments) given = given || assignment.rfind(name + "=", 0) == 0;
+    return (given || from.empty() ? "--param " : from + ": ") + output::one_line(problem);
+  }
+  return {};
+}
+
 /// The run parameters and target: the config file's, then what the command line gave.
 bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params& p, std::string& error) {
   target = o.target;
   p = o.params;
-  if (o.config.empty()) return true;
+  if (o.config.empty()) {
+    error = apply_param_options(o, p, "");
+    return error.empty();
+  }
   experiments::RunConfig c;
   try {
     c = experiments::load_run_config(o.config);
@@ -98,6 +118,9 @@ bool resolve_options(const RunOptions& o, sim::TargetSpec& target, world::Params
     if (it != o.param_options.end() && it->second->count() > 0) continue;
     (void)world::set_param(p, info.name, world::get_param(c.params, info.name));
   }
+  // the algorithms' own parameters of the file, then --param's over them
+  for (const auto& [name, v] : c.params.algorithm_params) p.algorithm_params.set(name, v);
+  if (error = apply_param_options(o, p, o.config); !error.empty()) return false;
   // the files the summary names must be the ones it was built from (unless others are given)
   const auto then_option = o.param_options.find("then_shape");
   const bool then_given = then_option != o.param_options.end() && then_option->second->count() > 0;
@@ -293,11 +316,21 @@ void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::strin
   });
 }
 
+void add_algorithm_param_option(CLI::App& cmd, std::vector<std::string>& assignments) {
+  cmd.add_option("--param", assignments,
+                 "An algorithm's own parameter, NAME.KEY=VALUE (hesitant.p=0.5); repeatable (swarmbuild params "
+                 "--algorithm NAME lists them)")
+      ->type_name("NAME.KEY=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 namespace {
 
 /// The options every run-like command shares, after its target options.
 void add_common_run_options(CLI::App& run, RunOptions& o) {
   add_param_options(run, o.params, o.param_options);
+  add_algorithm_param_option(run, o.param_assignments);
   run.add_option("--json", o.json_file, "Write the summary as JSON to FILE, or '-' for standard output")
       ->check(non_empty());
   run.add_flag("--timing", o.timing, "Add the run's wall time (wall_seconds) to the JSON summary");
@@ -422,6 +455,8 @@ int command_run(const RunOptions& o) {
 std::string run_problem_without_files(const RunOptions& o) {
   // a config file would have to be read first: only the command line's own checks apply
   if (!o.config.empty()) return {};
+  world::Params params = o.params;
+  if (std::string problem = apply_param_options(o, params, ""); !problem.empty()) return problem;
   if (std::string problem = target_problem(o, o.target, o.params); !problem.empty()) return problem;
   // the scenarios that cost little to build (no file, no 16-million-cell square)
   if (o.target.blocks > 0 || (o.target.square > 0 && o.target.square <= 256)) {
@@ -499,13 +534,56 @@ int command_shape_check(const std::string& file) {
   return 0;
 }
 
+namespace {
+
+/// "a number", "true or false"...: a parameter's kind as `params` and `algorithms` say it.
+const char* kind_text(world::ParamKind k) {
+  switch (k) {
+    case world::ParamKind::integer:
+      return "integer";
+    case world::ParamKind::unsigned_integer:
+      return "non-negative integer";
+    case world::ParamKind::real:
+      return "number";
+    case world::ParamKind::boolean:
+      return "true or false";
+    case world::ParamKind::text:
+      return "text";
+  }
+  return "?";
+}
+
+/// "hesitant.p": an algorithm parameter's full name.
+std::string full_name(const algorithms::Algorithm& a, const world::ParamInfo& info) {
+  return fmt::format("{}.{}", a.name(), info.name);
+}
+
+}  // namespace
+
 int command_algorithms() {
   std::size_t width = 0;
   for (const algorithms::Algorithm* a : algorithms::all_algorithms()) width = std::max(width, a->name().size());
-  for (const algorithms::Algorithm* a : algorithms::all_algorithms())
+  for (const algorithms::Algorithm* a : algorithms::all_algorithms()) {
     std::printf("%-*s  %s\n", static_cast<int>(width), std::string(a->name()).c_str(),
                 std::string(a->description()).c_str());
+    // the parameters it declares, one line each, under it
+    for (const world::ParamInfo& info : a->parameters())
+      std::fputs(fmt::format("{:{}}  --param {}=V  {}, default {}{}{}: {}\n", "", width, full_name(*a, info),
+                             kind_text(info.kind), info.default_text,
+                             info.ranged() ? fmt::format(", range {}", info.range_text()) : std::string(),
+                             info.unit.empty() ? std::string() : fmt::format(" {}", info.unit), info.help)
+                     .c_str(),
+                 stdout);
+  }
   return 0;
+}
+
+std::string algorithm_params_markdown(const algorithms::Algorithm& a) {
+  std::string out = "| option | TOML / JSON key | default | range | unit | what it is |\n|---|---|---|---|---|---|\n";
+  for (const world::ParamInfo& p : a.parameters())
+    out += fmt::format("| `--param {}=V` | `{}` in `[params.{}]` | {} | {} | {} | {} |\n", full_name(a, p), p.name,
+                       a.name(), p.default_text, p.range_text(), p.unit, p.help);
+  return out;
 }
 
 std::string params_markdown() {
@@ -525,7 +603,25 @@ std::string results_markdown() {
   return out;
 }
 
-int command_params(bool markdown, bool results) {
+int command_params(bool markdown, bool results, const std::string& algorithm) {
+  if (!algorithm.empty()) {
+    const algorithms::Algorithm& a = algorithms::algorithm_named(algorithm);
+    if (a.parameters().empty()) {
+      std::printf("%s declares no parameters of its own\n", std::string(a.name()).c_str());
+      return 0;
+    }
+    if (markdown) {
+      std::fputs(algorithm_params_markdown(a).c_str(), stdout);
+      return 0;
+    }
+    for (const world::ParamInfo& p : a.parameters())
+      std::fputs(fmt::format("{:<18} default {}{}{} ({})\n    {}\n", fmt::format("--param {}=V", full_name(a, p)),
+                             p.default_text, p.ranged() ? fmt::format(" [{}]", p.range_text()) : std::string(),
+                             p.unit.empty() ? std::string() : fmt::format(" {}", p.unit), kind_text(p.kind), p.help)
+                     .c_str(),
+                 stdout);
+    return 0;
+  }
   if (results) {
     if (markdown) {
       std::fputs(results_markdown().c_str(), stdout);

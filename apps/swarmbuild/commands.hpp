@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "commands_render.hpp"
+#include "swarmbuild/algorithms/algorithm.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/world/scenario.hpp"
 
@@ -18,6 +20,9 @@ struct RunOptions {
   world::Params params;
   /// Each parameter's option, by parameter name (to tell what the command line gave).
   std::map<std::string, CLI::Option*> param_options;
+  /// --param NAME.KEY=VALUE, in the order given: an algorithm's own parameters
+  /// (algorithms/parameters.hpp), applied over the --config file's.
+  std::vector<std::string> param_assignments;
   std::string config;
   bool timing = false;
   std::string json_file;
@@ -41,6 +46,8 @@ struct DemoOptions {
 /// One option per parameter of the table, bound to `params`: `--message-delay` for
 /// message_delay, with its range, default and help; booleans are flags.
 void add_param_options(CLI::App& cmd, world::Params& params, std::map<std::string, CLI::Option*>& options);
+/// `--param NAME.KEY=VALUE` (repeatable), an algorithm's own parameter, into `assignments`.
+void add_algorithm_param_option(CLI::App& cmd, std::vector<std::string>& assignments);
 void add_run_options(CLI::App& run, RunOptions& o);
 /// The options of `swarmbuild disassemble`: those of run but --blocks and --config.
 void add_disassemble_options(CLI::App& cmd, RunOptions& o);
@@ -51,10 +58,14 @@ int command_run(const RunOptions& o);
 [[nodiscard]] std::string run_problem_without_files(const RunOptions& o);
 int command_demo(const DemoOptions& o);
 int command_shape_check(const std::string& file);
-/// `swarmbuild algorithms`: name and description of every registered algorithm.
+/// `swarmbuild algorithms`: name and description of every registered algorithm, and under it
+/// each parameter it declares (algorithms/parameters.hpp), one line each.
 int command_algorithms();
-/// `swarmbuild params [--markdown] [--results]`: the parameter table, or the results a summary holds.
-int command_params(bool markdown, bool results);
+/// `swarmbuild params [--markdown] [--results] [--algorithm NAME]`: the parameter table, the
+/// results a summary holds, or the parameters algorithm NAME declares (a registered one).
+int command_params(bool markdown, bool results, const std::string& algorithm = {});
+/// The parameters `a` declares as a Markdown table in the form of docs/cli.md's.
+[[nodiscard]] std::string algorithm_params_markdown(const algorithms::Algorithm& a);
 /// The parameter and result tables as docs/cli.md holds them (a test compares them).
 [[nodiscard]] std::string params_markdown();
 [[nodiscard]] std::string results_markdown();

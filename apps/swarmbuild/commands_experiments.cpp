@@ -15,6 +15,7 @@
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
+#include "swarmbuild/output/text.hpp"
 #include "swarmbuild/version.hpp"
 #include "validators.hpp"
 
@@ -308,6 +309,12 @@ void add_sweep_options(CLI::App& cmd, SweepCliOptions& o) {
          "robots=[1,5] sweeps it); repeatable")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd.add_option("--param", o.params,
+                 "Override the config: an algorithm's own parameter, NAME.KEY=VALUE (hesitant.p=0.5, or a list like "
+                 "hesitant.p=[0.1,1] sweeps it); repeatable")
+      ->type_name("NAME.KEY=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.add_flag("--dry-run", o.dry_run, "List the grid's points and the run count, and run nothing");
   cmd.add_flag("--force", o.force,
                "Replace the results a non-empty --out already holds (without it, only --resume may use it)");
@@ -434,12 +441,35 @@ int command_reproduce(const ReproduceCliOptions& c, const ClusterFactory& start_
 }
 
 std::string sweep_problem(const SweepCliOptions& c) {
+  // --param names an algorithm's own parameter: ALGORITHM.KEY before its '='
+  for (const std::string& item : c.params) {
+    const std::size_t eq = item.find('=');
+    const std::size_t dot = item.find('.');
+    if (eq == std::string::npos || dot == 0 || dot == std::string::npos || dot + 1 >= eq)
+      return "--param " + output::one_line(item) + ": expected ALGORITHM.KEY=VALUE, like hesitant.p=0.5";
+  }
   experiments::Shard shard;
   if (!c.shard.empty()) return experiments::parse_shard(c.shard, shard);
   return {};
 }
 
 namespace {
+
+/// The sweep config of `c`, with --set and then --param over the file; a problem with a --param
+/// value is named by --param.
+experiments::SweepConfig load_sweep(const SweepCliOptions& c, experiments::SweepTargets targets) {
+  std::vector<std::string> overrides = c.set;
+  overrides.insert(overrides.end(), c.params.begin(), c.params.end());
+  try {
+    return experiments::load_sweep_config(c.config, io::load_valid_shape, overrides, targets);
+  } catch (const experiments::ConfigError& e) {
+    const std::string what = e.what();
+    for (const std::string& item : c.params)
+      if (const std::string at = "--set " + output::one_line(item) + ":"; what.rfind(at, 0) == 0)
+        throw experiments::ConfigError("--param " + what.substr(6));
+    throw;
+  }
+}
 
 /// The per-run series files (series-P-R.csv) in `out`.
 std::vector<fs::path> sweep_series_files(const std::string& out) {
@@ -474,14 +504,12 @@ void remove_unwritten_series(const std::vector<fs::path>& old, const experiments
 
 int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
   experiments::Shard shard;
-  if (!c.shard.empty())
-    if (const std::string problem = experiments::parse_shard(c.shard, shard); !problem.empty()) return fail(problem);
+  if (const std::string problem = sweep_problem(c); !problem.empty()) return fail(problem);
+  if (!c.shard.empty()) (void)experiments::parse_shard(c.shard, shard);
   experiments::SweepConfig cfg;
   try {
     // a dry run lists the points: their targets are checked, not kept (docs/performance.md)
-    cfg = experiments::load_sweep_config(
-        c.config, io::load_valid_shape, c.set,
-        c.dry_run ? experiments::SweepTargets::check_only : experiments::SweepTargets::build);
+    cfg = load_sweep(c, c.dry_run ? experiments::SweepTargets::check_only : experiments::SweepTargets::build);
   } catch (const experiments::ConfigError& e) {
     return fail(e.what());
   }
@@ -556,7 +584,7 @@ int command_sweep(const SweepCliOptions& c, const ClusterFactory& start_cluster)
     if (!c.shard.empty()) (void)experiments::parse_shard(c.shard, shard);
     if (c.out.empty()) return cluster->refuse("sweep: --out DIR is required");
     try {
-      const experiments::SweepConfig cfg = experiments::load_sweep_config(c.config, io::load_valid_shape, c.set);
+      const experiments::SweepConfig cfg = load_sweep(c, experiments::SweepTargets::build);
       return cluster->serve({experiments::config_sweep_table(cfg, c.out, shard)});
     } catch (const experiments::ConfigError& e) {
       return cluster->refuse(e.what());

@@ -36,6 +36,8 @@ struct SweepCliOptions {
   bool resume = false;
   bool quiet = false;
   std::vector<std::string> set;
+  /// --param NAME.KEY=VALUE: an algorithm's own parameter over the file, as --set takes it.
+  std::vector<std::string> params;
   bool dry_run = false;
   bool force = false;
   std::string shard;
