@@ -18,6 +18,7 @@
 
 #include "controller.hpp"
 #include "instance.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/series.hpp"
@@ -95,7 +96,7 @@ world::ParamValue param_value(const std::string& name, py::handle v) {
 
 /// The names a run may be given, for messages.
 std::string known_keywords(const std::vector<std::string>& extra) {
-  std::string out = "square, blocks, shape";
+  std::string out = "square, blocks, shape, params";
   for (const world::ParamInfo& p : world::param_table()) out += ", " + std::string(p.name);
   for (const std::string& e : extra) out += ", " + e;
   return out;
@@ -115,6 +116,20 @@ RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extr
     const std::string name = key.cast<std::string>();
     if (std::find(extra.begin(), extra.end(), name) != extra.end()) continue;
     if (value.is_none()) continue;
+    // the algorithm's own parameters: params={"hesitant.p": 0.5}
+    if (name == "params") {
+      if (!py::isinstance<py::dict>(value))
+        throw py::value_error("params: expected a dict of algorithm parameters, like {\"hesitant.p\": 0.5}");
+      for (const auto& [pk, pv] : value.cast<py::dict>()) {
+        if (!py::isinstance<py::str>(pk)) throw py::value_error("params: a key must be text, like \"hesitant.p\"");
+        const std::string full = pk.cast<std::string>();
+        if (std::string problem = algorithms::set_algorithm_param(spec.params, full, param_value(full, pv));
+            !problem.empty())
+          throw py::value_error(problem);
+        spec.given.push_back(full);
+      }
+      continue;
+    }
     if (name == "square" || name == "blocks" || name == "shape") {
       if (std::string problem = sim::set_target_key(spec.target, name, param_value(name, value)); !problem.empty())
         throw py::value_error(problem);
@@ -129,6 +144,9 @@ RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extr
         throw py::value_error(problem);
     spec.given.push_back(name);
   }
+  // a run takes its own algorithm's parameters only
+  if (std::string problem = algorithms::foreign_param_problem(spec.params); !problem.empty())
+    throw py::value_error("params: " + problem);
   return spec;
 }
 
@@ -374,7 +392,12 @@ py::object typed_field(const std::string& column, const std::string& text) {
       if (r.type == "integer") return py::int_(std::stoll(text));
       return py::float_(std::stod(text));
     }
-  if (const world::ParamInfo* p = world::find_param(column)) switch (p->kind) {
+  // an algorithm's own parameter, by its full name ("hesitant.p")
+  const world::ParamInfo* p = world::find_param(column);
+  if (const std::size_t dot = column.find('.'); p == nullptr && dot != std::string::npos)
+    if (const algorithms::Algorithm* a = algorithms::find_algorithm(column.substr(0, dot)))
+      p = algorithms::find_algorithm_param(*a, column.substr(dot + 1));
+  if (p != nullptr) switch (p->kind) {
       case world::ParamKind::integer:
         return py::int_(std::stoll(text));
       case world::ParamKind::unsigned_integer:
@@ -439,7 +462,8 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = std::string(swarmbuild::version());
 
   m.def("run", &run,
-        "run(*, square=N | blocks=N | shape=PATH, <any run parameter>=value) -> dict\n\n"
+        "run(*, square=N | blocks=N | shape=PATH, <any run parameter>=value, params={\"ALGORITHM.KEY\": value}) -> "
+        "dict\n\n"
         "Runs to the end and returns the summary `swarmbuild run --json` writes (same keys, same values).");
 
   py::class_<PyWorld>(m, "World",

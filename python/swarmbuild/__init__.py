@@ -62,18 +62,27 @@ def _config_text(config):
             lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
     for name, table in tables:
         lines.append(f"[{_toml_key(name)}]")
+        # a table inside it (params: {"hesitant": {"p": 0.5}}) after its own keys
+        inner = [(k, v) for k, v in table.items() if isinstance(v, dict)]
         for key, value in table.items():
+            if isinstance(value, dict):
+                continue
             # a shape file is relative to the current folder, not to the temporary file's
             if key == "shape":
                 value = [os.path.abspath(os.fspath(e)) for e in value] if isinstance(value, (list, tuple)) \
                     else os.path.abspath(os.fspath(value))
             lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
+        for key, value in inner:
+            lines.append(f"[{_toml_key(name)}.{_toml_key(key)}]")
+            for k, v in value.items():
+                lines.append(f"{_toml_key(k)} = {_toml_value(k, v)}")
     return "\n".join(lines) + "\n"
 
 
 def sweep(config, threads=None, out=None):
     """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
-    series_every, target, params, grid) through the sweep engine and returns results.csv's rows
+    series_every, target, params (an algorithm's own as {"hesitant": {"p": 0.5}} or
+    {"hesitant.p": 0.5}), grid ({"hesitant.p": [0.1, 1.0]} sweeps one)) through the sweep engine and returns results.csv's rows
     as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
     results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):
