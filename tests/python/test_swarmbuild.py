@@ -117,6 +117,51 @@ class Run(unittest.TestCase):
         self.assertGreater(ticks, 10)
 
 
+class AlgorithmParams(unittest.TestCase):
+    """params={"NAME.KEY": value}: the built-in algorithms declare none, so every value is refused
+    with the library's message (a test algorithm that declares some is tested in C++)."""
+
+    def test_bad_params_raise_value_error_with_the_librarys_message(self):
+        cases = [
+            (dict(square=5, params={"inert.nope": 1}), "inert.nope: unknown parameter 'nope' of inert (it declares none)"),
+            (dict(square=5, params={"nope.p": 1}), "nope.p: unknown algorithm 'nope' (known: communicative, inert"),
+            (dict(square=5, params={"inrt.p": 1}), "inrt.p: unknown algorithm 'inrt'; did you mean inert.p?"),
+            (dict(square=5, params={"robots": 3}), "robots: a run parameter, not an algorithm's"),
+            (dict(square=5, params={"p": 3}), "p: an algorithm's parameter is named ALGORITHM.KEY"),
+            (dict(square=5, params="inert.x=1"), "params: expected a dict"),
+            (dict(square=5, params={1: 2}), "params: a key must be text"),
+        ]
+        for kw, needle in cases:
+            with self.subTest(kw=kw):
+                for call in (swarmbuild.run, swarmbuild.World):
+                    with self.assertRaises(ValueError) as e:
+                        call(**kw)
+                    self.assertIn(needle, str(e.exception))
+                    self.assertNotIn("\n", str(e.exception))
+
+    def test_no_params_and_empty_params_are_the_same_run(self):
+        self.assertEqual(swarmbuild.run(square=5, seed=2), swarmbuild.run(square=5, seed=2, params={}))
+        self.assertNotIn("params", swarmbuild.run(square=5, seed=2))
+
+    def test_the_message_is_the_clis(self):
+        r = subprocess.run([BINARY, "run", "--square", "5", "--param", "inert.nope=1"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        with self.assertRaises(ValueError) as e:
+            swarmbuild.run(square=5, params={"inert.nope": 1})
+        self.assertEqual(r.stderr, "error: --param " + str(e.exception) + "\n")
+
+    def test_a_sweep_dict_takes_an_algorithms_table_and_dotted_grid_keys(self):
+        for config, needle in [
+            ({"target": {"square": 5}, "params": {"inert": {"x": 1}}}, "inert.x: unknown parameter 'x' of inert"),
+            ({"target": {"square": 5}, "params": {"inert.x": 1}}, "inert.x: unknown parameter 'x' of inert"),
+            ({"target": {"square": 5}, "grid": {"inert.x": [1, 2]}}, "inert.x: unknown parameter 'x' of inert"),
+        ]:
+            with self.subTest(config=config), self.assertRaises(ValueError) as e:
+                swarmbuild.sweep(config)
+            self.assertIn(needle, str(e.exception))
+            self.assertTrue(str(e.exception).startswith("config:"), str(e.exception))
+
+
 class WorldTest(unittest.TestCase):
     def test_stepped_to_the_end_it_gives_runs_summary(self):
         w = swarmbuild.World(square=9, robots=5, seed=3)
