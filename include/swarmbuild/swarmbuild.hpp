@@ -10,6 +10,7 @@
 #include "swarmbuild/algorithms/engine.hpp"
 #include "swarmbuild/algorithms/inert.hpp"
 #include "swarmbuild/algorithms/local_view.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/perimeter.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/lattice/cell.hpp"
