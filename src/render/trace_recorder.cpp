@@ -41,6 +41,13 @@ std::uint8_t unit_move(Cell from, Cell to) {
 nlohmann::json params_json(const world::Scenario& sc) {
   nlohmann::json j;
   io::params_to_json(sc.params, j);
+  // an algorithm's own parameters one row each, by full name ("hesitant.p"), as the viewer lists keys
+  if (j.contains("params")) {
+    const nlohmann::json own = j["params"];
+    j.erase("params");
+    for (const auto& [algorithm, values] : own.items())
+      for (const auto& [key, v] : values.items()) j[algorithm + "." + key] = v;
+  }
   j["block_limit"] = sc.block_limit;
   return j;
 }

@@ -11,6 +11,7 @@
 #include "cli.hpp"
 #include "support/cli_fixture.hpp"
 #include "support/param_algorithm.hpp"
+#include "swarmbuild/render/trace.hpp"
 
 namespace swarmbuild::testing {
 namespace {
@@ -93,6 +94,12 @@ TEST_F(AlgorithmParamCli, ARunWithParamsReRunsFromItsSummary) {
   EXPECT_EQ(a["params"]["hesitant"]["threshold"], 0.25);
   EXPECT_EQ(a["params"]["hesitant"]["tries"], 2);
   EXPECT_EQ(a["params"]["hesitant"]["p"], 1.0) << "defaults too";
+  // a trace's parameter table lists them one row each, by full name
+  o = in_process({"run", "--config", "a.json", "--quiet", "--trace", "a.trace"});
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json traced = render::read_trace_file((dir_ / "a.trace").string()).info["params"];
+  EXPECT_EQ(traced["hesitant.threshold"], 0.25);
+  EXPECT_FALSE(traced.contains("params"));
   o = in_process({"run", "--config", "a.json", "--quiet", "--json", "b.json"});
   ASSERT_EQ(o.status, 0) << o.err;
   nlohmann::json b = nlohmann::json::parse(read_file(dir_ / "b.json"));
