@@ -90,6 +90,19 @@ elseif(SWARMBUILD_PYTHON)
   endif()
 endif()
 
+# swarmbuild_export_core(TARGET): an executable or module that loads plug-ins holds the whole of
+# swarmbuild::core, not only what it calls itself, and exports its symbols to them
+function(swarmbuild_export_core target)
+  get_target_property(kind ${target} TYPE)
+  if(kind STREQUAL "EXECUTABLE")
+    set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  endif()
+  target_link_options(${target} PRIVATE "LINKER:--whole-archive" "$<TARGET_FILE:swarmbuild_core>"
+                      "LINKER:--no-whole-archive")
+  add_dependencies(${target} swarmbuild_core)
+endfunction()
+include(cmake/swarmbuildPlugin.cmake)
+
 add_subdirectory(src)
 add_subdirectory(apps/swarmbuild)
 if(SWARMBUILD_WITH_PYTHON)
@@ -97,7 +110,7 @@ if(SWARMBUILD_WITH_PYTHON)
 endif()
 
 # --- install: the libraries, the headers, the CLI, the plotting script, the CMake package --------
-install(TARGETS swarmbuild_core swarmbuild_experiments swarmbuild_io swarmbuild_render EXPORT swarmbuildTargets
+install(TARGETS swarmbuild_core swarmbuild_experiments swarmbuild_io swarmbuild_render swarmbuild_plugin EXPORT swarmbuildTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS swarmbuild RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/swarmbuild DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -108,7 +121,7 @@ configure_package_config_file(cmake/swarmbuildConfig.cmake.in ${PROJECT_BINARY_D
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/swarmbuildConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/swarmbuildConfig.cmake ${PROJECT_BINARY_DIR}/swarmbuildConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
+              cmake/swarmbuildPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbuild)
 
 if(SWARMBUILD_FUZZ AND PROJECT_IS_TOP_LEVEL)
   add_subdirectory(fuzz)

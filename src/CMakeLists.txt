@@ -29,7 +29,17 @@ target_sources(swarmbuild_core PRIVATE ${SWARMBUILD_VERSION_CPP})
 # rewritten at every commit: in a unity build (scripts/test.sh) it is compiled alone, not in a batch
 set_source_files_properties(${SWARMBUILD_VERSION_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_dependencies(swarmbuild_core swarmbuild_version_info)
-target_link_libraries(swarmbuild_core PRIVATE fmt::fmt OpenSSL::Crypto)
+# dlopen for plug-ins (algorithms/plugin_loader.hpp)
+target_link_libraries(swarmbuild_core PRIVATE fmt::fmt OpenSSL::Crypto ${CMAKE_DL_LIBS})
+
+# --- plugin: what a plug-in compiles against (the headers, C++20, position-independent code); it
+# links none of the libraries, whose symbols the program that loads it provides (docs/plugins.md)
+add_library(swarmbuild_plugin INTERFACE)
+add_library(swarmbuild::plugin ALIAS swarmbuild_plugin)
+set_target_properties(swarmbuild_plugin PROPERTIES EXPORT_NAME plugin INTERFACE_POSITION_INDEPENDENT_CODE ON)
+target_include_directories(swarmbuild_plugin INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(swarmbuild_plugin INTERFACE cxx_std_20)
 
 # --- experiments (toml++ for sweep and run configs) -----------------------------------------
 swarmbuild_layer(swarmbuild_experiments experiments experiments/*.cpp)

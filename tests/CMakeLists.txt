@@ -14,6 +14,29 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(swarmbuild_test_support PUBLIC swarmbuild::render fmt::fmt PNG::PNG PkgConfig::TEST_CAIRO)
 
+# test plug-ins (tests/algorithms/plugins/): good ones in test-plugins/good, each a built-in rule
+# under another name, and broken ones in test-plugins/broken, one a way to be refused
+set(SWARMBUILD_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+set(SWARMBUILD_TEST_PLUGINS "")
+foreach(inner inert communicative)
+  swarmbuild_add_plugin(plugin_${inner} algorithms/plugins/forwarding_plugin.cpp)
+  target_compile_definitions(plugin_${inner} PRIVATE SWARMBUILD_TEST_PLUGIN_NAME="plugin-${inner}"
+                                                     SWARMBUILD_TEST_PLUGIN_INNER="${inner}")
+  set_target_properties(plugin_${inner} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SWARMBUILD_TEST_PLUGIN_DIR}/good)
+  list(APPEND SWARMBUILD_TEST_PLUGINS plugin_${inner})
+endforeach()
+set(kind 0)
+foreach(broken wrong_abi no_entry clash throws aborts empty)
+  math(EXPR kind "${kind} + 1")
+  swarmbuild_add_plugin(broken_${broken} algorithms/plugins/broken_plugin.cpp)
+  target_compile_definitions(broken_${broken} PRIVATE SWARMBUILD_TEST_BROKEN=${kind})
+  set_target_properties(broken_${broken} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SWARMBUILD_TEST_PLUGIN_DIR}/broken)
+  list(APPEND SWARMBUILD_TEST_PLUGINS broken_${broken})
+endforeach()
+foreach(plugin ${SWARMBUILD_TEST_PLUGINS})
+  target_compile_options(${plugin} PRIVATE ${SWARMBUILD_WARNINGS} ${SWARMBUILD_TEST_COMPILE_OPTIONS})
+endforeach()
+
 # One line per test file: swarmbuild_test(<module>/<name>_test.cpp)
 function(swarmbuild_test file)
   get_filename_component(name ${file} NAME_WE)
@@ -24,8 +47,14 @@ function(swarmbuild_test file)
   target_link_libraries(${target} PRIVATE swarmbuild_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     SWARMBUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SWARMBUILD_BINARY="$<TARGET_FILE:swarmbuild>")
+    SWARMBUILD_BINARY="$<TARGET_FILE:swarmbuild>"
+    SWARMBUILD_TEST_PLUGIN_DIR="${SWARMBUILD_TEST_PLUGIN_DIR}")
   add_dependencies(${target} swarmbuild)
+  # plug-in tests load the test plug-ins, in the test itself or through the CLI
+  if(name MATCHES "plugin")
+    add_dependencies(${target} ${SWARMBUILD_TEST_PLUGINS})
+    swarmbuild_export_core(${target})
+  endif()
   # the command line's tests may also parse in-process, with the program's own Cli
   if(dir STREQUAL "apps")
     target_link_libraries(${target} PRIVATE swarmbuild_cli)

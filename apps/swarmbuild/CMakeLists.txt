@@ -15,6 +15,9 @@ target_compile_definitions(swarmbuild_cli PRIVATE SWARMBUILD_BUILD_SCRIPTS_DIR="
 add_executable(swarmbuild main.cpp)
 target_compile_options(swarmbuild PRIVATE ${SWARMBUILD_WARNINGS})
 target_link_libraries(swarmbuild PRIVATE swarmbuild_cli)
+# plug-ins (docs/plugins.md) call into the core: the program holds all of it and exports its
+# symbols to the libraries it loads (the code is compiled as before: the speed is the same)
+swarmbuild_export_core(swarmbuild)
 
 # MPI sweeps (docs/cluster.md): only the program links MPI, through mpi/; the CLI library, its
 # tests and the fuzzer never do
