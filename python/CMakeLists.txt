@@ -6,6 +6,8 @@ set_target_properties(swarmbuild_python PROPERTIES OUTPUT_NAME _core
                                                    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/swarmbuild)
 target_compile_options(swarmbuild_python PRIVATE ${SWARMBUILD_WARNINGS})
 target_link_libraries(swarmbuild_python PRIVATE swarmbuild_io fmt::fmt)
+# plug-ins loaded from Python (swarmbuild.load_plugin) resolve the core's symbols in the module
+swarmbuild_export_core(swarmbuild_python)
 configure_file(swarmbuild/__init__.py ${PROJECT_BINARY_DIR}/python/swarmbuild/__init__.py COPYONLY)
 
 set(SWARMBUILD_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"

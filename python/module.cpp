@@ -7,8 +7,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <dlfcn.h>
+
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -18,6 +21,7 @@
 
 #include "controller.hpp"
 #include "instance.hpp"
+#include "swarmbuild/algorithms/plugin_loader.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/series.hpp"
@@ -389,8 +393,35 @@ py::object typed_field(const std::string& column, const std::string& text) {
   return py::str(text);
 }
 
+// --- plug-ins ---------------------------------------------------------------------------------
+
+/// Python loads this module RTLD_LOCAL, so a library it loads later would not find the core's
+/// symbols: the module makes itself global (once; a second time changes nothing) first.
+void export_core_symbols() {
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<void*>(&export_core_symbols), &self) != 0 && self.dli_fname != nullptr)
+    (void)::dlopen(self.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_GLOBAL);
+}
+
+/// swarmbuild.load_plugin(path): the plug-in's record; ValueError with the loader's one line.
+py::dict load_plugin(const std::string& path) {
+  export_core_symbols();
+  if (const std::string problem = algorithms::load_plugin(path); !problem.empty()) throw py::value_error(problem);
+  algorithms::LoadedPlugin loaded;
+  (void)algorithms::find_loaded_plugin(path, loaded);
+  py::dict d;
+  d["path"] = loaded.path;
+  d["sha256"] = loaded.sha256;
+  py::list names;
+  for (const std::string& n : loaded.algorithms) names.append(n);
+  d["algorithms"] = names;
+  return d;
+}
+
 py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out) {
   experiments::SweepConfig cfg;
+  // a config's plug-ins find the core's symbols too
+  export_core_symbols();
   try {
     cfg = experiments::load_sweep_config(path, io::load_valid_shape);
   } catch (const experiments::ConfigError& e) {
@@ -435,6 +466,12 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "swarmbuild: robot swarms building structures (Werfel, Bar-Yam & Nagpal 2005); docs/python.md";
   prepare_numpy();
   register_python_algorithms();
+  // the plug-ins of SWARMBUILD_PLUGIN_PATH, as every swarmbuild tool loads them
+  if (std::getenv("SWARMBUILD_PLUGIN_PATH") != nullptr && *std::getenv("SWARMBUILD_PLUGIN_PATH") != '\0') {
+    export_core_symbols();
+    if (const std::string problem = algorithms::load_plugin_path_from_environment(); !problem.empty())
+      throw py::import_error(problem);
+  }
   bind_view(m);
   m.attr("__version__") = std::string(swarmbuild::version());
 
@@ -500,4 +537,5 @@ PYBIND11_MODULE(_core, m) {
       },
       "the registered algorithm names");
   m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out"));
+  m.def("_load_plugin", &load_plugin, py::arg("path"));
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbuild/algorithms/plugin_loader.hpp"
 #include "swarmbuild/version.hpp"
 #include "validators.hpp"
 
@@ -70,8 +71,37 @@ std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e, int 
 
 }  // namespace
 
+std::string load_command_line_plugins(int& argc, char** argv) {
+  if (std::string problem = algorithms::load_plugin_path_from_environment(); !problem.empty()) return problem;
+  int kept = argc > 0 ? 1 : 0;
+  for (int i = kept; i < argc; ++i) {
+    const std::string arg = argv[i];
+    std::string file;
+    if (arg == "--plugin") {
+      if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0)
+        return "--plugin: expected a plug-in's file (a shared library) after it";
+      file = argv[++i];
+    } else if (arg.rfind("--plugin=", 0) == 0) {
+      file = arg.substr(9);
+    } else {
+      argv[kept++] = argv[i];
+      continue;
+    }
+    if (file.empty()) return "--plugin: expected a plug-in's file (a shared library), not an empty name";
+    if (std::string problem = algorithms::load_plugin(file); !problem.empty()) return "--plugin: " + problem;
+  }
+  argc = kept;
+  if (argc >= 0) argv[argc] = nullptr;
+  return {};
+}
+
 Cli::Cli() : app_{"swarmbuild: robot swarms building structures out of blocks (Werfel, Bar-Yam & Nagpal 2005)"} {
   app_.require_subcommand(0, 1);
+  // loaded by load_command_line_plugins before the parse, wherever it stands; listed for --help
+  app_.add_option("--plugin", plugin_files_,
+                  "Load a plug-in's algorithms from a shared library (repeatable, before or after the command; "
+                  "SWARMBUILD_PLUGIN_PATH loads every .so of its folders; docs/plugins.md)")
+      ->type_name("FILE.so");
   app_.set_version_flag("--version",
                         std::string(swarmbuild::version()) + " (" + std::string(swarmbuild::git_commit()) + ")");
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cluster.hpp"
 #include "commands.hpp"
@@ -14,6 +15,13 @@
 #include "commands_render.hpp"
 
 namespace swarmbuild::app {
+
+/// Loads the plug-ins of SWARMBUILD_PLUGIN_PATH, then those that `--plugin FILE` (or
+/// `--plugin=FILE`) names anywhere on the command line, before or after the command, and takes
+/// those options out of `argv` (shortening `argc`), so that the parse sees the algorithms they
+/// register. Returns "" or the first problem as one line naming the file. Call it before any
+/// thread starts (algorithms/plugin_loader.hpp).
+[[nodiscard]] std::string load_command_line_plugins(int& argc, char** argv);
 
 class Cli {
  public:
@@ -51,6 +59,7 @@ class Cli {
   FaultsCliOptions faults_opts_;
   DemoOptions demo_opts_;
   std::string check_file_;
+  std::vector<std::string> plugin_files_;
   bool params_markdown_ = false;
   bool params_results_ = false;
   ReproduceCliOptions reproduce_opts_;

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "swarmbuild/experiments/plugins.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
@@ -546,6 +547,9 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
 int command_sweep(const SweepCliOptions& c, const ClusterFactory& start_cluster) {
   // a dry run lists the grid once: on rank 0, without MPI
   if (c.dry_run) return launcher_rank() == 0 ? sweep_main(c, nullptr) : 0;
+  // the config's plug-ins before MPI starts its threads (a plug-in is tried in a forked child)
+  if (const std::string problem = experiments::load_config_plugins(c.config); !problem.empty())
+    return launcher_rank() == 0 ? fail(problem) : 2;
   std::unique_ptr<Cluster> cluster;
   int status = 0;
   if (!join_cluster(c.mpi, "sweep", start_cluster, cluster, status)) return status;

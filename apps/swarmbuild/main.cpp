@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "swarmbuild/output/files.hpp"
+#include "validators.hpp"
 #ifdef SWARMBUILD_WITH_MPI
 #include "mpi/mpi_cluster.hpp"
 #endif
@@ -30,6 +31,9 @@ int checked_exit(int status) {
 int main(int argc, char** argv) {
   // a signal removes the temporaries of outputs not yet in place (docs/decisions/0007-output-transactions.md)
   swarmbuild::output::install_signal_cleanup();
+  // plug-ins first, before any thread starts: the commands and their checks see their algorithms
+  if (const std::string problem = swarmbuild::app::load_command_line_plugins(argc, argv); !problem.empty())
+    return checked_exit(swarmbuild::app::fail(problem));
   swarmbuild::app::Cli cli;
 #ifdef SWARMBUILD_WITH_MPI
   cli.set_cluster_factory(&swarmbuild::app::mpi::start_cluster);

@@ -4,6 +4,7 @@
     summary = swarmbuild.run(square=21, robots=10, seed=1)     # the dict `run --json` writes
     w = swarmbuild.World(square=21, robots=10)                # stepped from Python
     rows = swarmbuild.sweep({"runs": 2, "target": {"square": 9}, "grid": {"robots": [1, 5]}})
+    swarmbuild.load_plugin("build/hesitant.so")               # a plug-in's algorithms (docs/plugins.md)
 
 See docs/python.md.
 """
@@ -14,9 +15,22 @@ import shutil
 import tempfile
 
 from ._core import View, World, __version__, algorithms, parameters, run
-from ._core import _sweep
+from ._core import _load_plugin, _sweep
 
-__all__ = ["View", "World", "__version__", "algorithms", "parameters", "run", "sweep"]
+__all__ = ["View", "World", "__version__", "algorithms", "load_plugin", "parameters", "run", "sweep"]
+
+
+def load_plugin(path):
+    """Loads a plug-in (a shared library built against this swarmbuild, docs/plugins.md) and
+    registers its algorithms for run(), World and sweep(); loading the same file again does
+    nothing. Returns {"path": absolute path, "sha256": its digest, "algorithms": [names]}, as
+    summaries record it. ValueError names the file and what is wrong with it."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise ValueError(f"load_plugin: expected a file's path, not {type(path).__name__}")
+    text = os.fspath(path)
+    if isinstance(text, bytes) or "\0" in text:
+        raise ValueError(f"load_plugin: {text!r} is not a file's path")
+    return _load_plugin(text)
 
 
 def _toml_value(key, v):
@@ -59,6 +73,9 @@ def _config_text(config):
         if isinstance(value, dict):
             tables.append((key, value))
         else:
+            # plug-ins, like shapes, are relative to the current folder, not to the temporary file's
+            if key == "plugins" and isinstance(value, (list, tuple)):
+                value = [os.path.abspath(os.fspath(e)) if isinstance(e, (str, os.PathLike)) else e for e in value]
             lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
     for name, table in tables:
         lines.append(f"[{_toml_key(name)}]")
@@ -73,7 +90,7 @@ def _config_text(config):
 
 def sweep(config, threads=None, out=None):
     """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
-    series_every, target, params, grid) through the sweep engine and returns results.csv's rows
+    series_every, plugins, target, params, grid) through the sweep engine and returns results.csv's rows
     as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
     results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):

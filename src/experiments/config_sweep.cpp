@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "swarmbuild/algorithms/registry.hpp"
+#include "swarmbuild/experiments/plugins.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/series.hpp"
@@ -126,6 +127,8 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
       "seeds[point][run] = run_seed(seed, \"sweep\", canonical parameters of the point, run) "
       "(include/swarmbuild/experiments/seeds.hpp)";
   if (shard.given) manifest["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  // the plug-ins loaded, whose algorithms the runs may use (none: no key)
+  record_plugins(manifest);
   // a resumed sweep must be the same sweep
   std::error_code ec;
   if (options.resume && std::filesystem::exists(manifest_path, ec)) {
@@ -142,6 +145,11 @@ std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::str
       throw SweepError("--resume: " + out +
                        " holds another sweep (its sweep.json differs from this config); use "
                        "another --out or run without --resume");
+    if (old.value("plugins", nlohmann::json()) != manifest.value("plugins", nlohmann::json()))
+      throw SweepError("--resume: " + out + " was run with other plug-ins (sweep.json's plugins: " +
+                       old.value("plugins", nlohmann::json::array()).dump() + "; now " +
+                       manifest.value("plugins", nlohmann::json::array()).dump() +
+                       "); load the same ones, or use another --out");
     if (old.value("shard", nlohmann::json()) != manifest.value("shard", nlohmann::json()))
       throw SweepError("--resume: " + out + " holds " + shard_name(old.value("shard", nlohmann::json())) + ", not " +
                        shard_name(manifest.value("shard", nlohmann::json())) +

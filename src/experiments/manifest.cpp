@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "swarmbuild/experiments/plugins.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/version.hpp"
 #include "text_files.hpp"
@@ -21,6 +22,8 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
   // the commit the program was built from, as `run --json` records it (git_commit)
   manifest["git_commit"] = std::string(git_commit());
   manifest["conditions"] = conditions;
+  // the plug-ins loaded (none: no key, so that the manifest keeps its bytes)
+  record_plugins(manifest);
   const std::string path = manifest_path(out);
   std::error_code ec;
   if (!resume || !std::filesystem::exists(path, ec)) return manifest;
@@ -30,6 +33,10 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
   } catch (const json::exception& e) {
     throw SweepError(path + ": not a swarmbuild manifest: " + e.what());
   }
+  if (old.is_object() && old.value("plugins", json()) != manifest.value("plugins", json()))
+    throw SweepError("--resume: " + out + " was written with other plug-ins (manifest.json's plugins: " +
+                     old.value("plugins", json::array()).dump() + "; now " +
+                     manifest.value("plugins", json::array()).dump() + "); load the same ones, or use another --out");
   const json* was = old.is_object() && old.contains("conditions") ? &old["conditions"] : nullptr;
   if (was != nullptr && *was == conditions) return manifest;
   std::string diff;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config_plugins.hpp"
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
@@ -69,11 +70,14 @@ RunConfig load_toml(const std::string& path, const std::string& text) {
   }
   RunConfig c;
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  // the plug-ins first: the algorithm may be one of theirs
+  if (const toml::node* plugins = root.get("plugins")) detail::load_toml_plugins(path, *plugins);
   for (auto&& [k, node] : root) {
     const std::string key(k.str());
     const std::string at = detail::where(path, k.source());
+    if (key == "plugins") continue;
     if (key != "target" && key != "params")
-      fail(at, "unknown key '" + key + "' (a run config has [target] and [params])");
+      fail(at, "unknown key '" + key + "' (a run config has plugins, [target] and [params])");
     if (!node.is_table()) fail(at, "[" + key + "] must be a table");
     for (auto&& [pk, pnode] : *node.as_table()) {
       const std::string name(pk.str());
@@ -162,7 +166,10 @@ RunConfig load_json(const std::string& path, const std::string& text) {
   if (!j.is_object()) fail(path, "expected a JSON object (a summary written by --json)");
   RunConfig c;
   c.summary = true;
+  // the plug-ins first, as the run had them: its algorithm may be one of theirs
+  if (j.contains("plugins")) detail::load_json_plugins(path, j["plugins"]);
   for (const auto& [key, value] : j.items()) {
+    if (key == "plugins") continue;
     // the one task a summary names (a build's summary names none)
     if (key == "task") {
       if (!value.is_string() || value.get<std::string>() != "disassemble")

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "config_plugins.hpp"
 #include "config_values.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/output/input_file.hpp"
@@ -142,10 +143,14 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
     if (fixed.count(key)) fail(at, "'" + key + "' is given twice");
     fixed[key] = read_value(path, *spec, node);
   };
+  // the plug-ins first: an algorithm named anywhere may be one of theirs
+  if (const toml::node* plugins = root.get("plugins")) detail::load_toml_plugins(path, *plugins);
   for (auto&& [k, node] : root) {
     const std::string key(k.str());
     const std::string at = where(path, k.source());
-    if (key == "runs") {
+    if (key == "plugins") {
+      continue;
+    } else if (key == "runs") {
       if (!node.is_integer()) fail(where(path, node.source()), "runs: expected an integer");
       const std::int64_t r = node.as_integer()->get();
       if (r < 1 || r > 1'000'000)
@@ -194,7 +199,7 @@ SweepConfig load_sweep_config(const std::string& path, const ShapeLoader& load_s
       }
     } else {
       fail(at, "unknown key '" + key +
-                   "' (a sweep config has runs, seed, series, series_every, [target], [params] and [grid])");
+                   "' (a sweep config has runs, seed, series, series_every, plugins, [target], [params] and [grid])");
     }
   }
   // overrides from the command line (--set KEY=VALUE) replace what the file says

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <type_traits>
 
+#include "swarmbuild/experiments/plugins.hpp"
 #include "swarmbuild/output/digest.hpp"
 
 #include "swarmbuild/version.hpp"
@@ -98,6 +99,8 @@ nlohmann::json summary_to_json(const experiments::Summary& s, const std::string&
   }
   j["version"] = std::string(version());
   j["git_commit"] = std::string(git_commit());
+  // the plug-ins the program had loaded, with their digests: the code the run may have come from
+  experiments::record_plugins(j);
   return j;
 }
 
