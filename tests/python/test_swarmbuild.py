@@ -632,5 +632,69 @@ class Docs(unittest.TestCase):
             self.assertTrue(all(int(r["runs"]) == 2 for r in table))
 
 
+class Plugin(unittest.TestCase):
+    """A plug-in stays loaded for the process: each test loads them in a Python of its own, so
+    that the other tests' summaries hold no plugins key."""
+
+    PLUGINS = os.path.join(os.environ.get("SWARMBUILD_BUILD_DIR", ""), "test-plugins")
+
+    def python(self, code, env=None):
+        return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              env=dict(os.environ, **(env or {})))
+
+    def test_load_plugin_registers_its_algorithms_for_run_world_and_sweep(self):
+        good = os.path.join(self.PLUGINS, "good", "plugin_inert.so")
+        code = f"""
+import json, os, swarmbuild
+rec = swarmbuild.load_plugin({good!r})
+assert swarmbuild.load_plugin({good!r}) == rec, "loaded once"
+builtin = swarmbuild.run(square=9, robots=4, seed=2, algorithm="inert")
+mine = swarmbuild.run(square=9, robots=4, seed=2, algorithm="plugin-inert")
+w = swarmbuild.World(square=9, robots=4, seed=2, algorithm="plugin-inert")
+while not w.step(100):
+    pass
+rows = swarmbuild.sweep({{"runs": 1, "plugins": [os.path.relpath({good!r})], "target": {{"square": 7}},
+                         "params": {{"algorithm": "plugin-inert"}}}})
+print(json.dumps({{"rec": rec, "names": swarmbuild.algorithms(), "builtin": builtin["steps"],
+                  "mine": mine["steps"], "world": w.summary()["steps"], "plugins": mine["plugins"],
+                  "rows": len(rows), "builtin_records": "plugins" in builtin}}))
+"""
+        r = self.python(code)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = json.loads(r.stdout)
+        self.assertEqual(out["rec"]["path"], os.path.abspath(good))
+        self.assertEqual(len(out["rec"]["sha256"]), 64)
+        self.assertEqual(out["rec"]["algorithms"], ["plugin-inert"])
+        self.assertIn("plugin-inert", out["names"])
+        self.assertEqual(out["mine"], out["builtin"])
+        self.assertEqual(out["world"], out["mine"])
+        self.assertEqual(out["plugins"], [{"path": out["rec"]["path"], "sha256": out["rec"]["sha256"]}])
+        self.assertEqual(out["rows"], 1)
+        # once a plug-in is loaded every summary records it, a built-in algorithm's too
+        self.assertTrue(out["builtin_records"])
+
+    def test_a_broken_plugin_raises_value_error_naming_it(self):
+        for name, says in (("aborts", "died while loading (signal 6, SIGABRT)"), ("clash", "already registered"),
+                           ("wrong_abi", "was built against plug-in ABI")):
+            path = os.path.join(self.PLUGINS, "broken", f"broken_{name}.so")
+            r = self.python(f"import swarmbuild\ntry:\n    swarmbuild.load_plugin({path!r})\n"
+                            f"except ValueError as e:\n    print(e)\n")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(r.stdout.startswith(path + ": "), r.stdout)
+            self.assertIn(says, r.stdout)
+        with self.assertRaises(ValueError):
+            swarmbuild.load_plugin(42)
+
+    def test_the_plugin_path_is_loaded_at_import(self):
+        r = self.python("import swarmbuild; print(swarmbuild.algorithms())",
+                        {"SWARMBUILD_PLUGIN_PATH": os.path.join(self.PLUGINS, "good")})
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("plugin-communicative", r.stdout)
+        self.assertIn("plugin-inert", r.stdout)
+        r = self.python("import swarmbuild", {"SWARMBUILD_PLUGIN_PATH": "/nowhere"})
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("SWARMBUILD_PLUGIN_PATH: /nowhere: no such folder", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
