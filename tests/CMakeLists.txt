@@ -83,6 +83,10 @@ set_tests_properties(render_browser_replay PROPERTIES TIMEOUT 600 LABELS browser
 add_test(NAME library_downstream_example
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/library-example)
 set_tests_properties(library_downstream_example PROPERTIES TIMEOUT 900 LABELS library)
+# a plug-in project of its own (tests/library/plugin) against the installed package, loaded by the installed CLI
+add_test(NAME library_plugin_project
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/plugin.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/library-plugin)
+set_tests_properties(library_plugin_project PROPERTIES TIMEOUT 900 LABELS library)
 
 # --- lint: the layers of docs/architecture.md, and the tree formatted with .clang-format ------
 add_test(NAME lint_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py)
