@@ -119,6 +119,6 @@ endif()
 if(SWARMBUILD_WITH_MPI)
   add_test(NAME cluster_mpi_sweep
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/run.sh $<TARGET_FILE:swarmbuild> ${MPIEXEC_EXECUTABLE}
-                   ${CMAKE_BINARY_DIR}/cluster-check)
+                   ${CMAKE_BINARY_DIR}/cluster-check ${SWARMBUILD_TEST_PLUGIN_DIR}/good/plugin_inert.so)
   set_tests_properties(cluster_mpi_sweep PROPERTIES TIMEOUT 300 LABELS mpi)
 endif()

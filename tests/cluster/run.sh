@@ -2,11 +2,13 @@
 # A real MPI job on this machine (docs/cluster.md): `mpirun -n 2 swarmbuild sweep` and
 # `reproduce` write the bytes one process writes; a killed MPI sweep resumes under mpirun to the
 # same bytes; the Slurm scripts of docs/cluster.md run as plain shell (one task) to the same
-# bytes too. Usage: run.sh SWARMBUILD MPIEXEC SCRATCH_DIR
+# bytes too; every rank loads a sweep's plug-ins (docs/plugins.md). Usage: run.sh SWARMBUILD
+# MPIEXEC SCRATCH_DIR [PLUGIN.so]
 set -euo pipefail
 bin="$1"
 mpiexec="$2"
 work="$3"
+plugin="${4:-}"
 here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$work"
 mkdir -p "$work"
@@ -38,6 +40,24 @@ echo "mpirun -n 2"
 "${mpirun[@]}" -n 2 "$bin" sweep grid.toml --out mpi --quiet
 same single/results.csv mpi/results.csv
 same single/sweep.json mpi/sweep.json
+
+if [[ -n "$plugin" ]]; then
+  echo "mpirun -n 2, a plug-in's algorithm: each rank loads the config's plug-ins"
+  cat >plugin.toml <<TOML
+plugins = ["$plugin"]
+runs = 3
+seed = 5
+[target]
+square = 9
+[grid]
+algorithm = ["inert", "plugin-inert"]
+TOML
+  "$bin" sweep plugin.toml --out plugin-single --quiet --threads 1
+  "${mpirun[@]}" -n 2 "$bin" sweep plugin.toml --out plugin-mpi --quiet
+  same plugin-single/results.csv plugin-mpi/results.csv
+  same plugin-single/sweep.json plugin-mpi/sweep.json
+  grep -q '"plugins"' plugin-mpi/sweep.json || fail "sweep.json does not record the plug-in"
+fi
 
 echo "mpirun -n 3 (more ranks than cores), --mpi"
 "${mpirun[@]}" -n 3 "$bin" sweep grid.toml --out mpi3 --quiet --mpi
