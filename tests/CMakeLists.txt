@@ -87,6 +87,10 @@ set_tests_properties(library_downstream_example PROPERTIES TIMEOUT 900 LABELS li
 add_test(NAME library_plugin_project
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/plugin.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/library-plugin)
 set_tests_properties(library_plugin_project PROPERTIES TIMEOUT 900 LABELS library)
+# examples/plugin (the hesitant rule) built against the installed package, its sweep run and plotted
+add_test(NAME library_example_plugin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/example_plugin.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/library-example-plugin)
+set_tests_properties(library_example_plugin PROPERTIES TIMEOUT 900 LABELS library)
 
 # --- lint: the layers of docs/architecture.md, and the tree formatted with .clang-format ------
 add_test(NAME lint_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py)

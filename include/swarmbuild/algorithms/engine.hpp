@@ -421,9 +421,7 @@ class StepRunner {
         leave(id);
         return;
       case Action::leave_to_remove:
-        // it comes back empty-handed to take a repair's blocks away (§7.2)
-        r.switching = true;
-        leave(id);
+        leave_to_remove(id);
         return;
       case Action::follow:
       case Action::remove:  // a builder holds a block: it cannot grip another
@@ -469,7 +467,7 @@ class StepRunner {
       r.origin = r.pos;
       return;
     }
-    const auto* dis = capability<Disassembly>(&Algorithm::disassembly);
+    const auto* dis = disassembler();
     switch (dis != nullptr ? dis->at_perimeter_empty(turn) : Action::follow) {
       case Action::remove:
         begin_remove(id, turn.remove_dir);
@@ -517,7 +515,7 @@ class StepRunner {
     assert(b.valid());
     w_.removal[b.value].gripped = false;
     // the world: it must still slide out; the algorithm: it must still be safe to take
-    const auto* dis = capability<Disassembly>(&Algorithm::disassembly);
+    const auto* dis = disassembler();
     if (!removal_legal(w_, c) || (dis != nullptr && !dis->confirm_removal(sc_, w_, b))) {
       r.phase = RobotPhase::seek;
       return;
@@ -525,7 +523,7 @@ class StepRunner {
     w_.remove_block(b);
     ++w_.counters.removals;
     w_.counters.last_remove_step = w_.step;
-    if (const auto* blocks = capability<BlockRule>(&Algorithm::blocks)) blocks->on_removed(sc_, w_, b);
+    if (const auto* blocks = block_rule()) blocks->on_removed(sc_, w_, b);
     notify_remove(obs_, sc_, w_, id, b, c);
     // carry it away: off the grid at once (L = 0), or to the nearest cache
     r.stuck = 0;
@@ -541,6 +539,12 @@ class StepRunner {
     r.phase = RobotPhase::returning;
     r.origin = r.pos;
     r.cache = nearest_cache(w_, r.pos);
+  }
+
+  /// Leave to come back empty-handed and take a repair's blocks away (§7.2).
+  [[gnu::noinline]] void leave_to_remove(RobotId id) {
+    w_.robots[id.value].switching = true;
+    leave(id);
   }
 
   /// Give up (§4.1): leave the structure's vicinity and come back later from the circle, with
@@ -567,7 +571,7 @@ class StepRunner {
     // a block that takes more than a step to slide in is pulled back when the blocks it would
     // touch refuse by now (also when the target has changed under it, docs/reuse.md)
     const bool fits = attachment_legal(w_, c);
-    const auto* blocks = capability<BlockRule>(&Algorithm::blocks);
+    const auto* blocks = block_rule();
     if (fits && sc_.params.attach_time > 1 && blocks != nullptr && !blocks->still_accepts(sc_, w_, c)) {
       r.phase = RobotPhase::follow;
       return;
@@ -681,25 +685,27 @@ class StepRunner {
     moved(r);
   }
 
-  /// The algorithm as capability `Cap` (its getter's answer), through its own class when that
-  /// class implements `Cap`, so that a final class's hooks are called directly.
+  /// The algorithm's capabilities (their getters' answers), through its own class when that
+  /// class implements the interface, so that a final class's hooks are called directly.
   template <class Cap>
-  [[nodiscard]] auto capability(const Cap* (Algorithm::*get)() const) const {
+  [[nodiscard]] auto typed(const Cap* asked) const {
     if constexpr (std::is_base_of_v<Cap, A>)
-      return (alg_.*get)() != nullptr ? static_cast<const A*>(&alg_) : nullptr;
+      return asked != nullptr ? static_cast<const A*>(&alg_) : nullptr;
     else
-      return (alg_.*get)();
+      return asked;
   }
+  [[nodiscard]] auto block_rule() const { return typed<BlockRule>(alg_.blocks()); }
+  [[nodiscard]] auto disassembler() const { return typed<Disassembly>(alg_.disassembly()); }
   /// A repair wants robots setting out to come empty-handed (Repair::wants_removers).
   [[nodiscard]] bool wants_removers() const {
-    const auto* repair = capability<Repair>(&Algorithm::repair);
+    const auto* repair = typed<Repair>(alg_.repair());
     return repair != nullptr && repair->wants_removers(w_);
   }
 
  public:
   /// The message phase of the step (BlockRule::deliver), for engine_step.
   void deliver() {
-    if (const auto* blocks = capability<BlockRule>(&Algorithm::blocks)) blocks->deliver(sc_, w_);
+    if (const auto* blocks = block_rule()) blocks->deliver(sc_, w_);
   }
 
  private:
@@ -780,7 +786,8 @@ void engine_step(const A& alg, const Scenario& sc, World& w, std::span<world::Ob
   // the algorithm's memory beside each robot (zeroed when first made)
   const auto n = static_cast<std::uint32_t>(w.robots.size());
   const MemoryLayout memory = alg.robot_memory();
-  w.memory.fit(n, memory.size, memory.align);
+  if (w.memory.robots() != n || w.memory.size() != memory.size) [[unlikely]]
+    w.memory.fit(n, memory.size, memory.align);
   // sense, decide, resolve, apply: the robots act one at a time in a fresh random order
   thread_local std::vector<std::uint32_t> order;
   order.resize(n);
