@@ -346,7 +346,9 @@ class StepRunner {
   }
 
   /// The robot's local view (with the target's edge for an algorithm whose robots sense it).
-  [[nodiscard]] LocalView look(const Robot& r) const { return algorithms::look(sc_, w_, r, sense_target_); }
+  [[nodiscard]] [[gnu::always_inline]] LocalView look(const Robot& r) const {
+    return algorithms::look(sc_, w_, r, sense_target_);
+  }
 
   void moved(Robot& r) {
     r.stuck = 0;

@@ -26,7 +26,7 @@ struct Box {
   [[nodiscard]] std::int64_t width() const { return empty() ? 0 : std::int64_t{max.x} - min.x + 1; }
   [[nodiscard]] std::int64_t height() const { return empty() ? 0 : std::int64_t{max.y} - min.y + 1; }
   /// The smallest box holding this one and `c`.
-  void include(Cell c) {
+  [[gnu::always_inline]] void include(Cell c) {
     if (empty()) {
       min = max = c;
       return;
