@@ -33,6 +33,11 @@ foreach(broken wrong_abi no_entry clash throws aborts empty)
   set_target_properties(broken_${broken} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SWARMBUILD_TEST_PLUGIN_DIR}/broken)
   list(APPEND SWARMBUILD_TEST_PLUGINS broken_${broken})
 endforeach()
+# examples/plugin's hesitant rule, built in the tree too, so its tests run under the sanitizers
+swarmbuild_add_plugin(example_hesitant ${PROJECT_SOURCE_DIR}/examples/plugin/hesitant.cpp)
+set_target_properties(example_hesitant PROPERTIES OUTPUT_NAME hesitant LIBRARY_OUTPUT_DIRECTORY
+                                                  ${SWARMBUILD_TEST_PLUGIN_DIR}/example)
+list(APPEND SWARMBUILD_TEST_PLUGINS example_hesitant)
 foreach(plugin ${SWARMBUILD_TEST_PLUGINS})
   target_compile_options(${plugin} PRIVATE ${SWARMBUILD_WARNINGS} ${SWARMBUILD_TEST_COMPILE_OPTIONS})
 endforeach()

@@ -8,27 +8,12 @@
 #include "swarmbuild/algorithms/plugin_loader.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/version.hpp"
+#include "swarmbuild/world/params.hpp"
 #include "validators.hpp"
 
 namespace swarmbuild::app {
 
 namespace {
-
-/// Edit distance between two option names (for "did you mean").
-std::size_t distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0U : 1U)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 /// The parse error as one line in the house style; an unknown option gets the nearest known one.
 std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
@@ -59,7 +44,7 @@ std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e, int 
   std::size_t best_d = 4;  // suggest only what is close
   for (const CLI::Option* opt : cmd->get_options())
     for (const std::string& n : opt->get_lnames()) {
-      const std::size_t d = distance(unknown, "--" + n);
+      const std::size_t d = world::edit_distance(unknown, "--" + n);
       if (d < best_d) {
         best_d = d;
         best = "--" + n;

@@ -12,29 +12,13 @@ namespace swarmbuild::algorithms {
 
 namespace {
 
-/// Edit distance between two names (for "did you mean").
-std::size_t distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0U : 1U)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 /// The name of `names` nearest `wrong`, if it is close (fewer edits than half its length, at
 /// most three), else "".
 std::string nearest(std::string_view wrong, const std::vector<std::string_view>& names) {
   std::string best;
   std::size_t best_d = std::min<std::size_t>(4, std::max<std::size_t>(1, (wrong.size() + 1) / 2 + 1));
   for (const std::string_view n : names)
-    if (const std::size_t d = distance(wrong, n); d < best_d) {
+    if (const std::size_t d = world::edit_distance(wrong, n); d < best_d) {
       best_d = d;
       best = std::string(n);
     }

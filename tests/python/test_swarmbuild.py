@@ -718,6 +718,39 @@ print(json.dumps({{"rec": rec, "names": swarmbuild.algorithms(), "builtin": buil
         # once a plug-in is loaded every summary records it, a built-in algorithm's too
         self.assertTrue(out["builtin_records"])
 
+    def test_a_plugins_own_parameters_and_memory_work_from_python(self):
+        hesitant = os.path.join(self.PLUGINS, "example", "hesitant.so")
+        code = f"""
+import json, swarmbuild
+swarmbuild.load_plugin({hesitant!r})
+inert = swarmbuild.run(square=11, robots=5, seed=3, algorithm="inert")
+at_one = swarmbuild.run(square=11, robots=5, seed=3, algorithm="hesitant", params={{"hesitant.p": 1.0}})
+slow = swarmbuild.run(square=11, robots=5, seed=3, algorithm="hesitant", params={{"hesitant.p": 0.3}})
+w = swarmbuild.World(square=11, robots=5, seed=3, algorithm="hesitant", params={{"hesitant.p": 0.3}})
+while not w.step(500):
+    pass
+errors = []
+for bad in ({{"hesitant.p": 2}}, {{"hesitant.q": 0.5}}, {{"hesitant.p": "x"}}):
+    try:
+        swarmbuild.run(square=11, robots=5, algorithm="hesitant", params=bad)
+    except ValueError as e:
+        errors.append(str(e))
+print(json.dumps({{"inert": inert["steps"], "at_one": at_one["steps"], "slow": slow["steps"],
+                  "world": w.summary()["steps"], "done": slow["completed"], "params": slow["params"],
+                  "errors": errors}}))
+"""
+        r = self.python(code)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = json.loads(r.stdout)
+        self.assertEqual(out["at_one"], out["inert"])
+        self.assertTrue(out["done"])
+        self.assertNotEqual(out["slow"], out["inert"])
+        self.assertEqual(out["world"], out["slow"])
+        self.assertEqual(out["params"], {"hesitant": {"p": 0.3, "patience": 0}})
+        self.assertEqual(len(out["errors"]), 3, out["errors"])
+        self.assertIn("hesitant.p: 2 is out of range 0..1", out["errors"][0])
+        self.assertIn("hesitant.p", out["errors"][1])
+
     def test_a_broken_plugin_raises_value_error_naming_it(self):
         for name, says in (("aborts", "died while loading (signal 6, SIGABRT)"), ("clash", "already registered"),
                            ("wrong_abi", "was built against plug-in ABI")):

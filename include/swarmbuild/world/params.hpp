@@ -10,6 +10,7 @@
 /// To add a parameter: one X(...) line here, at the end (so older sweeps keep their seeds: a
 /// parameter after `literal_rules` enters the canonical text only when it differs from its default).
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -181,6 +182,9 @@ struct ParamInfo {
 /// A value as text: integers in decimal, reals in the shortest form that reads back exactly,
 /// booleans as true/false, text as it is.
 [[nodiscard]] std::string value_text(const ParamValue& v);
+
+/// The edit (Levenshtein) distance between two names, for "did you mean" in messages.
+[[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// Every parameter of `p` as "name=value;" in table order, seed left out (the sweep hashes it
 /// into each run's seed). Parameters declared after `literal_rules` appear only when they
