@@ -16,8 +16,8 @@
 
 #include "swarmbuild/algorithms/engine.hpp"
 #include "swarmbuild/algorithms/inert.hpp"
-#include "swarmbuild/algorithms/perimeter.hpp"
 #include "swarmbuild/algorithms/parameters.hpp"
+#include "swarmbuild/algorithms/perimeter.hpp"
 #include "swarmbuild/algorithms/plugin.hpp"
 
 namespace {
