@@ -11,9 +11,10 @@ namespace swarmbuild::experiments {
 using lattice::Cell;
 
 std::vector<LargeNStep> large_n_growth(const std::string& algorithm, std::int64_t max_blocks, std::uint64_t seed,
-                                       sim::Observer* observer) {
+                                       sim::Observer* observer, const world::AlgorithmParams& params) {
   world::Params p;
   p.algorithm = algorithm;
+  p.algorithm_params = params;
   p.robots = 0;
   p.seed = seed;
   p.message_delay = 0;

@@ -46,6 +46,11 @@ json resumable_manifest(const std::string& out, const std::string& version, cons
     diff += (diff.empty() ? "" : ", ") + it.key() + " " + (had ? (*was)[it.key()].dump() : "(none)") + " there, " +
             it.value().dump() + " now";
   }
+  // a condition recorded only when not its default (another algorithm) may be gone now
+  if (was != nullptr && was->is_object())
+    for (auto it = was->begin(); it != was->end(); ++it)
+      if (!conditions.contains(it.key()))
+        diff += (diff.empty() ? "" : ", ") + it.key() + " " + it.value().dump() + " there, (none) now";
   if (diff.empty()) diff = path + " differs";
   throw SweepError("--resume: " + out + " was written under other conditions (" + diff +
                    "); use the same options or another --out");

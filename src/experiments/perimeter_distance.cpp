@@ -211,6 +211,7 @@ class DistanceRecorder final : public sim::Observer {
 std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::span<sim::Observer* const> extra) {
   world::Params p;
   p.algorithm = o.algorithm;
+  p.algorithm_params = o.algorithm_params;
   p.robots = 1;
   p.seed = seed;
   p.message_delay = o.message_delay;
@@ -220,11 +221,11 @@ std::vector<DnSample> measure_dn(const DnOptions& o, std::uint64_t seed, std::sp
   if (o.walk) p.entry_radius = o.radius;
   // one block more than the largest n, so D is measured with n = max_blocks blocks in place;
   // a communicative structure may have a finite target instead
-  const bool finite = o.target.bounded() && o.algorithm != "inert";
+  const algorithms::Algorithm& alg = algorithms::algorithm_named(o.algorithm);
+  const bool finite = o.target.bounded() && alg.builds_shapes();
   const world::Scenario sc = finite ? sim::shape_scenario(o.target, p) : sim::unbounded_scenario(o.max_blocks + 1, p);
   world::Scenario circle = sc;
   circle.params.entry_radius = o.radius;
-  const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   world::World w = sim::make_world(sc, alg);
   world::Robot& robot = w.robots[0];
   DistanceRecorder recorder;

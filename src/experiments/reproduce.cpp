@@ -19,10 +19,12 @@ namespace {
 
 using detail::path_in;
 
-/// The study compares the paper's two algorithms, by their registered names.
+/// The study compares the paper's two algorithms by their roles, "inert" and "communicative":
+/// the keys, the rows and the seeds name the role, the runs use the algorithm that plays it
+/// (ReproduceOptions::inert_algorithm, communicative_algorithm).
 using Algorithm = std::string;
-const std::string kInert = "inert";
-const std::string kAlgorithms[] = {kInert, "communicative"};
+const std::string kInert = detail::kInertRole;
+const std::string kAlgorithms[] = {kInert, detail::kCommunicativeRole};
 
 int large_n_runs(const ReproduceOptions& o) { return std::max(1, std::min(o.runs, o.large_n_runs)); }
 
@@ -42,11 +44,13 @@ Table dn_table(const ReproduceOptions& o, const std::string& path, const char* e
       const std::uint64_t seed =
           run_seed(o.seed, experiment, fmt::format("algorithm={}", a), static_cast<std::uint64_t>(run));
       DnOptions d;
-      d.algorithm = a;
+      d.algorithm = detail::role_algorithm(o, a);
+      d.algorithm_params = detail::role_algorithm_params(o, d.algorithm);
       d.max_blocks = o.dn_max_blocks;
       d.radius = o.dn_radius;
       d.approach = approach;
-      d.target = o.dn_target.shape;
+      // inert structures grow without bound (the paper's D(n)), whichever rule plays the role
+      if (a != kInert) d.target = o.dn_target.shape;
       j.run = [d, seed, key = j.key] {
         const std::vector<DnSample> samples = measure_dn(d, seed);
         std::string rows;
@@ -73,9 +77,10 @@ Table large_n_table(const ReproduceOptions& o) {
           a == kInert ? static_cast<double>(max) * static_cast<double>(max) / 2000.0 : static_cast<double>(max) * 2.0;
       const std::uint64_t seed =
           run_seed(o.seed, "large_n", fmt::format("algorithm={}", a), static_cast<std::uint64_t>(run));
-      j.run = [a, seed, max, key = j.key] {
+      j.run = [alg = detail::role_algorithm(o, a),
+               params = detail::role_algorithm_params(o, detail::role_algorithm(o, a)), seed, max, key = j.key] {
         std::string rows;
-        for (const LargeNStep& s : large_n_growth(a, max, seed))
+        for (const LargeNStep& s : large_n_growth(alg, max, seed, nullptr, params))
           rows += fmt::format("{},{},{},{},{}\n", key, s.step, s.sites, s.attached, s.blocks);
         return rows;
       };
@@ -86,7 +91,8 @@ Table large_n_table(const ReproduceOptions& o) {
 
 SquareBuild square_build(const ReproduceOptions& o, const Algorithm& a, int robots) {
   SquareBuild b;
-  b.algorithm = a;
+  b.algorithm = detail::role_algorithm(o, a);
+  b.algorithm_params = detail::role_algorithm_params(o, b.algorithm);
   b.robots = robots;
   b.side = o.side;
   b.give_up_steps = o.give_up_steps;
@@ -175,7 +181,9 @@ std::string large_n_cells(const ReproduceOptions& o, int steps) {
     rec.rows = fmt::format("{},0,0,0\n", rec.alg);
     // the growth's first steps: stop once `steps` steps are done
     const std::int64_t cap = a == kInert ? 1 + 4 * steps : 1 + 2 * steps * (steps + 1);
-    (void)large_n_growth(a, cap, run_seed(o.seed, "large_n", fmt::format("algorithm={}", a), 0), &rec);
+    const std::string& alg = detail::role_algorithm(o, a);
+    (void)large_n_growth(alg, cap, run_seed(o.seed, "large_n", fmt::format("algorithm={}", a), 0), &rec,
+                         detail::role_algorithm_params(o, alg));
     out += rec.rows;
   }
   return out;
@@ -216,6 +224,7 @@ nlohmann::json conditions_json(const ReproduceOptions& o) {
   c["claim8_reading"] = o.claim8_reading;
   c["sensitivity"] = o.sensitivity;
   if (o.sensitivity) c["sensitivity_dn_runs"] = std::max(1, std::min(o.runs, o.sensitivity_dn_runs));
+  detail::roles_to_json(o, c);
   return c;
 }
 

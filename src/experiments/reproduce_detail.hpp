@@ -20,6 +20,21 @@ inline constexpr const char* kRobotsHeader =
 inline constexpr const char* kSitesHeader = "algorithm,robots,run,step,scaled_time,sites,sites_occupied,sites_segments";
 inline constexpr const char* kSensitivityHeader = "variant,choice,claim,measured,paper,verdict,detail";
 
+/// The roles of §6's comparison, by the names the CSVs, the summary and the seeds use.
+inline constexpr const char* kInertRole = "inert";
+inline constexpr const char* kCommunicativeRole = "communicative";
+
+/// The algorithm that plays `role` (kInertRole or kCommunicativeRole).
+[[nodiscard]] const std::string& role_algorithm(const ReproduceOptions& o, const std::string& role);
+/// The values of o.algorithm_params that belong to `algorithm`.
+[[nodiscard]] world::AlgorithmParams role_algorithm_params(const ReproduceOptions& o, const std::string& algorithm);
+/// What is wrong with the roles' algorithms and parameters (reproduce_options_problem), or "".
+[[nodiscard]] std::string roles_problem(const ReproduceOptions& o);
+/// Adds the roles' algorithms and parameters that are not the defaults to the conditions `c`.
+void roles_to_json(const ReproduceOptions& o, nlohmann::json& c);
+/// REPORT.md's sentence on each role played by another algorithm (nothing for the defaults).
+[[nodiscard]] std::string roles_markdown(const ReproduceOptions& o);
+
 /// The rows of each table, in job order: dn, large_n, robots, sites, dn_approach (each job's
 /// rows one string).
 struct Rows {

@@ -449,6 +449,7 @@ std::string report_markdown(const ReproduceOptions& o, const json& s, const std:
     if (!theirs.contains(it.key()) || theirs[it.key()] != it.value())
       changed += fmt::format("{}{} = {}", changed.empty() ? "" : ", ", it.key(), it.value().dump());
   if (!changed.empty()) md += "Conditions other than the defaults (manifest.json): " + changed + ".\n\n";
+  md += detail::roles_markdown(o);
   int ok = 0;
   for (const Claim& c : claims) ok += c.reproduced ? 1 : 0;
   md += fmt::format(

@@ -65,7 +65,7 @@ std::string reproduce_options_problem(const ReproduceOptions& o) {
     return fmt::format("--dn-fit-range: {}:{} is not A:B with 1 <= A < B", o.dn_fit_min, o.dn_fit_max);
   if (o.dn_fit_max > o.dn_max_blocks)
     return fmt::format("--dn-fit-range: {} is beyond --dn-max-blocks {}", o.dn_fit_max, o.dn_max_blocks);
-  return {};
+  return detail::roles_problem(o);
 }
 
 std::vector<SensitivityVariant> sensitivity_variants(const ReproduceOptions& base) {

@@ -12,6 +12,7 @@ namespace swarmbuild::experiments {
 world::Scenario square_build_scenario(const SquareBuild& b, std::uint64_t seed) {
   world::Params p;
   p.algorithm = b.algorithm;
+  p.algorithm_params = b.algorithm_params;
   p.robots = b.robots;
   p.seed = seed;
   p.attach_time = b.attach_time;

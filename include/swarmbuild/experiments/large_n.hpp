@@ -32,8 +32,10 @@ struct LargeNStep {
 /// every adjacent block (asked exactly as a robot asks, with instantaneous messages, which
 /// is what lets the first site of an open row segment win it and closes the rest of the row).
 /// The random order picks which site of an open row segment gets the one first block.
-/// `observer`, if given, sees each attachment (robot id invalid) and the end of each step.
+/// `observer`, if given, sees each attachment (robot id invalid) and the end of each step;
+/// `params` are the algorithm's own parameters (algorithms/parameters.hpp).
 [[nodiscard]] std::vector<LargeNStep> large_n_growth(const std::string& algorithm, std::int64_t max_blocks,
-                                                     std::uint64_t seed, sim::Observer* observer = nullptr);
+                                                     std::uint64_t seed, sim::Observer* observer = nullptr,
+                                                     const world::AlgorithmParams& params = {});
 
 }  // namespace swarmbuild::experiments

@@ -45,12 +45,15 @@ struct DnTarget {
 /// The conditions of one D(n) run.
 struct DnOptions {
   std::string algorithm = "inert";
+  /// The algorithm's own parameters (algorithms/parameters.hpp).
+  world::AlgorithmParams algorithm_params;
   /// D is measured for n = 1 .. max_blocks blocks already in the structure.
   std::int64_t max_blocks = 1000;
   /// Radius of the entry circle (clamped up to just beyond the structure, as in the simulator).
   double radius = 1e6;
   Approach approach = Approach::line;
-  /// The communicative structure's target (inert blocks grow without bound whatever it is); D is
+  /// The communicative structure's target (blocks that cannot build a given shape, like inert
+  /// ones, grow without bound whatever it is: Algorithm::builds_shapes); D is
   /// measured while the structure is not complete, so at most for n = 1 .. target size - 1.
   shape::Shape target = shape::Shape::unbounded();
   /// Steps per block-to-block message hop (communicative blocks).

@@ -30,6 +30,14 @@ struct ReproduceOptions {
   std::uint64_t seed = 1;
   /// The program's version, recorded beside the results.
   std::string version;
+  /// The registered algorithm that plays each role of §6: Algorithm 1's (D(n), Fig. 9's, 10's and
+  /// 11's inert curves) and Algorithm 2's. The CSVs, the summary's keys and the run seeds keep the
+  /// role's name ("inert", "communicative"), so a substituted rule runs on the role's seeds.
+  std::string inert_algorithm = "inert";
+  std::string communicative_algorithm = "communicative";
+  /// The algorithms' own parameters ("hesitant.p"), each applied to the runs of the algorithm it
+  /// names, which must play a role (reproduce_options_problem).
+  world::AlgorithmParams algorithm_params;
   // D(n), Fig. 8
   std::int64_t dn_max_blocks = 2000;
   double dn_radius = 1e6;
@@ -113,7 +121,9 @@ struct SensitivityVariant {
 [[nodiscard]] std::vector<SensitivityVariant> sensitivity_variants(const ReproduceOptions& base);
 
 /// Checks the options a user gives beside the defaults; "" or the problem, naming the option
-/// ("--dn-fit-range: ...").
+/// ("--dn-fit-range: ..."): each role's algorithm registered and able to do the role's jobs
+/// (sim::combination_problem for each target the role builds), and every algorithm parameter one
+/// of a role's algorithm.
 [[nodiscard]] std::string reproduce_options_problem(const ReproduceOptions& options);
 
 /// Reads --dn-fit-range's "A:B" (whole numbers, 1 <= A < B <= max_n) into a and b; "" or the
@@ -121,7 +131,12 @@ struct SensitivityVariant {
 [[nodiscard]] std::string parse_fit_range(const std::string& text, std::int64_t max_n, std::int64_t& a,
                                           std::int64_t& b);
 
-/// The conditions as recorded in manifest.json.
+/// "" or the problem with `name` as the algorithm of option `option` ("--inert-algorithm"): an
+/// unregistered name, with the nearest registered one ("did you mean inert?").
+[[nodiscard]] std::string role_algorithm_problem(const std::string& option, const std::string& name);
+
+/// The conditions as recorded in manifest.json (the roles' algorithms and their parameters only
+/// when not the defaults, so a default reproduction's files stay as they were).
 [[nodiscard]] nlohmann::json conditions_json(const ReproduceOptions& options);
 
 }  // namespace swarmbuild::experiments

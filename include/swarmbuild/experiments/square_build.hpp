@@ -18,6 +18,8 @@ namespace swarmbuild::experiments {
 /// The conditions of a square build.
 struct SquareBuild {
   std::string algorithm = "communicative";
+  /// The algorithm's own parameters (algorithms/parameters.hpp).
+  world::AlgorithmParams algorithm_params;
   int robots = 1;
   int side = 21;
   int attach_time = 1;
