@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <utility>
 
 #include "commands.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/experiments/plugins.hpp"
 #include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
@@ -188,6 +190,15 @@ void add_reproduce_options(CLI::App& cmd, ReproduceCliOptions& o) {
       cmd, o.run, o.quiet, o.no_plots, o.force,
       {"Folder for the CSVs, figures, summary.json and REPORT.md", "Runs per experiment and condition (the paper: 100)",
        "No progress bar", "Base seed; each run's seed is a hash of it and the run"});
+  cmd.add_option("--inert-algorithm", o.run.inert_algorithm,
+                 "The registered algorithm that plays Algorithm 1's role (inert blocks) in every figure, on that "
+                 "role's seeds")
+      ->capture_default_str();
+  cmd.add_option("--communicative-algorithm", o.run.communicative_algorithm,
+                 "The registered algorithm that plays Algorithm 2's role (communicative blocks) in every figure, on "
+                 "that role's seeds")
+      ->capture_default_str();
+  add_algorithm_param_option(cmd, o.param_assignments);
   cmd.add_option("--dn-max-blocks", o.run.dn_max_blocks, "D(n) is measured for n = 1..this (Fig. 8)")
       ->check(CLI::Range(std::int64_t{2}, std::int64_t{1'000'000}))
       ->capture_default_str();
@@ -262,10 +273,25 @@ void add_faults_options(CLI::App& cmd, FaultsCliOptions& o) {
       cmd, o.run, o.quiet, o.no_plots, o.force,
       {"Folder for faults.csv, the figures, summary.json and REPORT.md", "Runs per fault, rate and target",
        "No progress bar and no closing lines", "Base seed; each run's seed is a hash of it, the target and the run"});
+  cmd.add_option("--algorithm", o.run.algorithm,
+                 "The registered algorithm every run uses, on the same seeds as the default's (the silent-block "
+                 "fault needs one that repairs)")
+      ->capture_default_str();
+  add_algorithm_param_option(cmd, o.param_assignments);
 }
 
 int command_faults(const FaultsCliOptions& c) {
   experiments::FaultSweepOptions o = c.run;
+  // the rule first, so that a parameter of an unknown one is not blamed for it
+  if (std::string problem = experiments::role_algorithm_problem("--algorithm", o.algorithm); !problem.empty())
+    return fail(output::one_line(problem));
+  world::Params given;
+  for (const std::string& assignment : c.param_assignments)
+    if (std::string problem = algorithms::set_algorithm_param_text(given, assignment); !problem.empty())
+      return fail("--param " + output::one_line(problem));
+  o.algorithm_params = given.algorithm_params;
+  if (std::string problem = experiments::fault_sweep_problem(o); !problem.empty())
+    return fail(output::one_line(problem));
   o.progress = !c.quiet && ::isatty(STDERR_FILENO) != 0;
   o.version = std::string(swarmbuild::version());
   // another run's results are not replaced without a word
@@ -363,6 +389,16 @@ std::string resolve_reproduce(const ReproduceCliOptions& c, experiments::Reprodu
   if (c.approach_cost != "counted" && c.approach_cost != "free")
     return "--approach-cost: unknown cost '" + c.approach_cost + "' (known: counted, free)";
   o.free_approach = c.approach_cost == "free";
+  // the roles' algorithms first, so that a parameter of an unknown one is not blamed for it
+  for (const auto& [option, name] : {std::pair{"--inert-algorithm", &o.inert_algorithm},
+                                     std::pair{"--communicative-algorithm", &o.communicative_algorithm}})
+    if (std::string problem = experiments::role_algorithm_problem(option, *name); !problem.empty())
+      return output::one_line(problem);
+  world::Params given;
+  for (const std::string& assignment : c.param_assignments)
+    if (std::string problem = algorithms::set_algorithm_param_text(given, assignment); !problem.empty())
+      return "--param " + output::one_line(problem);
+  o.algorithm_params = given.algorithm_params;
   return experiments::reproduce_options_problem(o);
 }
 

@@ -23,6 +23,8 @@ struct ReproduceCliOptions {
   std::string dn_target = "unbounded";
   std::string dn_fit_range;  ///< empty: the whole range
   std::string approach_cost = "counted";
+  /// --param NAME.KEY=VALUE, in the order given: the roles' algorithms' own parameters.
+  std::vector<std::string> param_assignments;
   bool quiet = false;
   bool no_plots = false;
   bool mpi = false;
@@ -53,6 +55,8 @@ struct MergeCliOptions {
 /// `faults`' options: the sweep's own, plus what only the command line has.
 struct FaultsCliOptions {
   experiments::FaultSweepOptions run;
+  /// --param NAME.KEY=VALUE, in the order given: the algorithm's own parameters.
+  std::vector<std::string> param_assignments;
   bool quiet = false;
   bool no_plots = false;
   bool force = false;

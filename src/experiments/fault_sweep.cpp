@@ -10,8 +10,10 @@
 
 #include <fmt/format.h>
 
+#include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/invariants.hpp"
 #include "swarmbuild/experiments/manifest.hpp"
+#include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/run.hpp"
 #include "swarmbuild/experiments/seeds.hpp"
 #include "swarmbuild/experiments/stats.hpp"
@@ -75,6 +77,8 @@ std::vector<Target> targets(const FaultSweepOptions& o) {
 world::Params point_params(const FaultSweepOptions& o, const FaultAxis& axis, double rate, const Target& t) {
   world::Params p;
   p.robots = o.robots;
+  p.algorithm = o.algorithm;
+  p.algorithm_params = o.algorithm_params;
   if (rate == 0.0) return p;
   // silent blocks keep coming while repairs run: past some rate a run never ends, so it stops here
   if (axis.param == "block_failure_rate") p.max_steps = kBlockFailureMaxSteps;
@@ -103,6 +107,11 @@ nlohmann::json conditions_json(const FaultSweepOptions& o) {
   c["robots"] = o.robots;
   for (const Target& t : targets(o)) c["targets"][t.name] = {{"cells", t.shape.size()}, {"fault_step", t.mid_step}};
   for (const FaultAxis& a : fault_axes()) c["rates"][a.name] = a.rates;
+  // another rule and its parameters, only when given (a default sweep's files keep their bytes)
+  if (o.algorithm != world::Params{}.algorithm) c["algorithm"] = o.algorithm;
+  for (const auto& [name, value] : o.algorithm_params)
+    c["params"][name.substr(0, name.find('.'))][name.substr(name.find('.') + 1)] =
+        std::visit([](const auto& v) { return nlohmann::json(v); }, value);
   return c;
 }
 
@@ -275,6 +284,33 @@ shape::Shape fault_sweep_compound() {
   return shape::Shape::from_cells(cells, {7, 1});
 }
 
+std::string fault_sweep_problem(const FaultSweepOptions& o) {
+  if (std::string problem = role_algorithm_problem("--algorithm", o.algorithm); !problem.empty()) return problem;
+  for (const auto& [name, value] : o.algorithm_params)
+    if (const std::string owner = name.substr(0, name.find('.')); owner != o.algorithm)
+      return fmt::format("--param {}: a parameter of {}, but the algorithm is {}", name, owner, o.algorithm);
+  // the compound target is a given shape
+  if (!algorithms::algorithm_named(o.algorithm).builds_shapes())
+    return fmt::format(
+        "--algorithm {}: its blocks cannot build a given shape (paper §4.1), and every fault is also run on the "
+        "compound shape u",
+        o.algorithm);
+  // every fault at its largest rate on every target: what the runs will ask of the rule
+  for (const FaultAxis& axis : fault_axes())
+    for (const Target& t : targets(o)) {
+      sim::TargetSpec spec;
+      if (t.shape.bounded() && t.name.rfind("square", 0) == 0)
+        spec.square = o.square;
+      else
+        spec.shape = t.name;
+      const std::string problem = sim::combination_problem(spec, point_params(o, axis, axis.rates.back(), t));
+      if (!problem.empty())
+        return fmt::format("--algorithm {}: cannot run the {} fault on {} ({})", o.algorithm, axis.name, t.name,
+                           problem);
+    }
+  return {};
+}
+
 FaultSweepResult run_fault_sweep(const FaultSweepOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Target> ts = targets(o);
@@ -371,8 +407,19 @@ std::string fault_report_markdown(const nlohmann::json& s) {
       "> \"Since particular robots are never assigned particular critical tasks, nor do the algorithms depend on "
       "actions being executed in any particular order, the system is highly robust to the temporary or permanent "
       "loss of robots, so long as some robots remain.\" (§8)\n\n";
-  out += fmt::format("Communicative blocks (Algorithm 2), {} robots, {} runs a point, seed {}; targets: ",
-                     c["robots"].get<int>(), c["runs"].get<int>(), c["seed"].get<std::uint64_t>());
+  // the rule: Algorithm 2, or the one given in its place (on the same seeds)
+  std::string rule = "Communicative blocks (Algorithm 2)";
+  if (c.contains("algorithm")) {
+    std::string params;
+    if (c.contains("params"))
+      for (auto a = c["params"].begin(); a != c["params"].end(); ++a)
+        for (auto k = a.value().begin(); k != a.value().end(); ++k)
+          params += fmt::format("{}{}.{} = {}", params.empty() ? "" : ", ", a.key(), k.key(), k.value().dump());
+    rule = fmt::format("`{}`{} in place of communicative blocks (Algorithm 2), on the default's seeds",
+                       c["algorithm"].get<std::string>(), params.empty() ? "" : " (" + params + ")");
+  }
+  out += fmt::format("{}, {} robots, {} runs a point, seed {}; targets: ", rule, c["robots"].get<int>(),
+                     c["runs"].get<int>(), c["seed"].get<std::uint64_t>());
   for (std::size_t i = 0; i < shapes.size(); ++i)
     out += fmt::format("{}`{}` ({} cells; robot faults that strike once do so at step {})", i ? " and " : "", shapes[i],
                        c["targets"][shapes[i]]["cells"].get<int>(), c["targets"][shapes[i]]["fault_step"].get<int>());

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "swarmbuild/shape/shape.hpp"
+#include "swarmbuild/world/params.hpp"
 
 namespace swarmbuild::experiments {
 
@@ -29,6 +30,11 @@ struct FaultSweepOptions {
   std::string version;
   int robots = 10;
   int square = 21;
+  /// The registered algorithm every run uses (Algorithm 2 by default). The run seeds do not
+  /// depend on it, so another rule runs on the same seeds (paired with the default's runs).
+  std::string algorithm = world::Params{}.algorithm;
+  /// Its own parameters ("hesitant.p"; algorithms/parameters.hpp).
+  world::AlgorithmParams algorithm_params;
 };
 
 /// One fault swept: its parameter, the rates and what a rate means.
@@ -44,6 +50,14 @@ struct FaultAxis {
 /// The compound shape of the sweep: the U of examples/shapes/u.txt (15 x 12, two arms, so its
 /// upper rows hold two row segments each, §5.2), marker in its base.
 [[nodiscard]] shape::Shape fault_sweep_compound();
+
+/// Checks the algorithm and its parameters against every fault and target of the sweep: "" or the
+/// problem in one line, naming the option ("--algorithm inert: cannot run the block_failure_rate
+/// fault (...cannot replace a silent block...)"): a registered algorithm (the nearest named when
+/// it is not), parameters of that algorithm only, and the capabilities the faults need
+/// (sim::combination_problem: a rule that builds shapes for the compound target, one that repairs
+/// for silent blocks).
+[[nodiscard]] std::string fault_sweep_problem(const FaultSweepOptions& options);
 
 /// The outcome: summary.json's content and the files written.
 struct FaultSweepResult {
