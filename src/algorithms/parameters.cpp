@@ -141,24 +141,33 @@ std::string declaration_problem(const Algorithm& a) {
   return {};
 }
 
-std::string check_algorithm_param(std::string_view name, const world::ParamValue& v, world::ParamValue& out) {
-  std::string problem;
+namespace {
+
+/// The declared parameter that the full name `name` ("hesitant.p") names, or nullptr with the
+/// problem in `problem`.
+const world::ParamInfo* declared_param(std::string_view name, std::string& problem) {
   std::string_view key;
   const Algorithm* a = algorithm_of(name, key, problem);
-  if (a == nullptr) return problem;
-  const world::ParamInfo* info = param_of(*a, name, key, problem);
+  return a == nullptr ? nullptr : param_of(*a, name, key, problem);
+}
+
+}  // namespace
+
+std::string check_algorithm_param(std::string_view name, const world::ParamValue& v, world::ParamValue& out) {
+  std::string problem;
+  const world::ParamInfo* info = declared_param(name, problem);
   if (info == nullptr) return problem;
   return world::check_param_value(*info, name, v, out);
 }
 
 std::string set_algorithm_param(world::Params& p, std::string_view name, const world::ParamValue& v) {
+  std::string problem;
+  const world::ParamInfo* info = declared_param(name, problem);
+  if (info == nullptr) return problem;
   world::ParamValue checked;
-  if (std::string problem = check_algorithm_param(name, v, checked); !problem.empty()) return problem;
+  if (problem = world::check_param_value(*info, name, v, checked); !problem.empty()) return problem;
   // a default is never held, so that setting it changes no seed
-  std::string_view algorithm;
-  std::string_view key;
-  (void)split_name(name, algorithm, key);
-  if (checked == default_of(*find_algorithm_param(*find_algorithm(algorithm), key)))
+  if (checked == default_of(*info))
     p.algorithm_params.erase(name);
   else
     p.algorithm_params.set(name, std::move(checked));
@@ -171,10 +180,7 @@ std::string set_algorithm_param_text(world::Params& p, std::string_view assignme
     return fmt::format("{}: expected ALGORITHM.KEY=VALUE, like hesitant.p=0.5", assignment);
   const std::string_view name = assignment.substr(0, eq);
   std::string problem;
-  std::string_view key;
-  const Algorithm* a = algorithm_of(name, key, problem);
-  if (a == nullptr) return problem;
-  const world::ParamInfo* info = param_of(*a, name, key, problem);
+  const world::ParamInfo* info = declared_param(name, problem);
   if (info == nullptr) return problem;
   world::ParamValue v;
   if (problem = world::param_value_from_text(*info, name, assignment.substr(eq + 1), v); !problem.empty())
