@@ -1,0 +1,105 @@
+// The sweep engine from Python: swarmbuild.sweep (docs/python.md).
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "common.hpp"
+#include "controller.hpp"
+#include "swarmbuild/algorithms/parameters.hpp"
+#include "swarmbuild/algorithms/plugin_loader.hpp"
+#include "swarmbuild/algorithms/registry.hpp"
+#include "swarmbuild/experiments/run.hpp"
+#include "swarmbuild/experiments/series.hpp"
+#include "swarmbuild/experiments/sweep.hpp"
+#include "swarmbuild/experiments/sweep_config.hpp"
+#include "swarmbuild/io/shape_file.hpp"
+#include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/sim/scenarios.hpp"
+#include "swarmbuild/sim/step.hpp"
+#include "swarmbuild/version.hpp"
+#include "swarmbuild/world/faults.hpp"
+
+namespace swarmbuild::python {
+
+namespace {
+
+// --- sweep() ----------------------------------------------------------------------------------
+
+/// A results.csv field as Python sees it: its column's type.
+py::object typed_field(const std::string& column, const std::string& text) {
+  if (column == "point" || column == "run" || column == "square" || column == "blocks")
+    return py::int_(std::stoll(text));
+  if (column == "seed") return py::int_(std::stoull(text));
+  if (column == "target" || column == "shape") return py::str(text);
+  for (const experiments::ResultInfo& r : experiments::result_table())
+    if (r.name == column) {
+      if (r.type == "bool") return py::bool_(text == "1");
+      if (r.type == "integer") return py::int_(std::stoll(text));
+      return py::float_(std::stod(text));
+    }
+  // an algorithm's own parameter, by its full name ("hesitant.p")
+  const world::ParamInfo* p = world::find_param(column);
+  if (const std::size_t dot = column.find('.'); p == nullptr && dot != std::string::npos)
+    if (const algorithms::Algorithm* a = algorithms::find_algorithm(column.substr(0, dot)))
+      p = algorithms::find_algorithm_param(*a, column.substr(dot + 1));
+  if (p != nullptr) switch (p->kind) {
+      case world::ParamKind::integer:
+        return py::int_(std::stoll(text));
+      case world::ParamKind::unsigned_integer:
+        return py::int_(std::stoull(text));
+      case world::ParamKind::real:
+        return py::float_(std::stod(text));
+      case world::ParamKind::boolean:
+        return py::bool_(text == "true");
+      case world::ParamKind::text:
+        break;
+    }
+  return py::str(text);
+}
+
+py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out) {
+  experiments::SweepConfig cfg;
+  // a config's plug-ins find the core's symbols too
+  export_core_symbols();
+  try {
+    cfg = experiments::load_sweep_config(path, io::load_valid_shape);
+  } catch (const experiments::ConfigError& e) {
+    throw py::value_error(e.what());
+  }
+  for (const experiments::SweepPoint& p : cfg.points)
+    if (is_python_algorithm(p.params.algorithm))
+      throw py::value_error(path + ": " + needs_controller(p.params.algorithm));
+  if (threads && *threads < 0)
+    throw py::value_error("threads: expected 0 (every core) or more, not " + std::to_string(*threads));
+  experiments::SweepOptions options;
+  options.threads = threads.value_or(0);
+  std::vector<std::string> rows;
+  {
+    py::gil_scoped_release release;
+    try {
+      rows = experiments::run_config_sweep(cfg, out, options, std::string(swarmbuild::version()));
+    } catch (const experiments::SweepError& e) {
+      throw std::runtime_error(e.what());
+    }
+  }
+  const std::vector<std::string> header = experiments::split_csv(experiments::sweep_header(cfg.grid_keys));
+  py::list out_rows;
+  for (std::string& row : rows) {
+    if (!row.empty() && row.back() == '\n') row.pop_back();
+    const std::vector<std::string> fields = experiments::split_csv(row);
+    py::dict d;
+    for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i)
+      d[py::str(header[i])] = typed_field(header[i], fields[i]);
+    out_rows.append(d);
+  }
+  return out_rows;
+}
+
+}  // namespace
+
+void bind_sweep(py::module_& m) { m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out")); }
+
+}  // namespace swarmbuild::python
