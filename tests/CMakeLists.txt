@@ -115,11 +115,21 @@ set_tests_properties(results_reproduction_checksums PROPERTIES TIMEOUT 1800 LABE
 
 # --- python: the module (docs/python.md), its docs' examples and examples/python/fig10.py -------
 if(SWARMBUILD_WITH_PYTHON)
-  add_test(NAME python_module
-           COMMAND ${Python_EXECUTABLE} -m unittest -v test_swarmbuild
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300 LABELS python
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBUILD_BINARY=$<TARGET_FILE:swarmbuild>;SWARMBUILD_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMBUILD_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+  # one test a file: tests/python/test_NAME.py is the test python_NAME (test_swarmbuild.py keeps
+  # its name, python_module)
+  file(GLOB SWARMBUILD_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS SWARMBUILD_PYTHON_TESTS)
+    get_filename_component(module ${file} NAME_WE)
+    string(REGEX REPLACE "^test_" "python_" name ${module})
+    if(name STREQUAL "python_swarmbuild")
+      set(name python_module)
+    endif()
+    add_test(NAME ${name}
+             COMMAND ${Python_EXECUTABLE} -m unittest -v ${module}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBUILD_BINARY=$<TARGET_FILE:swarmbuild>;SWARMBUILD_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMBUILD_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
 endif()
 
 # --- cluster: a real MPI job (mpirun --oversubscribe -n 2) and the Slurm scripts (docs/cluster.md)
