@@ -8,9 +8,11 @@ target_compile_options(swarmbuild_python PRIVATE ${SWARMBUILD_WARNINGS})
 target_link_libraries(swarmbuild_python PRIVATE swarmbuild_io fmt::fmt)
 # plug-ins loaded from Python (swarmbuild.load_plugin) resolve the core's symbols in the module
 swarmbuild_export_core(swarmbuild_python)
-configure_file(swarmbuild/__init__.py ${PROJECT_BINARY_DIR}/python/swarmbuild/__init__.py COPYONLY)
+foreach(file __init__.py _rules.py)
+  configure_file(swarmbuild/${file} ${PROJECT_BINARY_DIR}/python/swarmbuild/${file} COPYONLY)
+endforeach()
 
 set(SWARMBUILD_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
     CACHE STRING "Where `cmake --install` puts the swarmbuild Python package, under the prefix")
 install(TARGETS swarmbuild_python LIBRARY DESTINATION ${SWARMBUILD_PYTHON_INSTALL_DIR}/swarmbuild)
-install(FILES swarmbuild/__init__.py DESTINATION ${SWARMBUILD_PYTHON_INSTALL_DIR}/swarmbuild)
+install(FILES swarmbuild/__init__.py swarmbuild/_rules.py DESTINATION ${SWARMBUILD_PYTHON_INSTALL_DIR}/swarmbuild)

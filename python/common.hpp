@@ -34,9 +34,14 @@ struct RunSpec {
   std::vector<std::string> given;  ///< the parameters the keywords set
 };
 
+class RuleContext;
+
 /// Reads the target and parameter keywords; the others (named in `extra`) are left to the
-/// caller, and any other name is refused.
-[[nodiscard]] RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extra);
+/// caller, and any other name is refused. With a Python `rule`, the run's algorithm becomes the
+/// rule's ("python:NAME") on the blocks of the algorithm named (its base), and its parameters may
+/// be named "NAME.KEY".
+[[nodiscard]] RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extra,
+                                    RuleContext* rule = nullptr);
 
 /// The scenario of `spec`, checked as `swarmbuild run` checks it; ValueError with the
 /// library's message.

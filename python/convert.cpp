@@ -59,7 +59,6 @@ py::object to_python(const nlohmann::json& j) {
 
 // --- keywords to a scenario ----------------------------------------------------------------
 
-
 world::ParamValue param_value(const std::string& name, py::handle v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
   if (py::isinstance<py::int_>(v)) {
@@ -81,7 +80,6 @@ world::ParamValue param_value(const std::string& name, py::handle v) {
                         py::str(py::type::of(v).attr("__name__")).cast<std::string>());
 }
 
-
 std::string known_keywords(const std::vector<std::string>& extra) {
   std::string out = "square, blocks, shape, params";
   for (const world::ParamInfo& p : world::param_table()) out += ", " + std::string(p.name);
@@ -89,9 +87,20 @@ std::string known_keywords(const std::vector<std::string>& extra) {
   return out;
 }
 
-
-RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extra) {
+RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extra, RuleContext* rule) {
   RunSpec spec;
+  // a Python rule runs on the blocks of the algorithm named (the baseline's by default): known
+  // before its parameters are read
+  if (rule != nullptr) {
+    std::string base = kPythonAlgorithm;
+    if (kw.contains("algorithm") && !kw["algorithm"].is_none()) {
+      const world::ParamValue v = param_value("algorithm", kw["algorithm"]);
+      const auto* text = std::get_if<std::string>(&v);
+      if (text == nullptr) throw py::value_error("algorithm: expected an algorithm's name");
+      base = *text;
+    }
+    set_rule_base(*rule, base);
+  }
   for (const auto& [key, value] : kw) {
     const std::string name = key.cast<std::string>();
     if (std::find(extra.begin(), extra.end(), name) != extra.end()) continue;
@@ -102,7 +111,15 @@ RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extr
         throw py::value_error("params: expected a dict of algorithm parameters, like {\"hesitant.p\": 0.5}");
       for (const auto& [pk, pv] : value.cast<py::dict>()) {
         if (!py::isinstance<py::str>(pk)) throw py::value_error("params: a key must be text, like \"hesitant.p\"");
-        const std::string full = pk.cast<std::string>();
+        std::string full = pk.cast<std::string>();
+        // a Python rule's own: "NAME.KEY" (or "python:NAME.KEY") is its algorithm's
+        if (rule != nullptr) {
+          for (const std::string& own : {rule_name(*rule) + ".", std::string(kRulePrefix) + rule_name(*rule) + "."})
+            if (full.starts_with(own)) {
+              full = rule_algorithm(*rule) + "." + full.substr(own.size());
+              break;
+            }
+        }
         if (std::string problem = algorithms::set_algorithm_param(spec.params, full, param_value(full, pv));
             !problem.empty())
           throw py::value_error(problem);
@@ -124,13 +141,13 @@ RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extr
         throw py::value_error(problem);
     spec.given.push_back(name);
   }
+  // a Python rule runs as "python:NAME" with the blocks of the algorithm named
+  if (rule != nullptr) spec.params.algorithm = rule_algorithm(*rule);
   // a run takes its own algorithm's parameters only
   if (std::string problem = algorithms::foreign_param_problem(spec.params); !problem.empty())
     throw py::value_error("params: " + problem);
   return spec;
 }
-
-
 
 world::Scenario build_scenario(const RunSpec& spec) {
   if (spec.target.given() != 1) throw py::value_error("run: give exactly one of shape=PATH, square=N or blocks=N");

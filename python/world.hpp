@@ -34,7 +34,19 @@ namespace swarmbuild::python {
 class PyWorld {
  public:
   explicit PyWorld(const py::kwargs& kw) {
-    RunSpec spec = read_keywords(kw, {"controller", "series_every"});
+    // a rule in Python: bound first, so that its parameters and name are known to the keywords
+    bool batched = false;
+    if (kw.contains("batched") && !kw["batched"].is_none()) {
+      if (!py::isinstance<py::bool_>(kw["batched"]) && !py::hasattr(kw["batched"], "dtype"))
+        throw py::value_error("batched: expected True or False, not " + py::repr(kw["batched"]).cast<std::string>());
+      batched = kw["batched"].cast<bool>();
+    }
+    if (kw.contains("controller") && !kw["controller"].is_none()) {
+      rule_ = bind_rule(kw["controller"], batched);
+    } else if (batched) {
+      throw py::value_error("batched: a batched rule is a controller: World(..., controller=f, batched=True)");
+    }
+    RunSpec spec = read_keywords(kw, {"controller", "series_every", "batched"}, rule_.get());
     if (kw.contains("series_every") && !kw["series_every"].is_none()) {
       const py::object every = kw["series_every"];
       if (!py::isinstance<py::int_>(every) || py::isinstance<py::bool_>(every) ||
@@ -43,17 +55,8 @@ class PyWorld {
                               py::repr(every).cast<std::string>());
       series_every_ = every.cast<std::int64_t>();
     }
-    if (kw.contains("controller") && !kw["controller"].is_none()) {
-      controller_ = kw["controller"];
-      if (!PyCallable_Check(controller_.ptr())) throw py::value_error("controller: expected a function of a View");
-      const bool chose = std::find(spec.given.begin(), spec.given.end(), "algorithm") != spec.given.end();
-      if (!chose) spec.params.algorithm = kPythonAlgorithm;
-      if (!is_python_algorithm(spec.params.algorithm))
-        throw py::value_error("controller: runs as algorithm " + std::string(kPythonAlgorithm) + " or " +
-                              kPythonCommunicativeAlgorithm + ", not " + spec.params.algorithm);
-    } else if (is_python_algorithm(spec.params.algorithm)) {
+    if (!rule_ && is_python_algorithm(spec.params.algorithm))
       throw py::value_error("algorithm " + spec.params.algorithm + ": needs controller=f");
-    }
     target_ = spec.target;
     sc_ = build_scenario(spec);
     w_ = sim::make_world(sc_);
@@ -76,7 +79,7 @@ class PyWorld {
       {
         py::gil_scoped_release release;
         const Stepping on_this_thread;
-        ControllerScope scope(controller_ ? &controller_ : nullptr);
+        ControllerScope scope(rule_.get());
         ended = loop_->advance(n);
       }
       set_stepping(false);
@@ -134,7 +137,10 @@ class PyWorld {
 
   [[nodiscard]] py::dict summary(const char* what) const {
     wait_for_step(what);
-    return to_python(io::summary_to_json(loop_->summary(), target_.name(), &target_)).cast<py::dict>();
+    py::dict d = to_python(io::summary_to_json(loop_->summary(), target_.name(), &target_)).cast<py::dict>();
+    // a rule in Python: its name, the algorithm whose blocks it ran with, its form
+    if (rule_) d["controller"] = rule_record(*rule_);
+    return d;
   }
   [[nodiscard]] py::dict series(const char* what) const {
     wait_for_step(what);
@@ -185,7 +191,7 @@ class PyWorld {
   std::unique_ptr<experiments::SeriesRecorder> series_;
   std::vector<sim::Observer*> observers_;
   std::unique_ptr<experiments::RunLoop> loop_;
-  py::object controller_;
+  std::shared_ptr<RuleContext> rule_;  ///< the Python rule, if any
   bool broken_ = false;
   std::atomic<bool> stepping_ = false;  ///< written with the GIL and step_mutex_ held
   mutable std::mutex step_mutex_;

@@ -16,8 +16,10 @@ import tempfile
 
 from ._core import View, World, __version__, algorithms, parameters, run
 from ._core import _load_plugin, _sweep
+from ._rules import Action, Answer, Views, rule
 
-__all__ = ["View", "World", "__version__", "algorithms", "load_plugin", "parameters", "run", "sweep"]
+__all__ = ["Action", "Answer", "View", "Views", "World", "__version__", "algorithms", "load_plugin", "parameters",
+           "rule", "run", "sweep"]
 
 
 def load_plugin(path):

@@ -238,7 +238,8 @@ class WorldTest(unittest.TestCase):
     def test_bad_world_keywords(self):
         for kw, needle in [(dict(square=9, series_every=0), "series_every"),
                            (dict(square=9, controller=3), "controller"),
-                           (dict(square=9, algorithm="inert", controller=fig2_rule), "controller"),
+                           (dict(square=9, algorithm="python:fig2_rule", controller=fig2_rule), "controller"),
+                           (dict(square=9, batched=True), "batched"),
                            (dict(square=9, robots=-1), "robots")]:
             with self.subTest(kw=kw), self.assertRaises(ValueError) as e:
                 swarmbuild.World(**kw)
@@ -254,7 +255,8 @@ class Controller(unittest.TestCase):
         w.step(100_000)
         s = w.summary()
         self.assertTrue(s["completed"])
-        self.assertEqual(s["algorithm"], "python-communicative")
+        self.assertEqual(s["algorithm"], "python:part_b")
+        self.assertEqual(s["controller"], {"name": "part_b", "base": "communicative", "batched": False})
         for k in RESULTS:
             self.assertEqual(s[k], built_in[k], k)
 
@@ -264,7 +266,8 @@ class Controller(unittest.TestCase):
         w = swarmbuild.World(shape=shape, robots=3, seed=2, controller=fig2_rule, stall_steps=2000)
         w.step(1_000_000)
         s = w.summary()
-        self.assertEqual(s["algorithm"], "python")
+        self.assertEqual(s["algorithm"], "python:fig2_rule")
+        self.assertEqual(s["controller"]["base"], "baseline")
         for k in RESULTS:
             self.assertEqual(s[k], built_in[k], k)
 
@@ -505,7 +508,9 @@ class Threads(unittest.TestCase):
         self.assertIn("already running", str(errors[0]))
         same = swarmbuild.World(square=11, robots=6, seed=1, controller=fig2_rule)
         same.step(100_000)
-        self.assertEqual(w.summary(), same.summary())
+        # the same run, under the other rule's name
+        self.assertEqual({k: v for k, v in w.summary().items() if k not in ("algorithm", "controller")},
+                         {k: v for k, v in same.summary().items() if k not in ("algorithm", "controller")})
         self.assertEqual(w.blocks().tolist(), same.blocks().tolist())
 
     def test_a_controller_may_not_read_its_own_stepping_world(self):
