@@ -144,6 +144,9 @@ def rule(function=None, *, name=None, memory=None, params=None, senses=SENSES):
         raise ValueError("senses: a rule always senses the blocks around it ('blocks')")
     dtype = _memory_dtype(memory)
     rows = _param_rows(params)
+    if name is not None and (not isinstance(name, str) or not _NAME.match(name)):
+        raise ValueError(f"name: {name!r} is not a rule name (letters, digits, '_' and '-', starting with a letter "
+                         f"or digit)")
 
     def declare(f):
         if not callable(f):

@@ -64,6 +64,11 @@ const Algorithm* find_algorithm(std::string_view name) {
 
 std::string algorithm_problem(std::string_view name) {
   if (find_algorithm(name) != nullptr) return {};
+  // a summary of a run whose robots a Python function drove (swarmbuild.World(controller=f))
+  if (name.starts_with("python:"))
+    return "algorithm: " + std::string(name) +
+           " is a robot rule written in Python: it runs from Python only (swarmbuild.World(..., controller=f)); a "
+           "trace of its run replays with swarmbuild replay";
   return "algorithm: unknown algorithm '" + std::string(name) + "' (known: " + algorithm_names() + ")";
 }
 
