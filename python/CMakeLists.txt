@@ -1,7 +1,7 @@
 # The Python module: `import swarmbuild` from build/python (PYTHONPATH=build/python), installed
 # into the Python's dist-packages layout under the prefix (docs/python.md). A package folder:
 # swarmbuild/__init__.py (sweep() of a dict) over the compiled swarmbuild/_core.
-pybind11_add_module(swarmbuild_python MODULE module.cpp convert.cpp world.cpp controller.cpp sweep.cpp plugins.cpp)
+pybind11_add_module(swarmbuild_python MODULE module.cpp convert.cpp world.cpp controller.cpp sweep.cpp plugins.cpp workers.cpp)
 set_target_properties(swarmbuild_python PROPERTIES OUTPUT_NAME _core
                                                    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/swarmbuild)
 target_compile_options(swarmbuild_python PRIVATE ${SWARMBUILD_WARNINGS})

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,15 @@ class RuleContext;
 /// Python loads this module RTLD_LOCAL, so a library it loads later would not find the core's
 /// symbols: the module makes itself global (once; a second time changes nothing) first.
 void export_core_symbols();
+
+}  // namespace swarmbuild::python
+namespace swarmbuild::experiments {
+class JobExecutor;
+}
+namespace swarmbuild::python {
+
+/// Runs a sweep's jobs in `count` worker processes forked from this one (workers.cpp).
+[[nodiscard]] std::unique_ptr<experiments::JobExecutor> make_process_executor(int count);
 
 // each part adds its names to the module
 void bind_world(py::module_& m);

@@ -136,7 +136,8 @@ class RuleContext {
   py::array record;        ///< a per-robot form's memory: one record, reused at every turn
   py::object record_view;  ///< and the numpy.record over it that view.memory gives
   py::dict params;         ///< the rule's parameters as view.params gives them (made at the first turn)
-  const Scenario* params_of = nullptr;
+  world::AlgorithmParams params_of;  ///< the run's values `params` was made of
+  bool params_made = false;
   // what it keeps between turns, for the world it last stepped
   const World* world = nullptr;
   std::vector<py::object> dicts;  ///< each robot's memory dict (Header::live says it is current)
@@ -157,7 +158,7 @@ class RuleContext {
 namespace rule_detail {
 
 thread_local RuleContext* t_rule = nullptr;
-std::shared_ptr<RuleContext> g_process_rule;  // written with the GIL held, before any step
+std::vector<std::shared_ptr<RuleContext>> g_process_rules;  // written with the GIL held, before any step
 
 /// An owned row of a Python rule's parameter table.
 struct OwnedParam {
@@ -250,7 +251,10 @@ class PythonRule final : public algorithms::Algorithm, public algorithms::BlockR
 
 /// The context of the rule stepping on this thread, checked to be `rule`'s.
 RuleContext& current(const PythonRule& rule) {
-  RuleContext* ctx = t_rule != nullptr ? t_rule : g_process_rule.get();
+  RuleContext* ctx = t_rule;
+  if (ctx == nullptr)
+    for (const auto& c : g_process_rules)
+      if (c->rule.get() == &rule) ctx = c.get();
   if (ctx == nullptr || ctx->rule.get() != &rule)
     throw std::invalid_argument(
         "algorithm " + std::string(rule.name()) +
@@ -315,14 +319,16 @@ struct View {
 
 /// The rule's parameters, as view.params gives them: {KEY: value} of the run (held or default).
 py::dict rule_params(RuleContext& ctx, const Scenario& sc) {
-  if (ctx.params_of == &sc) return ctx.params;
+  // a sweep's runs each have their own scenario: the values decide, not where they live
+  if (ctx.params_made && ctx.params_of == sc.params.algorithm_params) return ctx.params;
   py::dict d;
   for (const world::ParamInfo& p : ctx.rule->infos_) {
     const world::ParamValue v = algorithms::algorithm_param_value(*ctx.rule, sc.params, p);
     std::visit([&](const auto& x) { d[py::str(std::string(p.name))] = py::cast(x); }, v);
   }
   ctx.params = d;
-  ctx.params_of = &sc;
+  ctx.params_of = sc.params.algorithm_params;
+  ctx.params_made = true;
   return d;
 }
 
@@ -510,7 +516,10 @@ Action PythonRule::at_perimeter(algorithms::RobotTurn& turn) const {
 }
 
 void PythonRule::step(const Scenario& sc, World& w, std::span<world::Observer* const> observers) const {
-  RuleContext* ctx = t_rule != nullptr ? t_rule : g_process_rule.get();
+  RuleContext* ctx = t_rule;
+  if (ctx == nullptr)
+    for (const auto& c : g_process_rules)
+      if (c->rule.get() == this) ctx = c.get();
   if (ctx != nullptr && ctx->rule.get() == this && ctx->batched) {
     // the robots that will decide this step, and what they would sense now: one call guesses
     // every decision, and each robot's turn checks its guess
@@ -760,7 +769,7 @@ py::dict rule_record(const RuleContext& rule) {
 ControllerScope::ControllerScope(RuleContext* rule) : outer_(t_rule) { t_rule = rule; }
 ControllerScope::~ControllerScope() { t_rule = outer_; }
 
-void set_process_rule(std::shared_ptr<RuleContext> rule) { g_process_rule = std::move(rule); }
+void set_process_rules(std::vector<std::shared_ptr<RuleContext>> rules) { g_process_rules = std::move(rules); }
 
 void prepare_numpy() {
   // pybind11 looks numpy's C API up once, in a function-local static (npy_api::get()) whose

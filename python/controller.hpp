@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace swarmbuild::python {
 
@@ -71,9 +72,9 @@ class ControllerScope {
   RuleContext* outer_;
 };
 
-/// The rule of every thread that has none of its own (a sweep's worker process runs its runs
-/// on the sweep engine's threads); null to clear it.
-void set_process_rule(std::shared_ptr<RuleContext> rule);
+/// The rules of every thread that has none of its own (a sweep's runs, in this process or in
+/// its worker processes); empty to clear them.
+void set_process_rules(std::vector<std::shared_ptr<RuleContext>> rules);
 
 /// Looks numpy's C API up (pybind11 keeps it in a function-local static), at import with the
 /// GIL held, so that no array made later, on any thread, runs that static's initialiser.

@@ -60,31 +60,100 @@ py::object typed_field(const std::string& column, const std::string& text) {
   return py::str(text);
 }
 
-py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out) {
+/// Sets the points of `cfg` that run the Python rule `rule` (swarmbuild.sweep(..., rule=f)): those
+/// whose algorithm is the rule's ("python:NAME"), on the blocks of `base`; or, when none names
+/// it, every point, on the blocks of its own algorithm (which the points must share). Returns
+/// the rule's context for the sweep's runs.
+std::shared_ptr<RuleContext> rule_points(experiments::SweepConfig& cfg, const std::shared_ptr<RuleContext>& named,
+                                         py::handle rule, bool batched, bool base_given, const std::string& path) {
+  const std::string algorithm = rule_algorithm(*named);
+  bool any = false;
+  std::vector<std::string> others;
+  for (const experiments::SweepPoint& p : cfg.points) {
+    if (p.params.algorithm == algorithm) {
+      any = true;
+    } else {
+      if (is_python_algorithm(p.params.algorithm))
+        throw py::value_error(path + ": algorithm " + p.params.algorithm + ": not the rule given (" + algorithm + ")");
+      if (std::find(others.begin(), others.end(), p.params.algorithm) == others.end())
+        others.push_back(p.params.algorithm);
+    }
+  }
+  if (any) return named;
+  if (base_given)
+    throw py::value_error(path + ": no point runs the rule (algorithm = \"" + algorithm +
+                          "\"); without such points every point runs it, on its own algorithm's blocks, and base= "
+                          "is not given");
+  if (others.size() != 1)
+    throw py::value_error(path + ": the points run on several algorithms; name the rule's points (algorithm = \"" +
+                          algorithm + "\") and give its blocks' algorithm as base=");
+  auto ctx = bind_rule(rule, batched);
+  set_rule_base(*ctx, others.front());
+  const std::string own = rule_algorithm(*ctx);
+  for (experiments::SweepPoint& p : cfg.points) {
+    // the rule's parameters, held under the name it was first registered by
+    std::vector<std::pair<std::string, world::ParamValue>> moved;
+    for (const auto& [k, v] : p.params.algorithm_params)
+      if (k.starts_with(algorithm + ".")) moved.emplace_back(own + k.substr(algorithm.size()), v);
+    p.params.algorithm_params.erase_if([&](const auto& e) { return e.first.starts_with(algorithm + "."); });
+    for (auto& [k, v] : moved) p.params.algorithm_params.set(k, v);
+    p.params.algorithm = own;
+  }
+  return ctx;
+}
+
+py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out, py::handle rule,
+                    bool batched, std::optional<std::string> base, std::optional<int> processes) {
   experiments::SweepConfig cfg;
   // a config's plug-ins find the core's symbols too
   export_core_symbols();
+  // a rule in Python: registered first, so that a config may name it and its parameters
+  std::shared_ptr<RuleContext> named;
+  if (!rule.is_none()) {
+    named = bind_rule(rule, batched);
+    set_rule_base(*named, base.value_or(kPythonAlgorithm));
+  } else if (batched || base) {
+    throw py::value_error(std::string(batched ? "batched" : "base") + ": goes with rule=f");
+  }
   try {
     cfg = experiments::load_sweep_config(path, io::load_valid_shape);
   } catch (const experiments::ConfigError& e) {
     throw py::value_error(e.what());
   }
-  for (const experiments::SweepPoint& p : cfg.points)
-    if (is_python_algorithm(p.params.algorithm))
-      throw py::value_error(path + ": " + needs_controller(p.params.algorithm));
+  std::vector<std::shared_ptr<RuleContext>> rules;
+  if (named) {
+    rules.push_back(rule_points(cfg, named, rule, batched, base.has_value(), path));
+  } else {
+    for (const experiments::SweepPoint& p : cfg.points)
+      if (is_python_algorithm(p.params.algorithm))
+        throw py::value_error(path + ": " + needs_controller(p.params.algorithm) + " (or sweep(config, rule=f))");
+  }
   if (threads && *threads < 0)
     throw py::value_error("threads: expected 0 (every core) or more, not " + std::to_string(*threads));
+  if (processes && *processes < 1)
+    throw py::value_error("processes: expected 1 or more worker processes, not " + std::to_string(*processes));
   experiments::SweepOptions options;
-  options.threads = threads.value_or(0);
+  // a rule in Python takes the interpreter for each call: its runs go one at a time in a process
+  options.threads = named ? 1 : threads.value_or(0);
+  std::unique_ptr<experiments::JobExecutor> workers;
+  if (processes && *processes > 1) {
+    workers = make_process_executor(*processes);
+    options.executor = workers.get();
+  }
+  set_process_rules(rules);
   std::vector<std::string> rows;
-  {
+  try {
     py::gil_scoped_release release;
     try {
       rows = experiments::run_config_sweep(cfg, out, options, std::string(swarmbuild::version()));
     } catch (const experiments::SweepError& e) {
       throw std::runtime_error(e.what());
     }
+  } catch (...) {
+    set_process_rules({});
+    throw;
   }
+  set_process_rules({});
   const std::vector<std::string> header = experiments::split_csv(experiments::sweep_header(cfg.grid_keys));
   py::list out_rows;
   for (std::string& row : rows) {
@@ -100,6 +169,9 @@ py::list sweep_file(const std::string& path, std::optional<int> threads, const s
 
 }  // namespace
 
-void bind_sweep(py::module_& m) { m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out")); }
+void bind_sweep(py::module_& m) {
+  m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out"), py::arg("rule") = py::none(),
+        py::arg("batched") = false, py::arg("base") = py::none(), py::arg("processes") = py::none());
+}
 
 }  // namespace swarmbuild::python

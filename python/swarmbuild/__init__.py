@@ -68,6 +68,20 @@ def _toml_key(key):
     return json.dumps(key)
 
 
+def _rule_keys(config, name):
+    """A dict config with a Python rule's own names ("NAME.KEY" in grid, a "NAME" table in
+    params) as its algorithm's, "python:NAME"."""
+    def key(k):
+        return "python:" + k if isinstance(k, str) and k.startswith(name + ".") else k
+
+    out = dict(config)
+    if isinstance(out.get("grid"), dict):
+        out["grid"] = {key(k): v for k, v in out["grid"].items()}
+    if isinstance(out.get("params"), dict):
+        out["params"] = {("python:" + k if k == name else key(k)): v for k, v in out["params"].items()}
+    return out
+
+
 def _config_text(config):
     """A sweep config given as a dict, as the TOML text of a sweep config file."""
     lines, tables = [], []
@@ -98,17 +112,25 @@ def _config_text(config):
     return "\n".join(lines) + "\n"
 
 
-def sweep(config, threads=None, out=None):
+def sweep(config, threads=None, out=None, *, rule=None, batched=False, base=None, processes=None):
     """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
     series_every, pair, plugins, target, params (an algorithm's own as {"hesitant": {"p": 0.5}} or
     {"hesitant.p": 0.5}), grid ({"hesitant.p": [0.1, 1.0]} sweeps one)) through the sweep engine and returns results.csv's rows
     as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
-    results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
+    results.csv, sweep.json (and with series = true the series files) in; None: a temporary one.
+    rule: a robot rule in Python (as World's controller; batched=True for its batched form) for the
+    points whose algorithm is "python:NAME" (on the blocks of algorithm `base`, the baseline's by
+    default), or, when no point names it, for every point, on the blocks of the points' algorithm.
+    processes: run the runs in that many worker processes forked from this one (the rows are the
+    same whatever the number); a rule's runs otherwise go one at a time in this process."""
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):
         raise ValueError(f"threads: expected a whole number or None, not {threads!r}")
     scratch = tempfile.mkdtemp(prefix="swarmbuild-sweep-")
     try:
         if isinstance(config, dict):
+            if rule is not None:
+                name = getattr(rule, "_swarmbuild_rule", {}).get("name") or getattr(rule, "__name__", "")
+                config = _rule_keys(config, name)
             path = os.path.join(scratch, "config.toml")
             with open(path, "w", encoding="utf-8") as f:
                 f.write(_config_text(config))
@@ -119,7 +141,7 @@ def sweep(config, threads=None, out=None):
         folder = os.path.join(scratch, "out") if out is None else os.fspath(out)
         os.makedirs(folder, exist_ok=True)
         try:
-            return _sweep(path, threads, folder)
+            return _sweep(path, threads, folder, rule, batched, base, processes)
         except ValueError as e:
             # a dict has no file to point at: name its keys instead of the temporary file
             raise ValueError(str(e).replace(os.path.join(scratch, "config.toml"), "config")) from None

@@ -233,5 +233,53 @@ class Declarations(unittest.TestCase):
         self.assertEqual(r.stderr.count("\n"), 1)
 
 
+class Sweeps(unittest.TestCase):
+    CONFIG = {"runs": 3, "seed": 1, "target": {"square": 11}, "params": {"algorithm": "inert"},
+              "grid": {"robots": [1, 4, 9]}}
+
+    def test_a_rule_sweeps_in_worker_processes_with_the_same_rows_whatever_their_number(self):
+        built_in = swarmbuild.sweep(self.CONFIG, threads=1)
+        for processes in (None, 1, 2, 3):
+            for rule, batched in ((inert_rule.rule, False), (inert_rule.rule_batch, True)):
+                with self.subTest(processes=processes, batched=batched):
+                    rows = swarmbuild.sweep(self.CONFIG, rule=rule, batched=batched, processes=processes)
+                    self.assertEqual(rows, built_in)
+
+    def test_the_rules_points_pair_with_the_built_in_ones_and_take_its_parameters(self):
+        config = {"runs": 2, "seed": 1, "target": {"square": 9}, "params": {"robots": 4},
+                  "grid": {"algorithm": ["communicative", "python:hesitant_py"], "hesitant_py.p": [0.3, 1.0]}}
+        with tempfile.TemporaryDirectory() as d:
+            rows = swarmbuild.sweep(config, rule=hesitant, base="communicative", processes=2, out=d)
+            with open(os.path.join(d, "results.csv")) as f:
+                self.assertIn("python:hesitant_py", f.read())
+        by = {(r["algorithm"], r["python:hesitant_py.p"], r["run"]): r for r in rows}
+        for run in (0, 1):
+            # at p = 1 the rule is Algorithm 2's, on the same seeds
+            self.assertEqual(by[("python:hesitant_py", 1.0, run)]["seed"], by[("communicative", 1.0, run)]["seed"])
+            self.assertEqual(by[("python:hesitant_py", 1.0, run)]["steps"], by[("communicative", 1.0, run)]["steps"])
+            self.assertGreater(by[("python:hesitant_py", 0.3, run)]["steps"], by[("communicative", 0.3, run)]["steps"])
+
+    def test_a_failing_rule_stops_the_sweep_naming_its_error(self):
+        def broken(view):
+            raise KeyError("no such corner")
+
+        for processes in (None, 2):
+            with self.subTest(processes=processes), self.assertRaises(Exception) as e:
+                swarmbuild.sweep({"runs": 2, "target": {"square": 7}}, rule=broken, processes=processes)
+            self.assertIn("no such corner", str(e.exception))
+            self.assertNotIn("\n", str(e.exception).strip())
+
+    def test_bad_sweep_arguments_are_refused(self):
+        for kw, needle in ((dict(processes=0), "processes"), (dict(batched=True), "batched"),
+                           (dict(base="inert"), "base")):
+            with self.subTest(kw=kw), self.assertRaises(ValueError) as e:
+                swarmbuild.sweep(self.CONFIG, **kw)
+            self.assertIn(needle, str(e.exception))
+        with self.assertRaises(ValueError) as e:
+            swarmbuild.sweep(dict(self.CONFIG, params={}, grid={"algorithm": ["inert", "communicative"]}),
+                             rule=inert_rule.rule)
+        self.assertIn("several algorithms", str(e.exception))
+
+
 if __name__ == "__main__":
     unittest.main()
