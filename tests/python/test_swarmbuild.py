@@ -658,11 +658,14 @@ class Docs(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             old = os.getcwd()
             os.chdir(d)
+            # the examples import examples/python's rules as from the repository's folder
+            sys.path.insert(0, os.path.join(SOURCE, "examples", "python"))
             try:
                 scope = {"SOURCE": SOURCE}
                 for code in blocks:
                     exec(compile(code, "docs/python.md", "exec"), scope)
             finally:
+                sys.path.remove(os.path.join(SOURCE, "examples", "python"))
                 os.chdir(old)
 
     def test_fig10_example_draws_a_small_sweep(self):
