@@ -1,11 +1,11 @@
 # The Python module: `import swarmbuild` from build/python (PYTHONPATH=build/python), installed
 # into the Python's dist-packages layout under the prefix (docs/python.md). A package folder:
 # swarmbuild/__init__.py (sweep() of a dict) over the compiled swarmbuild/_core.
-pybind11_add_module(swarmbuild_python MODULE module.cpp convert.cpp world.cpp controller.cpp sweep.cpp plugins.cpp)
+pybind11_add_module(swarmbuild_python MODULE module.cpp convert.cpp world.cpp recording.cpp controller.cpp sweep.cpp plugins.cpp)
 set_target_properties(swarmbuild_python PROPERTIES OUTPUT_NAME _core
                                                    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/swarmbuild)
 target_compile_options(swarmbuild_python PRIVATE ${SWARMBUILD_WARNINGS})
-target_link_libraries(swarmbuild_python PRIVATE swarmbuild_io fmt::fmt)
+target_link_libraries(swarmbuild_python PRIVATE swarmbuild_render swarmbuild_io fmt::fmt)
 # plug-ins loaded from Python (swarmbuild.load_plugin) resolve the core's symbols in the module
 swarmbuild_export_core(swarmbuild_python)
 configure_file(swarmbuild/__init__.py ${PROJECT_BINARY_DIR}/python/swarmbuild/__init__.py COPYONLY)

@@ -28,6 +28,9 @@ namespace py = pybind11;
 /// The names a run may be given, for messages.
 [[nodiscard]] std::string known_keywords(const std::vector<std::string>& extra);
 
+/// Keyword `name` of `kw` when True or False (absent or None: `otherwise`); ValueError otherwise.
+[[nodiscard]] bool flag_keyword(const py::kwargs& kw, const char* name, bool otherwise);
+
 struct RunSpec {
   sim::TargetSpec target;
   world::Params params;
@@ -38,9 +41,10 @@ struct RunSpec {
 /// caller, and any other name is refused.
 [[nodiscard]] RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extra);
 
-/// The scenario of `spec`, checked as `swarmbuild run` checks it; ValueError with the
-/// library's message.
-[[nodiscard]] world::Scenario build_scenario(const RunSpec& spec);
+/// The scenario of `spec`, checked and built as `swarmbuild run` builds it (then_shape's files
+/// read as its --then-shape reads them), or with `disassemble` as `swarmbuild disassemble` builds
+/// it (the whole structure to take apart, §7.1); ValueError with the library's message.
+[[nodiscard]] world::Scenario build_scenario(const RunSpec& spec, bool disassemble = false);
 
 /// "algorithm NAME: a Python robot rule runs in swarmbuild.World(..., controller=f)".
 [[nodiscard]] std::string needs_controller(const std::string& algorithm);
@@ -54,6 +58,8 @@ void export_core_symbols();
 
 // each part adds its names to the module
 void bind_world(py::module_& m);
+/// World's pictures (save_*, _repr_html_, show) and Replay; after bind_world (recording.cpp).
+void bind_pictures(py::module_& m);
 void bind_sweep(py::module_& m);
 void bind_plugins(py::module_& m);
 

@@ -4,6 +4,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <fmt/format.h>
+
 #include <limits>
 
 #include "common.hpp"
@@ -17,10 +19,12 @@
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/output/text.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 #include "swarmbuild/version.hpp"
 #include "swarmbuild/world/faults.hpp"
+#include "swarmbuild/world/reuse.hpp"
 
 namespace swarmbuild::python {
 
@@ -59,7 +63,6 @@ py::object to_python(const nlohmann::json& j) {
 
 // --- keywords to a scenario ----------------------------------------------------------------
 
-
 world::ParamValue param_value(const std::string& name, py::handle v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
   if (py::isinstance<py::int_>(v)) {
@@ -81,7 +84,6 @@ world::ParamValue param_value(const std::string& name, py::handle v) {
                         py::str(py::type::of(v).attr("__name__")).cast<std::string>());
 }
 
-
 std::string known_keywords(const std::vector<std::string>& extra) {
   std::string out = "square, blocks, shape, params";
   for (const world::ParamInfo& p : world::param_table()) out += ", " + std::string(p.name);
@@ -89,6 +91,13 @@ std::string known_keywords(const std::vector<std::string>& extra) {
   return out;
 }
 
+bool flag_keyword(const py::kwargs& kw, const char* name, bool otherwise) {
+  if (!kw.contains(name) || kw[name].is_none()) return otherwise;
+  const py::object v = kw[name];
+  if (!py::isinstance<py::bool_>(v))
+    throw py::value_error(std::string(name) + ": expected True or False, not " + py::repr(v).cast<std::string>());
+  return v.cast<bool>();
+}
 
 RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extra) {
   RunSpec spec;
@@ -130,15 +139,70 @@ RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extr
   return spec;
 }
 
+namespace {
 
+/// The shape in `file`, read and checked as `swarmbuild run` reads a --shape or --then-shape file
+/// (apps/swarmbuild/commands.cpp's load_target): the file's own problems first, then, magnified
+/// `scale` times, the magnified shape's. Problems as one line, or empty.
+std::string load_target(const std::string& file, int scale, shape::Shape& out) {
+  std::vector<std::string> problems;
+  try {
+    io::LoadedShape loaded = io::load_shape_file(file);
+    if (scale > 1) {
+      if (problems = io::check_shape(loaded); !problems.empty()) return io::one_line(problems, file);
+      loaded = io::scale_shape(loaded, scale);
+    }
+    problems = io::check_shape(loaded);
+    out = std::move(loaded.shape);
+  } catch (const io::ShapeFileError& e) {
+    problems.emplace_back(e.what());
+  }
+  return problems.empty() ? std::string() : io::one_line(problems, file);
+}
 
-world::Scenario build_scenario(const RunSpec& spec) {
-  if (spec.target.given() != 1) throw py::value_error("run: give exactly one of shape=PATH, square=N or blocks=N");
-  if (std::string problem = sim::combination_problem(spec.target, spec.params); !problem.empty())
-    throw py::value_error(problem);
-  // the shapes of then_shape are read by swarmbuild run only (docs/reuse.md)
-  if (!spec.params.then_shape.empty())
-    throw py::value_error("then_shape: not available from Python yet; use swarmbuild run --then-shape");
+/// The targets of then_shape (docs/reuse.md) added to `sc`, read and refused as `swarmbuild run
+/// --then-shape` reads and refuses them (its add_then_shapes), named by the keyword.
+void add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc) {
+  if (sc.params.then_shape.empty()) return;
+  std::vector<world::ThenShapeAt> list;
+  if (const std::string problem = world::parse_then_shapes(sc.params.then_shape, &list); !problem.empty())
+    throw py::value_error("then_shape: " + problem);
+  std::int64_t cells = sc.target.size();
+  for (const world::ThenShapeAt& at : list) {
+    // a step the run stops before is refused before its shape is read
+    if (const std::int64_t bound = sim::step_bound(sc); at.step >= bound)
+      throw py::value_error(fmt::format(
+          "then_shape: {}@{} is never reached: the run stops at step {} ({}); give a step below it{}",
+          output::one_line(at.file), at.step, bound,
+          sc.params.max_steps > 0 ? "max_steps" : "max_steps 0: the automatic bound of the targets before it",
+          sc.params.max_steps > 0 ? " or a larger max_steps" : ", or max_steps above it"));
+    shape::Shape next;
+    if (const std::string problem = load_target(at.file, target.scale, next); !problem.empty())
+      throw py::value_error("then_shape: " + problem);
+    // every target is held for the whole run: a bound on all of them together
+    cells += next.size();
+    if (cells > sim::kMaxRunTargetCells)
+      throw py::value_error(fmt::format(
+          "then_shape: {}: the run's targets hold more than {} cells together (sim::kMaxRunTargetCells, four of "
+          "the largest shape); use fewer or smaller targets",
+          output::one_line(at.file), sim::kMaxRunTargetCells));
+    sc = sim::then_shape_scenario(std::move(sc), std::move(next), at.step);
+  }
+}
+
+}  // namespace
+
+world::Scenario build_scenario(const RunSpec& spec, bool disassemble) {
+  // a structure to take apart (§7.1, `swarmbuild disassemble`), or a target to build
+  if (disassemble) {
+    if (spec.target.given() != 1) throw py::value_error("disassemble: give exactly one of shape=PATH or square=N");
+    if (std::string problem = sim::disassembly_problem(spec.target, spec.params); !problem.empty())
+      throw py::value_error(problem);
+  } else {
+    if (spec.target.given() != 1) throw py::value_error("run: give exactly one of shape=PATH, square=N or blocks=N");
+    if (std::string problem = sim::combination_problem(spec.target, spec.params); !problem.empty())
+      throw py::value_error(problem);
+  }
   world::Scenario sc;
   if (spec.target.blocks > 0) {
     sc = sim::unbounded_scenario(spec.target.blocks, spec.params);
@@ -149,7 +213,10 @@ world::Scenario build_scenario(const RunSpec& spec) {
     if (std::string error; !io::load_valid_shape(spec.target.shape, target, error)) throw py::value_error(error);
     sc = sim::shape_scenario(std::move(target), spec.params);
   }
+  // the targets that take over, read as the CLI reads them (a finite first target only)
+  if (spec.target.blocks == 0) add_then_shapes(spec.target, sc);
   if (std::string problem = sim::workspace_problem(sc); !problem.empty()) throw py::value_error(problem);
+  sc.disassemble = disassemble;
   return sc;
 }
 

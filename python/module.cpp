@@ -27,10 +27,11 @@ namespace {
 
 // --- run() ------------------------------------------------------------------------------------
 
-py::dict run(const py::kwargs& kw) {
-  const RunSpec spec = read_keywords(kw, {});
+/// Runs the keywords' scenario to its end (built, or with `disassemble` taken apart) and returns
+/// the summary `swarmbuild run --json` (`swarmbuild disassemble --json`) writes.
+py::dict run_to_end(const RunSpec& spec, bool disassemble) {
   if (is_python_algorithm(spec.params.algorithm)) throw py::value_error(needs_controller(spec.params.algorithm));
-  const world::Scenario sc = build_scenario(spec);
+  const world::Scenario sc = build_scenario(spec, disassemble);
   nlohmann::json j;
   {
     py::gil_scoped_release release;
@@ -40,6 +41,13 @@ py::dict run(const py::kwargs& kw) {
   }
   return to_python(j).cast<py::dict>();
 }
+
+py::dict run(const py::kwargs& kw) {
+  const RunSpec spec = read_keywords(kw, {"disassemble"});
+  return run_to_end(spec, flag_keyword(kw, "disassemble", false));
+}
+
+py::dict disassemble(const py::kwargs& kw) { return run_to_end(read_keywords(kw, {}), true); }
 
 }  // namespace
 
@@ -63,9 +71,16 @@ PYBIND11_MODULE(_core, m) {
   m.def("run", &run,
         "run(*, square=N | blocks=N | shape=PATH, <any run parameter>=value, params={\"ALGORITHM.KEY\": value}) -> "
         "dict\n\n"
-        "Runs to the end and returns the summary `swarmbuild run --json` writes (same keys, same values).");
+        "Runs to the end and returns the summary `swarmbuild run --json` writes (same keys, same values); with "
+        "disassemble=True, takes the structure apart as `swarmbuild disassemble` does.");
+
+  m.def("disassemble", &disassemble,
+        "disassemble(*, square=N | shape=PATH, <any run parameter>=value, params={...}) -> dict\n\n"
+        "Takes the whole structure apart (§7.1) and returns the summary `swarmbuild disassemble --json` writes; "
+        "the same as run(..., disassemble=True).");
 
   bind_world(m);
+  bind_pictures(m);
 
   m.def(
       "parameters",

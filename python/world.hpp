@@ -24,6 +24,7 @@
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/render/trace_recorder.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 #include "swarmbuild/version.hpp"
@@ -34,7 +35,9 @@ namespace swarmbuild::python {
 class PyWorld {
  public:
   explicit PyWorld(const py::kwargs& kw) {
-    RunSpec spec = read_keywords(kw, {"controller", "series_every"});
+    RunSpec spec = read_keywords(kw, {"controller", "series_every", "record", "disassemble"});
+    record_ = flag_keyword(kw, "record", true);
+    const bool disassemble = flag_keyword(kw, "disassemble", false);
     if (kw.contains("series_every") && !kw["series_every"].is_none()) {
       const py::object every = kw["series_every"];
       if (!py::isinstance<py::int_>(every) || py::isinstance<py::bool_>(every) ||
@@ -55,10 +58,15 @@ class PyWorld {
       throw py::value_error("algorithm " + spec.params.algorithm + ": needs controller=f");
     }
     target_ = spec.target;
-    sc_ = build_scenario(spec);
+    sc_ = build_scenario(spec, disassemble);
     w_ = sim::make_world(sc_);
     series_ = std::make_unique<experiments::SeriesRecorder>(series_every_);
     observers_.push_back(series_.get());
+    // the run's recording, from step 0, for its pictures (recording.cpp)
+    if (record_) {
+      recorder_ = std::make_unique<render::TraceRecorder>();
+      observers_.push_back(recorder_.get());
+    }
     loop_ = std::make_unique<experiments::RunLoop>(sc_, w_, observers_);
   }
 
@@ -141,6 +149,17 @@ class PyWorld {
     return series_dict(series_->rows());
   }
 
+  // the run's pictures (recording.cpp)
+
+  /// The run so far as `swarmbuild run --trace` records it (once ended, the same trace byte for
+  /// byte). ValueError for World(record=False), which keeps no recording.
+  [[nodiscard]] render::Trace recorded_trace(const char* what) const;
+  /// The current state as a small self-contained HTML picture (an inline PNG; with record=False,
+  /// the text view of `swarmbuild run --watch`).
+  [[nodiscard]] std::string picture_html(const char* what) const;
+  /// The files the World read (its shape file, then_shape's), which no output may overwrite.
+  [[nodiscard]] std::vector<std::string> input_files() const;
+
  private:
   /// Marks the thread it lives on as inside a World's step(), where Python runs only as a
   /// controller (thread_local: a controller may read or step other worlds).
@@ -183,6 +202,8 @@ class PyWorld {
   world::World w_;
   std::int64_t series_every_ = 1;
   std::unique_ptr<experiments::SeriesRecorder> series_;
+  bool record_ = true;
+  std::unique_ptr<render::TraceRecorder> recorder_;  ///< null with record=False
   std::vector<sim::Observer*> observers_;
   std::unique_ptr<experiments::RunLoop> loop_;
   py::object controller_;

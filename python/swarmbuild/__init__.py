@@ -14,10 +14,11 @@ import os
 import shutil
 import tempfile
 
-from ._core import View, World, __version__, algorithms, parameters, run
+from ._core import Replay, View, World, __version__, algorithms, disassemble, parameters, run
 from ._core import _load_plugin, _sweep
 
-__all__ = ["View", "World", "__version__", "algorithms", "load_plugin", "parameters", "run", "sweep"]
+__all__ = ["Replay", "View", "World", "__version__", "algorithms", "disassemble", "load_plugin", "parameters", "run",
+           "sweep"]
 
 
 def load_plugin(path):
