@@ -9,7 +9,7 @@ thread_local int PyWorld::t_stepping = 0;
 void bind_world(py::module_& m) {
   py::class_<PyWorld>(m, "World",
                       "World(*, square=N | blocks=N | shape=PATH, <any run parameter>=value, controller=None, "
-                      "series_every=1)\n\nA run stepped from Python.")
+                      "series_every=1, record=True, disassemble=False)\n\nA run stepped from Python.")
       .def(py::init([](const py::kwargs& kw) { return std::make_unique<PyWorld>(kw); }))
       .def(
           "step", [](py::handle self, std::int64_t n) { return world_of(self).step(n); }, py::arg("n") = 1,
