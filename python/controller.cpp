@@ -130,12 +130,12 @@ class RuleContext {
   bool batched = false;
   std::shared_ptr<PythonRule> rule;
   std::string name;
-  py::object dtype;        ///< the declared memory's numpy dtype, or None (a dict a robot)
-  py::object views_type;   ///< swarmbuild.Views
-  py::object asarray;      ///< numpy.asarray
-  py::array record;        ///< a per-robot form's memory: one record, reused at every turn
-  py::object record_view;  ///< and the numpy.record over it that view.memory gives
-  py::dict params;         ///< the rule's parameters as view.params gives them (made at the first turn)
+  py::object dtype;                  ///< the declared memory's numpy dtype, or None (a dict a robot)
+  py::object views_type;             ///< swarmbuild.Views
+  py::object asarray;                ///< numpy.asarray
+  py::array record;                  ///< a per-robot form's memory: one record, reused at every turn
+  py::object record_view;            ///< and the numpy.record over it that view.memory gives
+  py::dict params;                   ///< the rule's parameters as view.params gives them (made at the first turn)
   world::AlgorithmParams params_of;  ///< the run's values `params` was made of
   bool params_made = false;
   // what it keeps between turns, for the world it last stepped

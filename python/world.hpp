@@ -24,6 +24,7 @@
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/render/trace_recorder.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
 #include "swarmbuild/version.hpp"
@@ -46,7 +47,9 @@ class PyWorld {
     } else if (batched) {
       throw py::value_error("batched: a batched rule is a controller: World(..., controller=f, batched=True)");
     }
-    RunSpec spec = read_keywords(kw, {"controller", "series_every", "batched"}, rule_.get());
+    RunSpec spec = read_keywords(kw, {"controller", "series_every", "batched", "record", "disassemble"}, rule_.get());
+    record_ = flag_keyword(kw, "record", true);
+    const bool disassemble = flag_keyword(kw, "disassemble", false);
     if (kw.contains("series_every") && !kw["series_every"].is_none()) {
       const py::object every = kw["series_every"];
       if (!py::isinstance<py::int_>(every) || py::isinstance<py::bool_>(every) ||
@@ -58,10 +61,15 @@ class PyWorld {
     if (!rule_ && is_python_algorithm(spec.params.algorithm))
       throw py::value_error("algorithm " + spec.params.algorithm + ": needs controller=f");
     target_ = spec.target;
-    sc_ = build_scenario(spec);
+    sc_ = build_scenario(spec, disassemble);
     w_ = sim::make_world(sc_);
     series_ = std::make_unique<experiments::SeriesRecorder>(series_every_);
     observers_.push_back(series_.get());
+    // the run's recording, from step 0, for its pictures (recording.cpp)
+    if (record_) {
+      recorder_ = std::make_unique<render::TraceRecorder>();
+      observers_.push_back(recorder_.get());
+    }
     loop_ = std::make_unique<experiments::RunLoop>(sc_, w_, observers_);
   }
 
@@ -147,6 +155,17 @@ class PyWorld {
     return series_dict(series_->rows());
   }
 
+  // the run's pictures (recording.cpp)
+
+  /// The run so far as `swarmbuild run --trace` records it (once ended, the same trace byte for
+  /// byte). ValueError for World(record=False), which keeps no recording.
+  [[nodiscard]] render::Trace recorded_trace(const char* what) const;
+  /// The current state as a small self-contained HTML picture (an inline PNG; with record=False,
+  /// the text view of `swarmbuild run --watch`).
+  [[nodiscard]] std::string picture_html(const char* what) const;
+  /// The files the World read (its shape file, then_shape's), which no output may overwrite.
+  [[nodiscard]] std::vector<std::string> input_files() const;
+
  private:
   /// Marks the thread it lives on as inside a World's step(), where Python runs only as a
   /// controller (thread_local: a controller may read or step other worlds).
@@ -189,6 +208,8 @@ class PyWorld {
   world::World w_;
   std::int64_t series_every_ = 1;
   std::unique_ptr<experiments::SeriesRecorder> series_;
+  bool record_ = true;
+  std::unique_ptr<render::TraceRecorder> recorder_;  ///< null with record=False
   std::vector<sim::Observer*> observers_;
   std::unique_ptr<experiments::RunLoop> loop_;
   std::shared_ptr<RuleContext> rule_;  ///< the Python rule, if any

@@ -14,12 +14,12 @@ import os
 import shutil
 import tempfile
 
-from ._core import View, World, __version__, algorithms, parameters, run
+from ._core import Replay, View, World, __version__, algorithms, disassemble, parameters, run
 from ._core import _load_plugin, _sweep
 from ._rules import Action, Answer, Views, rule
 
-__all__ = ["Action", "Answer", "View", "Views", "World", "__version__", "algorithms", "load_plugin", "parameters",
-           "rule", "run", "sweep"]
+__all__ = ["Action", "Answer", "Replay", "View", "Views", "World", "__version__", "algorithms", "disassemble",
+           "load_plugin", "parameters", "rule", "run", "sweep"]
 
 
 def load_plugin(path):
