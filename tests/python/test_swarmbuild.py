@@ -460,8 +460,12 @@ class Threads(unittest.TestCase):
             self.assertTrue(n % 37 == 0 or n == last, n)
             self.assertEqual(b, final[:len(b)])  # a prefix of the structure: placement order
             self.assertEqual(r_shape, (20, 3))
-            self.assertEqual(s_steps, n)
-            self.assertEqual(series_last, n)
+            # each read is of a world between two steps; two reads in a row may straddle a step
+            # that ran between them, so each is checked on its own
+            for steps in (s_steps, series_last):
+                self.assertTrue(steps % 37 == 0 or steps == last, steps)
+            self.assertLessEqual(n, s_steps)
+            self.assertLessEqual(s_steps, series_last)
 
     def test_a_reader_waits_for_a_step_running_on_another_thread(self):
         started = threading.Event()
