@@ -36,7 +36,7 @@ py::dict run(const py::kwargs& kw) {
     py::gil_scoped_release release;
     world::World w = sim::make_world(sc);
     const experiments::Summary s = experiments::run(sc, w);
-    j = io::summary_to_json(s, spec.target.name(), &spec.target);
+    j = summary_json(s, spec.target, spec.inline_name);
   }
   return to_python(j).cast<py::dict>();
 }
@@ -61,7 +61,8 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = std::string(swarmbuild::version());
 
   m.def("run", &run,
-        "run(*, square=N | blocks=N | shape=PATH, <any run parameter>=value, params={\"ALGORITHM.KEY\": value}) -> "
+        "run(*, square=N | blocks=N | shape=PATH|GRID|CELLS, marker=(x, y), <any run parameter>=value, "
+        "params={\"ALGORITHM.KEY\": value}) -> "
         "dict\n\n"
         "Runs to the end and returns the summary `swarmbuild run --json` writes (same keys, same values).");
 
@@ -91,6 +92,10 @@ PYBIND11_MODULE(_core, m) {
         return out;
       },
       "the registered algorithm names");
+  m.def("check_shape", &check_shape, py::arg("shape"), py::kw_only(), py::arg("marker") = py::none(),
+        "check_shape(shape, *, marker=None) -> list of str\n\n"
+        "What `swarmbuild shape check` says of a shape (a file's path, a text grid, (x, y) cells or a (k, 2) array): "
+        "one line a problem, [] for a buildable one; ValueError when it does not load.");
   bind_sweep(m);
   bind_plugins(m);
 }

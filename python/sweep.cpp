@@ -100,6 +100,11 @@ py::list sweep_file(const std::string& path, std::optional<int> threads, const s
 
 }  // namespace
 
-void bind_sweep(py::module_& m) { m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out")); }
+void bind_sweep(py::module_& m) {
+  m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out"));
+  // for sweep()'s dicts (swarmbuild/__init__.py)
+  m.def("_integer_parameter", &integer_parameter, py::arg("name"));
+  m.def("_nearest", &nearest_name, py::arg("wrong"), py::arg("names"));
+}
 
 }  // namespace swarmbuild::python

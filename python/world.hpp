@@ -34,15 +34,10 @@ namespace swarmbuild::python {
 class PyWorld {
  public:
   explicit PyWorld(const py::kwargs& kw) {
-    RunSpec spec = read_keywords(kw, {"controller", "series_every"});
-    if (kw.contains("series_every") && !kw["series_every"].is_none()) {
-      const py::object every = kw["series_every"];
-      if (!py::isinstance<py::int_>(every) || py::isinstance<py::bool_>(every) ||
-          every.cast<py::int_>() < py::int_(1) || every.cast<py::int_>() > py::int_(1'000'000'000'000))
-        throw py::value_error("series_every: expected a whole number of steps in 1..1000000000000, not " +
-                              py::repr(every).cast<std::string>());
-      series_every_ = every.cast<std::int64_t>();
-    }
+    RunSpec spec = read_keywords(kw, {"controller", "series_every", "reporters"});
+    if (kw.contains("series_every") && !kw["series_every"].is_none())
+      series_every_ = whole_number("series_every", kw["series_every"], 1, 1'000'000'000'000);
+    if (kw.contains("reporters") && !kw["reporters"].is_none()) read_reporters(kw["reporters"]);
     if (kw.contains("controller") && !kw["controller"].is_none()) {
       controller_ = kw["controller"];
       if (!PyCallable_Check(controller_.ptr())) throw py::value_error("controller: expected a function of a View");
@@ -55,21 +50,37 @@ class PyWorld {
       throw py::value_error("algorithm " + spec.params.algorithm + ": needs controller=f");
     }
     target_ = spec.target;
+    inline_name_ = spec.inline_name;
     sc_ = build_scenario(spec);
     w_ = sim::make_world(sc_);
     series_ = std::make_unique<experiments::SeriesRecorder>(series_every_);
     observers_.push_back(series_.get());
+    // the reporters after the series, so that each of its rows is there when they are called
+    if (!reporters_.empty()) {
+      reporter_observer_ = std::make_unique<ReporterObserver>(*this);
+      observers_.push_back(reporter_observer_.get());
+    }
     loop_ = std::make_unique<experiments::RunLoop>(sc_, w_, observers_);
+    keep_pickle_state(kw);
   }
 
   /// Advances by up to n steps (fewer when the run ends); returns whether it has ended.
   bool step(std::int64_t n) {
     if (n < 0) throw py::value_error("step: n must be 0 or more, not " + std::to_string(n));
     if (broken_)
-      throw std::runtime_error("World: a step failed half-way (an exception in the controller); build a new World");
+      throw std::runtime_error(
+          "World: a step failed half-way (an exception in the controller or a reporter); build a new World");
+    if (reporting_) throw std::runtime_error("World: step() called from one of its own reporters");
     // checked and set while holding the GIL: one thread steps a world at a time
     if (stepping_)
       throw std::runtime_error("World: step() is already running (on another thread, or from its controller)");
+    try {
+      // step 0's row, before the world moves (the World did not exist as a Python object yet)
+      report_rows(false);
+    } catch (...) {
+      broken_ = true;
+      throw;
+    }
     set_stepping(true);
     try {
       bool ended = false;
@@ -119,29 +130,60 @@ class PyWorld {
     return a;
   }
 
-  [[nodiscard]] py::array_t<std::int64_t> robots(const char* what) const {
-    wait_for_step(what);
-    py::array_t<std::int64_t> a({static_cast<py::ssize_t>(w_.robots.size()), py::ssize_t{3}});
-    auto m = a.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < w_.robots.size(); ++i) {
-      const world::Robot& r = w_.robots[i];
-      m(static_cast<py::ssize_t>(i), 0) = r.pos.x;
-      m(static_cast<py::ssize_t>(i), 1) = r.pos.y;
-      m(static_cast<py::ssize_t>(i), 2) = r.carrying ? 1 : 0;
-    }
-    return a;
-  }
+  /// One record a robot (world.cpp): id, x, y, heading, phase, carrying, on_grid.
+  [[nodiscard]] py::array robots(const char* what) const;
+  /// The current target's cells (k, 2), or None for unbounded growth (world.cpp).
+  [[nodiscard]] py::object target(const char* what) const;
+  /// Each block's four side states (world.cpp); ValueError for blocks that keep none.
+  [[nodiscard]] py::array side_states(const char* what) const;
 
   [[nodiscard]] py::dict summary(const char* what) const {
     wait_for_step(what);
-    return to_python(io::summary_to_json(loop_->summary(), target_.name(), &target_)).cast<py::dict>();
+    return to_python(summary_json(loop_->summary(), target_, inline_name_)).cast<py::dict>();
   }
-  [[nodiscard]] py::dict series(const char* what) const {
+  /// The series, with a column per reporter (numpy.asarray of its values); step 0's row of the
+  /// reporters is made here when no step() has made it yet.
+  [[nodiscard]] py::dict series(const char* what) {
     wait_for_step(what);
-    return series_dict(series_->rows());
+    if (!reporting_) report_rows(false);
+    py::dict out = series_dict(series_->rows());
+    const py::module_ np = py::module_::import("numpy");
+    for (std::size_t i = 0; i < reporters_.size(); ++i)
+      out[py::str(reporters_[i].first)] = np.attr("asarray")(values_[i]);
+    return out;
   }
 
+  /// The state pickle keeps: (1, the keywords, steps); TypeError when the World is not one of
+  /// run parameters only (world.cpp).
+  [[nodiscard]] py::tuple pickle_state(const char* what) const;
+  /// The World a pickle_state() describes: built from its keywords and stepped as far.
+  [[nodiscard]] static std::unique_ptr<PyWorld> from_pickle_state(const py::tuple& state);
+
  private:
+  /// Calls the reporters at the series' rows they have not seen (the SeriesRecorder's, this
+  /// observer after it): on the stepping thread, with the GIL, while the world is between steps.
+  class ReporterObserver final : public sim::Observer {
+   public:
+    explicit ReporterObserver(PyWorld& owner) : owner_(owner) {}
+    void on_step(const world::Scenario&, const world::World&) override { report(false); }
+    void on_finish(const world::Scenario&, const world::World&) override { report(true); }
+
+   private:
+    void report(bool finishing) {
+      py::gil_scoped_acquire gil;
+      owner_.report_rows(finishing);
+    }
+    PyWorld& owner_;
+  };
+
+  /// reporters={"name": f}: checked and kept in order (world.cpp).
+  void read_reporters(py::handle reporters);
+  /// Calls every reporter for each series row not yet reported; at the run's end, again for a
+  /// last row the series has sampled again. Precondition: the GIL is held.
+  void report_rows(bool finishing);
+  /// Keeps what pickle_state() needs, or why it cannot be given (world.cpp).
+  void keep_pickle_state(const py::kwargs& kw);
+
   /// Marks the thread it lives on as inside a World's step(), where Python runs only as a
   /// controller (thread_local: a controller may read or step other worlds).
   struct Stepping {
@@ -151,6 +193,8 @@ class PyWorld {
     Stepping& operator=(const Stepping&) = delete;
   };
   static thread_local int t_stepping;
+  /// The world whose reporters run on this thread, if any.
+  static thread_local const PyWorld* t_reporting;
 
   /// Sets stepping_, with the GIL held, and wakes the readers waiting for it to clear.
   void set_stepping(bool on) {
@@ -167,6 +211,8 @@ class PyWorld {
   /// GIL released; inside a controller, where waiting could deadlock (the step it waits for
   /// may wait for this one), raises RuntimeError instead.
   void wait_for_step(const char* what) const {
+    // a reporter of this world reads it between two steps, on the thread stepping it
+    if (t_reporting == this) return;
     while (stepping_) {
       if (t_stepping > 0)
         throw std::runtime_error(std::string("World.") + what +
@@ -179,6 +225,7 @@ class PyWorld {
   }
 
   sim::TargetSpec target_;
+  std::string inline_name_;
   world::Scenario sc_;
   world::World w_;
   std::int64_t series_every_ = 1;
@@ -186,6 +233,13 @@ class PyWorld {
   std::vector<sim::Observer*> observers_;
   std::unique_ptr<experiments::RunLoop> loop_;
   py::object controller_;
+  std::vector<std::pair<std::string, py::object>> reporters_;
+  std::vector<py::list> values_;        ///< per reporter, a value a reported row
+  std::vector<std::int64_t> reported_;  ///< the step of each reported row
+  std::unique_ptr<ReporterObserver> reporter_observer_;
+  bool reporting_ = false;      ///< a reporter of this world is running
+  py::object pickle_kwargs_;    ///< the keywords pickle_state() gives, or None
+  std::string pickle_refusal_;  ///< why it cannot, when it cannot
   bool broken_ = false;
   std::atomic<bool> stepping_ = false;  ///< written with the GIL and step_mutex_ held
   mutable std::mutex step_mutex_;

@@ -11,13 +11,21 @@ See docs/python.md.
 import json
 import math
 import os
+import re
 import shutil
 import tempfile
 
-from ._core import View, World, __version__, algorithms, parameters, run
-from ._core import _load_plugin, _sweep
+from ._core import View, World, __version__, algorithms, check_shape, parameters, run
+from ._core import HEADINGS, OFF_GRID, PHASES, SIDE_STATES
+from ._core import _integer_parameter, _load_plugin, _nearest, _sweep
 
-__all__ = ["View", "World", "__version__", "algorithms", "load_plugin", "parameters", "run", "sweep"]
+__all__ = ["HEADINGS", "OFF_GRID", "PHASES", "SIDE_STATES", "View", "World", "__version__", "algorithms",
+           "check_shape", "load_plugin", "parameters", "run", "sweep"]
+
+# a sweep config's own keys, and those of its target table
+_CONFIG_KEYS = ["runs", "seed", "series", "series_every", "pair", "plugins", "target", "params", "grid"]
+_TARGET_KEYS = ["square", "blocks", "shape", "scale"]
+_INTEGER_CONFIG_KEYS = {"runs", "seed", "series_every"}
 
 
 def load_plugin(path):
@@ -33,7 +41,27 @@ def load_plugin(path):
     return _load_plugin(text)
 
 
-def _toml_value(key, v):
+def _plain(v):
+    """A numpy scalar or 0-d array as the Python value it holds, an array as a list; the rest as it is."""
+    if type(v).__module__ == "numpy":
+        if hasattr(v, "ndim") and v.ndim > 0:
+            return v.tolist()
+        if hasattr(v, "item"):
+            return v.item()
+    return v
+
+
+def _type_name(v):
+    t = type(v)
+    return t.__name__ if t.__module__ == "builtins" else f"{t.__module__}.{t.__name__}"
+
+
+def _toml_value(key, v, integer=False):
+    """`v` as a TOML value; `integer`: the key is an integer parameter, which refuses floats and
+    bools as the CLI refuses --robots 10.0 (numpy scalars and arrays are their Python values)."""
+    given, v = v, _plain(v)
+    if integer and (isinstance(v, (bool, float))):
+        raise ValueError(f"{key}: expected an integer, not {v!r} ({_type_name(given)})")
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, int):
@@ -52,8 +80,8 @@ def _toml_value(key, v):
         # a JSON string is a TOML basic string
         return json.dumps(text)
     if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml_value(key, e) for e in v) + "]"
-    raise ValueError(f"{key}: expected a number, a boolean, text or a list of them, not {type(v).__name__}")
+        return "[" + ", ".join(_toml_value(key, e, integer) for e in v) + "]"
+    raise ValueError(f"{key}: expected a number, a boolean, text or a list of them, not {_type_name(given)}")
 
 
 def _toml_key(key):
@@ -66,6 +94,33 @@ def _toml_key(key):
     return json.dumps(key)
 
 
+def _integer_key(name):
+    return isinstance(name, str) and _integer_parameter(name)
+
+
+def _shape_files(value):
+    """A sweep's shape (one or a list): files, made absolute. The text grids and cells run() and
+    World take are not sweep targets: a sweep records its shapes by file."""
+    many = isinstance(value, (list, tuple))
+    for e in value if many else [value]:
+        if not isinstance(e, (str, os.PathLike)) or (isinstance(e, str) and "\n" in e):
+            raise ValueError("shape: a sweep's target is a shape file's path (write a text grid or cells to a file "
+                             f"first), not {e!r:.40}")
+    return [os.path.abspath(os.fspath(e)) for e in value] if many else os.path.abspath(os.fspath(value))
+
+
+def _suggest(message):
+    """The loader's "unknown key 'X'" or "unknown parameter 'X'" with the nearest name suggested."""
+    m = re.search(r"unknown (key|parameter) '([^']*)'", message)
+    if not m:
+        return message
+    names = _CONFIG_KEYS if m.group(1) == "key" else [p["name"] for p in parameters()] + _TARGET_KEYS
+    near = _nearest(m.group(2), names)
+    if not near or "did you mean" in message:
+        return message
+    return message[:m.end()] + f"; did you mean '{near}'?" + message[m.end():]
+
+
 def _config_text(config):
     """A sweep config given as a dict, as the TOML text of a sweep config file."""
     lines, tables = [], []
@@ -76,7 +131,7 @@ def _config_text(config):
             # plug-ins, like shapes, are relative to the current folder, not to the temporary file's
             if key == "plugins" and isinstance(value, (list, tuple)):
                 value = [os.path.abspath(os.fspath(e)) if isinstance(e, (str, os.PathLike)) else e for e in value]
-            lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
+            lines.append(f"{_toml_key(key)} = {_toml_value(key, value, key in _INTEGER_CONFIG_KEYS)}")
     for name, table in tables:
         lines.append(f"[{_toml_key(name)}]")
         # a table inside it (params: {"hesitant": {"p": 0.5}}) after its own keys
@@ -86,24 +141,36 @@ def _config_text(config):
                 continue
             # a shape file is relative to the current folder, not to the temporary file's
             if key == "shape":
-                value = [os.path.abspath(os.fspath(e)) for e in value] if isinstance(value, (list, tuple)) \
-                    else os.path.abspath(os.fspath(value))
-            lines.append(f"{_toml_key(key)} = {_toml_value(key, value)}")
+                value = _shape_files(value)
+            lines.append(f"{_toml_key(key)} = {_toml_value(key, value, _integer_key(key))}")
         for key, value in inner:
             lines.append(f"[{_toml_key(name)}.{_toml_key(key)}]")
             for k, v in value.items():
-                lines.append(f"{_toml_key(k)} = {_toml_value(k, v)}")
+                lines.append(f"{_toml_key(k)} = {_toml_value(k, v, _integer_key(f'{key}.{k}'))}")
     return "\n".join(lines) + "\n"
 
 
-def sweep(config, threads=None, out=None):
+def sweep(config, threads=None, out=None, *, as_frame=False):
     """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
     series_every, pair, plugins, target, params (an algorithm's own as {"hesitant": {"p": 0.5}} or
     {"hesitant.p": 0.5}), grid ({"hesitant.p": [0.1, 1.0]} sweeps one)) through the sweep engine and returns results.csv's rows
-    as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
-    results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):
-        raise ValueError(f"threads: expected a whole number or None, not {threads!r}")
+    as a list of dicts (typed values), or with as_frame=True as a pandas DataFrame. threads: None or
+    0 uses every core. out: a folder to keep results.csv, sweep.json (and with series = true the
+    series files) in; None: a temporary one. Numbers may be numpy scalars, lists numpy arrays."""
+    if threads is not None:
+        plain = _plain(threads)
+        if isinstance(plain, bool) or not isinstance(plain, int):
+            raise ValueError(f"threads: expected a whole number or None, not {threads!r}")
+        threads = plain
+    as_frame = _plain(as_frame)
+    if not isinstance(as_frame, bool):
+        raise TypeError(f"as_frame: expected True or False, not {as_frame!r}")
+    if as_frame:
+        try:
+            import pandas
+        except ImportError:
+            raise ImportError("sweep(as_frame=True): needs pandas, which cannot be imported "
+                              "(Debian: apt install python3-pandas)") from None
     scratch = tempfile.mkdtemp(prefix="swarmbuild-sweep-")
     try:
         if isinstance(config, dict):
@@ -117,9 +184,10 @@ def sweep(config, threads=None, out=None):
         folder = os.path.join(scratch, "out") if out is None else os.fspath(out)
         os.makedirs(folder, exist_ok=True)
         try:
-            return _sweep(path, threads, folder)
+            rows = _sweep(path, threads, folder)
         except ValueError as e:
             # a dict has no file to point at: name its keys instead of the temporary file
-            raise ValueError(str(e).replace(os.path.join(scratch, "config.toml"), "config")) from None
+            raise ValueError(_suggest(str(e).replace(os.path.join(scratch, "config.toml"), "config"))) from None
+        return pandas.DataFrame(rows) if as_frame else rows
     finally:
         shutil.rmtree(scratch, ignore_errors=True)

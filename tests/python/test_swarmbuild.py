@@ -188,8 +188,8 @@ class WorldTest(unittest.TestCase):
         self.assertTrue((np.abs(b) <= 4).all())  # a 9x9 square around the marker
         self.assertEqual(len({tuple(c) for c in b.tolist()}), len(b))
         r = w.robots()
-        self.assertEqual(r.shape, (5, 3))
-        self.assertTrue(set(r[:, 2].tolist()) <= {0, 1})
+        self.assertEqual(r.shape, (5,))
+        self.assertTrue(set(r["carrying"].tolist()) <= {False, True})
 
     def test_series_holds_every_column_to_the_last_step(self):
         w = swarmbuild.World(square=9, robots=5, seed=3, series_every=10)
@@ -456,7 +456,7 @@ class Threads(unittest.TestCase):
         for n, b, r_shape, s_steps, series_last, ended in seen:
             self.assertTrue(n % 37 == 0 or n == last, n)
             self.assertEqual(b, final[:len(b)])  # a prefix of the structure: placement order
-            self.assertEqual(r_shape, (20, 3))
+            self.assertEqual(r_shape, (20,))
             self.assertEqual(s_steps, n)
             self.assertEqual(series_last, n)
 
