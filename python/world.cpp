@@ -3,7 +3,10 @@
 #include "world.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
+#include <stdexcept>
+#include <tuple>
 
 namespace swarmbuild::python {
 
@@ -38,23 +41,75 @@ const std::vector<std::string> kHeadings = {"east", "north", "west", "south"};
 /// The cell of an off-grid robot in robots(): no cell at all (docs/python.md).
 constexpr std::int64_t kOffGrid = std::numeric_limits<std::int64_t>::min();
 
-std::size_t longest(const std::vector<std::string>& names) {
-  std::size_t n = 1;
-  for (const std::string& s : names) n = std::max(n, s.size());
-  return n;
+/// Room for the longest phase and side state names, in numpy's 'U' (UCS4) fields.
+constexpr std::size_t kPhaseChars = 9;
+constexpr std::size_t kStateChars = 6;
+
+/// One record of robots(), as its dtype lays it out (robot_dtype()).
+struct RobotRecord {
+  std::int64_t id;
+  std::int64_t x;
+  std::int64_t y;
+  std::int8_t heading;
+  bool carrying;
+  bool on_grid;
+  char32_t phase[kPhaseChars];
+};
+
+/// One record of side_states(): a block's cell and its four sides, east, north, west, south.
+struct SidesRecord {
+  std::int64_t x;
+  std::int64_t y;
+  char32_t side[4][kStateChars];
+};
+
+/// `name` into a numpy 'U' field of `n` characters (zero-padded, as numpy keeps it).
+template <std::size_t N>
+void put_name(char32_t (&field)[N], const std::string& name) {
+  for (std::size_t i = 0; i < N; ++i) field[i] = i < name.size() ? static_cast<char32_t>(name[i]) : U'\0';
 }
 
-/// A structured array of `n` records of `fields` (numpy dtype descriptions).
-py::array records(const py::list& fields, std::size_t n) {
-  const py::module_ np = py::module_::import("numpy");
-  return np.attr("zeros")(n, np.attr("dtype")(fields));
+/// A numpy dtype of named fields at given offsets.
+py::object make_dtype(const std::vector<std::tuple<const char*, std::string, std::size_t>>& fields,
+                      std::size_t itemsize) {
+  py::list names, formats, offsets;
+  for (const auto& [name, format, offset] : fields) {
+    names.append(name);
+    formats.append(format);
+    offsets.append(offset);
+  }
+  py::dict d;
+  d["names"] = names;
+  d["formats"] = formats;
+  d["offsets"] = offsets;
+  d["itemsize"] = itemsize;
+  return py::module_::import("numpy").attr("dtype")(d);
 }
 
-/// A column of `values` as numpy's array of their names (`names[code]`).
-py::object names_column(const std::vector<std::string>& names, const std::vector<std::uint8_t>& codes) {
-  const py::module_ np = py::module_::import("numpy");
-  const py::object table = np.attr("array")(py::cast(names), "U" + std::to_string(longest(names)));
-  return table[py::array_t<std::uint8_t>(static_cast<py::ssize_t>(codes.size()), codes.data())];
+// the dtypes, made once at import (kept for the life of the process: no destructor at exit)
+const py::dtype* g_robot_dtype = nullptr;
+const py::dtype* g_sides_dtype = nullptr;
+
+void make_dtypes() {
+  for (const std::string& n : phase_names())
+    if (n.size() > kPhaseChars) throw std::logic_error("a phase name is longer than robots()' phase field");
+  for (const std::string& n : side_state_names())
+    if (n.size() > kStateChars) throw std::logic_error("a side state name is longer than side_states()' fields");
+  const std::string phase = "<U" + std::to_string(kPhaseChars);
+  const std::string state = "<U" + std::to_string(kStateChars);
+  g_robot_dtype = new py::dtype(make_dtype({{"id", "<i8", offsetof(RobotRecord, id)},
+                                            {"x", "<i8", offsetof(RobotRecord, x)},
+                                            {"y", "<i8", offsetof(RobotRecord, y)},
+                                            {"heading", "i1", offsetof(RobotRecord, heading)},
+                                            {"phase", phase, offsetof(RobotRecord, phase)},
+                                            {"carrying", "?", offsetof(RobotRecord, carrying)},
+                                            {"on_grid", "?", offsetof(RobotRecord, on_grid)}},
+                                           sizeof(RobotRecord)));
+  std::vector<std::tuple<const char*, std::string, std::size_t>> sides = {{"x", "<i8", offsetof(SidesRecord, x)},
+                                                                          {"y", "<i8", offsetof(SidesRecord, y)}};
+  for (std::size_t d = 0; d < 4; ++d)
+    sides.emplace_back(kHeadings[d].c_str(), state, offsetof(SidesRecord, side) + d * sizeof(SidesRecord::side[0]));
+  g_sides_dtype = new py::dtype(make_dtype(sides, sizeof(SidesRecord)));
 }
 
 /// The keywords a pickled World is built from again: a run's own.
@@ -63,53 +118,43 @@ bool plain_keyword(const std::string& name) {
          name == "series_every" || world::find_param(name) != nullptr;
 }
 
+/// `records` as a numpy array of `dtype`, which owns a copy of them.
+template <class Record>
+py::array record_array(const py::dtype& dtype, const std::vector<Record>& records) {
+  // numpy copies the records (no base object owns them)
+  return py::array(dtype, std::vector<py::ssize_t>{static_cast<py::ssize_t>(records.size())},
+                   std::vector<py::ssize_t>{}, records.data());
+}
+
 }  // namespace
+
+// The readers copy what they read from the world before they make any Python object: making
+// one never runs Python code here (numpy's C API only), so the GIL stays with this thread
+// from wait_for_step() to the copy's end, and no step starts meanwhile.
 
 py::array PyWorld::robots(const char* what) const {
   wait_for_step(what);
-  const std::size_t n = w_.robots.size();
-  std::vector<std::int64_t> id(n), x(n), y(n);
-  std::vector<std::int8_t> heading(n);
-  std::vector<std::uint8_t> phase(n), carrying(n), on_grid(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<RobotRecord> out(w_.robots.size());
+  for (std::size_t i = 0; i < w_.robots.size(); ++i) {
     const world::Robot& r = w_.robots[i];
-    id[i] = static_cast<std::int64_t>(i);
+    RobotRecord& o = out[i];
+    o.id = static_cast<std::int64_t>(i);
     // off the grid a robot has no cell: not the one it last stood on
-    x[i] = r.on_grid ? r.pos.x : kOffGrid;
-    y[i] = r.on_grid ? r.pos.y : kOffGrid;
-    heading[i] = static_cast<std::int8_t>(lattice::index(r.heading));
-    phase[i] = static_cast<std::uint8_t>(r.phase);
-    carrying[i] = r.carrying ? 1 : 0;
-    on_grid[i] = r.on_grid ? 1 : 0;
+    o.x = r.on_grid ? r.pos.x : kOffGrid;
+    o.y = r.on_grid ? r.pos.y : kOffGrid;
+    o.heading = static_cast<std::int8_t>(lattice::index(r.heading));
+    o.carrying = r.carrying;
+    o.on_grid = r.on_grid;
+    put_name(o.phase, world::to_string(r.phase));
   }
-  py::list fields;
-  fields.append(py::make_tuple("id", "<i8"));
-  fields.append(py::make_tuple("x", "<i8"));
-  fields.append(py::make_tuple("y", "<i8"));
-  fields.append(py::make_tuple("heading", "i1"));
-  fields.append(py::make_tuple("phase", "U" + std::to_string(longest(phase_names()))));
-  fields.append(py::make_tuple("carrying", "?"));
-  fields.append(py::make_tuple("on_grid", "?"));
-  py::array a = records(fields, n);
-  const auto column = [&](const char* name, const auto& values) {
-    using T = typename std::decay_t<decltype(values)>::value_type;
-    a[py::str(name)] = py::array_t<T>(static_cast<py::ssize_t>(n), values.data());
-  };
-  column("id", id);
-  column("x", x);
-  column("y", y);
-  column("heading", heading);
-  a[py::str("phase")] = names_column(phase_names(), phase);
-  column("carrying", carrying);
-  column("on_grid", on_grid);
-  return a;
+  return record_array(*g_robot_dtype, out);
 }
 
 py::object PyWorld::target(const char* what) const {
   wait_for_step(what);
   const shape::Shape& t = sim::current(sc_, w_).target;
   if (!t.bounded()) return py::none();
-  const std::vector<lattice::Cell>& cells = t.cells();
+  const std::vector<lattice::Cell> cells = t.cells();
   py::array_t<std::int64_t> a({static_cast<py::ssize_t>(cells.size()), py::ssize_t{2}});
   auto m = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -126,25 +171,17 @@ py::array PyWorld::side_states(const char* what) const {
     throw py::value_error(std::string("World.") + what + ": algorithm " + sc.params.algorithm +
                           "'s blocks keep no side states (only communicative blocks do, Algorithm 2)");
   // the blocks of the structure, in blocks()'s order (id order), and the four sides of each
-  std::vector<std::int64_t> x, y;
-  std::array<std::vector<std::uint8_t>, 4> sides;
+  std::vector<SidesRecord> out;
+  out.reserve(w_.block_count());
   for (std::uint32_t b = 0; b < w_.block_cells().size(); ++b) {
     if (w_.removed(world::BlockId{b})) continue;
-    x.push_back(w_.block_cells()[b].x);
-    y.push_back(w_.block_cells()[b].y);
+    SidesRecord& o = out.emplace_back();
+    o.x = w_.block_cells()[b].x;
+    o.y = w_.block_cells()[b].y;
     for (std::size_t d = 0; d < 4; ++d)
-      sides[d].push_back(b < w_.sides.size() ? static_cast<std::uint8_t>(w_.sides[b][d].state) : 0);
+      put_name(o.side[d], world::to_string(b < w_.sides.size() ? w_.sides[b][d].state : world::SideState::open));
   }
-  const std::string state = "U" + std::to_string(longest(side_state_names()));
-  py::list fields;
-  fields.append(py::make_tuple("x", "<i8"));
-  fields.append(py::make_tuple("y", "<i8"));
-  for (const std::string& d : kHeadings) fields.append(py::make_tuple(d, state));
-  py::array a = records(fields, x.size());
-  a[py::str("x")] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(x.size()), x.data());
-  a[py::str("y")] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(y.size()), y.data());
-  for (std::size_t d = 0; d < 4; ++d) a[py::str(kHeadings[d])] = names_column(side_state_names(), sides[d]);
-  return a;
+  return record_array(*g_sides_dtype, out);
 }
 
 void PyWorld::read_reporters(py::handle reporters) {
@@ -241,6 +278,7 @@ std::unique_ptr<PyWorld> PyWorld::from_pickle_state(const py::tuple& state) {
 }
 
 void bind_world(py::module_& m) {
+  make_dtypes();
   m.attr("PHASES") = py::tuple(py::cast(phase_names()));
   m.attr("HEADINGS") = py::tuple(py::cast(kHeadings));
   m.attr("SIDE_STATES") = py::tuple(py::cast(side_state_names()));

@@ -74,15 +74,11 @@ class PyWorld {
     // checked and set while holding the GIL: one thread steps a world at a time
     if (stepping_)
       throw std::runtime_error("World: step() is already running (on another thread, or from its controller)");
-    try {
-      // step 0's row, before the world moves (the World did not exist as a Python object yet)
-      report_rows(false);
-    } catch (...) {
-      broken_ = true;
-      throw;
-    }
     set_stepping(true);
     try {
+      // step 0's row, before the world moves (the World was no Python object yet when it was
+      // made), with the world claimed: no other thread steps it meanwhile
+      report_rows(false);
       bool ended = false;
       {
         py::gil_scoped_release release;
@@ -145,11 +141,24 @@ class PyWorld {
   /// reporters is made here when no step() has made it yet.
   [[nodiscard]] py::dict series(const char* what) {
     wait_for_step(what);
-    if (!reporting_) report_rows(false);
+    if (!reporting_ && reported_.size() < series_->rows().size()) {
+      // claimed as a step claims it, so that no other thread steps it while the reporters run
+      set_stepping(true);
+      try {
+        report_rows(false);
+      } catch (...) {
+        set_stepping(false);
+        throw;
+      }
+      set_stepping(false);
+    }
+    // the rows and values copied (without running Python code) before numpy reads the values
     py::dict out = series_dict(series_->rows());
+    std::vector<py::list> values;
+    for (const py::list& v : values_) values.emplace_back(py::reinterpret_steal<py::list>(PySequence_List(v.ptr())));
     const py::module_ np = py::module_::import("numpy");
     for (std::size_t i = 0; i < reporters_.size(); ++i)
-      out[py::str(reporters_[i].first)] = np.attr("asarray")(values_[i]);
+      out[py::str(reporters_[i].first)] = np.attr("asarray")(values[i]);
     return out;
   }
 
