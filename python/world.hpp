@@ -152,10 +152,15 @@ class PyWorld {
       }
       set_stepping(false);
     }
-    // the rows and values copied (without running Python code) before numpy reads the values
-    py::dict out = series_dict(series_->rows());
+    // the rows copied before any Python object is made (making one may collect garbage, whose
+    // finalisers are Python code, during which another thread may step the world), then as
+    // many of each reporter's values
+    const std::vector<experiments::SeriesRow> rows = series_->rows();
+    py::dict out = series_dict(rows);
     std::vector<py::list> values;
-    for (const py::list& v : values_) values.emplace_back(py::reinterpret_steal<py::list>(PySequence_List(v.ptr())));
+    for (const py::list& v : values_)
+      values.emplace_back(
+          py::reinterpret_steal<py::list>(PyList_GetSlice(v.ptr(), 0, static_cast<py::ssize_t>(rows.size()))));
     const py::module_ np = py::module_::import("numpy");
     for (std::size_t i = 0; i < reporters_.size(); ++i)
       out[py::str(reporters_[i].first)] = np.attr("asarray")(values[i]);

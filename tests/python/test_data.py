@@ -6,6 +6,7 @@ import pickle
 import subprocess
 import sys
 import tempfile
+import threading
 import unittest
 
 import numpy as np
@@ -392,6 +393,35 @@ class Reporters(unittest.TestCase):
         self.assertEqual(w.steps, 20)
         with self.assertRaisesRegex(RuntimeError, "a step failed half-way"):
             w.step(1)
+
+    def test_a_thread_reading_a_world_with_reporters_sees_whole_rows(self):
+        w = swarmbuild.World(square=11, robots=8, seed=2, series_every=3,
+                             reporters={"n": lambda w: len(w.blocks()), "standing": lambda w: int(w.robots()["on_grid"].sum())})
+        stop = threading.Event()
+        seen, errors = [], []
+
+        def read():
+            try:
+                while not stop.is_set():
+                    s = w.series()
+                    r = w.robots()
+                    seen.append((len(s["step"]), len(s["n"]), len(s["standing"]), s["n"].tolist() == s["blocks"].tolist(),
+                                 len(r)))
+            except Exception as e:  # noqa: BLE001 - reported below
+                errors.append(e)
+
+        reader = threading.Thread(target=read)
+        reader.start()
+        try:
+            while not w.step(13):
+                pass
+        finally:
+            stop.set()
+            reader.join()
+        self.assertEqual(errors, [])
+        self.assertTrue(seen)
+        for rows, n, standing, same, robots in seen:
+            self.assertEqual((n, standing, same, robots), (rows, rows, True, 8))
 
     def test_a_reporter_cannot_step_its_world(self):
         w = swarmbuild.World(square=9, robots=5, reporters={"x": lambda w: w.step(1)})
