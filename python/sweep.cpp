@@ -172,6 +172,9 @@ py::list sweep_file(const std::string& path, std::optional<int> threads, const s
 void bind_sweep(py::module_& m) {
   m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out"), py::arg("rule") = py::none(),
         py::arg("batched") = false, py::arg("base") = py::none(), py::arg("processes") = py::none());
+  // for sweep()'s dicts (swarmbuild/__init__.py)
+  m.def("_integer_parameter", &integer_parameter, py::arg("name"));
+  m.def("_nearest", &nearest_name, py::arg("wrong"), py::arg("names"));
 }
 
 }  // namespace swarmbuild::python

@@ -338,7 +338,7 @@ class Disassembly(Folder):
             with self.assertRaises(ValueError) as e:
                 swarmbuild.disassemble(square=9, **kw)
             self.assertEqual(str(e.exception), cli_error("disassemble", "--square", "9", *args))
-        with self.assertRaisesRegex(ValueError, "disassemble: give exactly one of shape=PATH or square=N"):
+        with self.assertRaisesRegex(ValueError, "disassemble: give exactly one of shape= or square=N"):
             swarmbuild.disassemble(robots=3)
         with self.assertRaisesRegex(ValueError, "give exactly one structure to take apart"):
             swarmbuild.World(blocks=20, disassemble=True)
