@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <set>
 #include <utility>
 
 #include "commands.hpp"
@@ -17,6 +16,7 @@
 #include "swarmbuild/experiments/reproduce.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
+#include "swarmbuild/experiments/sweep_folder.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/output/text.hpp"
 #include "swarmbuild/version.hpp"
@@ -135,18 +135,8 @@ int draw_figures(const char* name, const std::string& out, bool no_plots) {
 
 }  // namespace
 
-/// What stands at a results file of an --out folder: nothing (or an empty file), results, or
-/// something that is not a regular file (a FIFO, a device, a folder), which neither --resume nor
-/// --force may use (reading or writing it could wait for ever).
-enum class OutFile { free, results, strange };
-OutFile out_file(const fs::path& file) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if (ec || !fs::exists(st)) return OutFile::free;
-  if (!fs::is_regular_file(st)) return OutFile::strange;
-  const std::uintmax_t size = fs::file_size(file, ec);
-  return !ec && size > 0 ? OutFile::results : OutFile::free;
-}
+using experiments::out_file;
+using experiments::OutFile;
 
 /// An --out folder that already holds a batch command's results (`marker`, not empty) is not
 /// reused without --resume or --force; the message says so, as sweep's does. "" when it may be used.
@@ -508,36 +498,8 @@ experiments::SweepConfig load_sweep(const SweepCliOptions& c, experiments::Sweep
   }
 }
 
-/// The per-run series files (series-P-R.csv) in `out`.
-std::vector<fs::path> sweep_series_files(const std::string& out) {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    int point = 0;
-    int run = 0;
-    char tail = 0;
-    if (std::sscanf(name.c_str(), "series-%d-%d.cs%c", &point, &run, &tail) == 3 && tail == 'v' &&
-        name == experiments::series_file_name(static_cast<std::size_t>(point), run) && it->is_regular_file(ec))
-      files.push_back(it->path());
-  }
-  return files;
-}
-
-/// Removes those of `old` (the replaced sweep's series files) that this sweep did not write.
-void remove_unwritten_series(const std::vector<fs::path>& old, const experiments::SweepConfig& cfg,
-                             const experiments::Shard& shard, const std::string& out) {
-  std::set<fs::path> written;
-  if (cfg.series) {
-    std::size_t place = 0;
-    for (std::size_t p = 0; p < cfg.points.size(); ++p)
-      for (int r = 0; r < cfg.runs; ++r, ++place)
-        if (shard.holds(place)) written.insert(fs::path(out) / experiments::series_file_name(p, r));
-  }
-  std::error_code ec;
-  for (const fs::path& f : old)
-    if (written.count(f) == 0) fs::remove(f, ec);
-}
+using experiments::remove_unwritten_series;
+using experiments::sweep_series_files;
 
 int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
   experiments::Shard shard;
@@ -565,17 +527,8 @@ int sweep_main(const SweepCliOptions& c, experiments::JobExecutor* executor) {
   }
   if (c.out.empty()) return fail("sweep: --out DIR is required (or --dry-run)");
   // another sweep's results are not replaced without a word
-  {
-    const fs::path csv = fs::path(c.out) / "results.csv";
-    const OutFile there = out_file(csv);
-    // (a resumed sweep reads it, and its reader says so)
-    if (there == OutFile::strange && !c.resume)
-      return fail("--out: " + csv.string() + ": cannot write: not a regular file");
-    if (!c.resume && !c.force && there == OutFile::results)
-      return fail("--out: " + c.out +
-                  " already holds a sweep's results (results.csv); --resume finishes that sweep "
-                  "(same config), --force replaces it");
-  }
+  if (const std::string taken = experiments::sweep_folder_problem(c.out, c.resume, c.force); !taken.empty())
+    return fail(taken);
   std::string error;
   MadeFolders made;
   if (!make_out_dir(c.out, error, &made)) return fail(error);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -61,6 +62,18 @@ nlohmann::json sweep_seeds(const SweepConfig& cfg) {
   return seeds;
 }
 
+/// Ends a run at the step after a sweep's stop flag is set (SweepOptions::stop).
+class StopWhenAsked final : public sim::Observer {
+ public:
+  explicit StopWhenAsked(const std::atomic<bool>& stop) : stop_(stop) {}
+  [[nodiscard]] std::string stop_reason(const Scenario& /*sc*/, const World& /*w*/) override {
+    return stop_.load(std::memory_order_relaxed) ? "the sweep was stopped" : std::string();
+  }
+
+ private:
+  const std::atomic<bool>& stop_;
+};
+
 }  // namespace
 
 std::string shard_name(const nlohmann::json& shard) {
@@ -68,7 +81,8 @@ std::string shard_name(const nlohmann::json& shard) {
   return "shard " + shard.value("index", nlohmann::json()).dump() + "/" + shard.value("count", nlohmann::json()).dump();
 }
 
-Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const Shard& shard) {
+Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const Shard& shard,
+                         const std::atomic<bool>* stop) {
   const std::string csv = (std::filesystem::path(out) / "results.csv").string();
   Table table{csv, sweep_header(cfg.grid_keys), cfg.grid_keys.size() + 2, {}};
   std::size_t place = 0;
@@ -88,14 +102,18 @@ Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const S
                (algorithms::algorithm_named(point.params.algorithm).builds_shapes() ? 1.0 : 2.0);
       const std::string series_path =
           cfg.series ? (std::filesystem::path(out) / series_file_name(p, r)).string() : std::string();
-      j.run = [&point, seed, key, series_path, every = cfg.series_every] {
+      j.run = [&point, seed, key, series_path, every = cfg.series_every, stop] {
         world::Scenario sc = point.scenario();
         sc.params.seed = seed;
         world::World w = sim::make_world(sc);
         SeriesRecorder series(every);
         std::vector<sim::Observer*> observers;
         if (!series_path.empty()) observers.push_back(&series);
+        std::optional<StopWhenAsked> stop_when_asked;
+        if (stop != nullptr) observers.push_back(&stop_when_asked.emplace(*stop));
         const Summary s = experiments::run(sc, w, observers);
+        // a run cut short by a stop is no result: nothing of it is written
+        if (stop != nullptr && stop->load()) throw SweepInterrupted("sweep: stopped");
         if (!series_path.empty()) {
           try {
             output::write_file_atomic(series_path, series_csv(series.rows()));
@@ -114,7 +132,7 @@ Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const S
 std::vector<std::string> run_config_sweep(const SweepConfig& cfg, const std::string& out, const SweepOptions& options,
                                           const std::string& version, const Shard& shard) {
   const std::string manifest_path = (std::filesystem::path(out) / "sweep.json").string();
-  Table table = config_sweep_table(cfg, out, shard);
+  Table table = config_sweep_table(cfg, out, shard, options.stop);
   const nlohmann::json seeds = sweep_seeds(cfg);
   nlohmann::json manifest;
   manifest["program"] = "swarmbuild";

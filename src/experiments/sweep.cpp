@@ -304,9 +304,10 @@ std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions&
   std::atomic<bool> stop{false};
   std::mutex lock;
   std::exception_ptr failure;
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   const auto worker = [&] {
     for (;;) {
-      if (stop.load()) return;
+      if (stop.load() || stopped()) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= pending.size()) return;
       const Pending& p = pending[k];
@@ -354,6 +355,11 @@ std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions&
   }
   progress.finish();
   close_all();
+  // a stop asked for while jobs remained wins over the runs it cut short
+  bool all_ran = true;
+  for (std::size_t t = 0; t < tables.size(); ++t)
+    all_ran = all_ran && out[t].resumed + out[t].ran == tables[t].jobs.size();
+  if (stopped() && !all_ran) throw SweepInterrupted("sweep: stopped before every run was done");
   if (failure) std::rethrow_exception(failure);
   // the finished files, rewritten whole in job order: into a temporary file beside each, a job's
   // rows at a time (no second copy of every row in memory), renamed into place together with the

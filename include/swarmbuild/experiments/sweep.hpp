@@ -14,6 +14,7 @@
 /// when the cut fell inside the key, the job before it too), also any job with fewer rows than
 /// its Job::expected_rows, rewrites the file with the whole jobs and runs the missing ones.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -26,6 +27,14 @@ namespace swarmbuild::experiments {
 
 /// A sweep cannot start or go on: bad resume file, unwritable output. what() names the file.
 class SweepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A sweep stopped because SweepOptions::stop was set before every job had run. The files are
+/// left as a killed sweep leaves them: the rows of the jobs that finished streamed, whole, for
+/// --resume; no temporary file.
+class SweepInterrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -86,6 +95,10 @@ struct SweepOptions {
   /// Files (path, content) written with the finished tables, in one output::Transaction: all of
   /// them or none (a sweep's sweep.json beside its results.csv).
   std::vector<std::pair<std::string, std::string>> with_tables;
+  /// Set by another thread to stop the sweep (not owned; null: never stopped). No job starts
+  /// once it is set; a config sweep's runs in flight end at their next step (their rows are not
+  /// written); then run_sweep throws SweepInterrupted. Python's sweep() sets it on Ctrl-C.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What a sweep did, per table: the rows of every job, in job order.
@@ -97,7 +110,8 @@ struct TableRows {
 
 /// Runs every job of every table not already recorded, streaming rows, then rewrites each
 /// file in job order. Throws SweepError for a file problem, or rethrows the first exception a
-/// job threw (after the other threads stop; the rows streamed so far stay, for --resume).
+/// job threw (after the other threads stop; the rows streamed so far stay, for --resume), or
+/// SweepInterrupted once options.stop is set.
 [[nodiscard]] std::vector<TableRows> run_sweep(std::vector<Table>& tables, const SweepOptions& options);
 
 /// A hash of the tables' files, headers and job keys: processes that build the same sweep agree on it.

@@ -23,6 +23,7 @@
 /// parameter of an algorithm no point runs is refused. Every problem is reported with the file, line and
 /// column of the value at fault.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -137,8 +138,11 @@ struct Shard {
 [[nodiscard]] std::string parse_shard(const std::string& text, Shard& out);
 
 /// The table of `cfg`'s runs (of `shard`'s slice) writing to `out`/results.csv: what
-/// run_config_sweep runs, and what every rank of an MPI job builds alike.
-[[nodiscard]] Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const Shard& shard = {});
+/// run_config_sweep runs, and what every rank of an MPI job builds alike. With `stop` (not
+/// owned), a run ends at the step after it is set and its job throws SweepInterrupted, writing
+/// nothing (SweepOptions::stop).
+[[nodiscard]] Table config_sweep_table(const SweepConfig& cfg, const std::string& out, const Shard& shard = {},
+                                       const std::atomic<bool>* stop = nullptr);
 
 /// Runs every point of `cfg` `cfg.runs` times (or `shard`'s slice of those runs) into `out` (a
 /// folder that exists): results.csv (one row a run, in sweep order; docs/reproduce.md), and
