@@ -10,10 +10,12 @@
 #include <pybind11/stl.h>
 
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "common.hpp"
 #include "controller.hpp"
+#include "interrupt.hpp"
 #include "swarmbuild/algorithms/plugin_loader.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
 #include "swarmbuild/experiments/run.hpp"
@@ -32,12 +34,18 @@ py::dict run(const py::kwargs& kw) {
   if (is_python_algorithm(spec.params.algorithm)) throw py::value_error(needs_controller(spec.params.algorithm));
   const world::Scenario sc = build_scenario(spec);
   nlohmann::json j;
+  bool finished = true;
   {
+    SignalWatch watch;
     py::gil_scoped_release release;
     world::World w = sim::make_world(sc);
-    const experiments::Summary s = experiments::run(sc, w);
-    j = io::summary_to_json(s, spec.target.name(), &spec.target);
+    // experiments::run's loop, asking for Ctrl-C between slices of steps (interrupt.hpp)
+    experiments::RunLoop loop(sc, w);
+    finished = advance_watched(loop, std::numeric_limits<std::int64_t>::max(), watch);
+    if (finished) j = io::summary_to_json(loop.summary(), spec.target.name(), &spec.target);
   }
+  // the handler's exception (KeyboardInterrupt); the run is dropped
+  if (!finished) throw py::error_already_set();
   return to_python(j).cast<py::dict>();
 }
 

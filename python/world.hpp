@@ -15,6 +15,7 @@
 #include "common.hpp"
 #include "controller.hpp"
 #include "instance.hpp"
+#include "interrupt.hpp"
 #include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/plugin_loader.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
@@ -62,7 +63,9 @@ class PyWorld {
     loop_ = std::make_unique<experiments::RunLoop>(sc_, w_, observers_);
   }
 
-  /// Advances by up to n steps (fewer when the run ends); returns whether it has ended.
+  /// Advances by up to n steps (fewer when the run ends); returns whether it has ended. Ctrl-C
+  /// (a signal handler that raises) stops it at a step boundary and raises there: the world
+  /// is then whole, and steps on from where it stopped (interrupt.hpp).
   bool step(std::int64_t n) {
     if (n < 0) throw py::value_error("step: n must be 0 or more, not " + std::to_string(n));
     if (broken_)
@@ -71,21 +74,24 @@ class PyWorld {
     if (stepping_)
       throw std::runtime_error("World: step() is already running (on another thread, or from its controller)");
     set_stepping(true);
+    bool finished = true;
     try {
-      bool ended = false;
+      SignalWatch watch;
       {
         py::gil_scoped_release release;
         const Stepping on_this_thread;
         ControllerScope scope(controller_ ? &controller_ : nullptr);
-        ended = loop_->advance(n);
+        finished = advance_watched(*loop_, n, watch);
       }
       set_stepping(false);
-      return ended;
     } catch (...) {
       broken_ = true;
       set_stepping(false);
       throw;
     }
+    // the handler's exception (KeyboardInterrupt), raised between two steps
+    if (!finished) throw py::error_already_set();
+    return loop_->ended();
   }
 
   // the readers: each waits for a step() running on another thread to end (wait_for_step)
