@@ -4,10 +4,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <filesystem>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include "common.hpp"
 #include "controller.hpp"
+#include "interrupt.hpp"
 #include "swarmbuild/algorithms/parameters.hpp"
 #include "swarmbuild/algorithms/plugin_loader.hpp"
 #include "swarmbuild/algorithms/registry.hpp"
@@ -15,6 +22,7 @@
 #include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/experiments/sweep.hpp"
 #include "swarmbuild/experiments/sweep_config.hpp"
+#include "swarmbuild/experiments/sweep_folder.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
@@ -60,7 +68,60 @@ py::object typed_field(const std::string& column, const std::string& text) {
   return py::str(text);
 }
 
-py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out) {
+/// run_config_sweep on a thread of its own, while this one (with the GIL released) asks for
+/// Ctrl-C; a signal handler that raises stops the sweep (SweepOptions::stop), waits for its
+/// threads, and is raised here. The folder is then as a killed `swarmbuild sweep` leaves it.
+std::vector<std::string> run_watched(const experiments::SweepConfig& cfg, const std::string& out,
+                                     experiments::SweepOptions options) {
+  std::atomic<bool> stop{false};
+  options.stop = &stop;
+  std::vector<std::string> rows;
+  std::exception_ptr failure;
+  bool interrupted = false;
+  {
+    SignalWatch watch;
+    py::gil_scoped_release release;
+    std::mutex lock;
+    std::condition_variable done_cv;
+    bool done = false;
+    std::thread sweeping([&] {
+      try {
+        rows = experiments::run_config_sweep(cfg, out, options, std::string(swarmbuild::version()));
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      const std::lock_guard guard(lock);
+      done = true;
+      done_cv.notify_all();
+    });
+    std::unique_lock wait(lock);
+    while (!done) {
+      done_cv.wait_for(wait, SignalWatch::kInterval);
+      if (done || interrupted) continue;
+      wait.unlock();
+      if (watch.raised()) {
+        interrupted = true;
+        stop.store(true);
+      }
+      wait.lock();
+    }
+    wait.unlock();
+    sweeping.join();
+  }
+  // the handler's exception (KeyboardInterrupt) before whatever the stop made the runs throw
+  if (interrupted) throw py::error_already_set();
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const experiments::SweepError& e) {
+      throw std::runtime_error(e.what());
+    }
+  }
+  return rows;
+}
+
+py::list sweep_file(const std::string& path, std::optional<int> threads, const std::string& out, bool resume,
+                    bool force) {
   experiments::SweepConfig cfg;
   // a config's plug-ins find the core's symbols too
   export_core_symbols();
@@ -74,17 +135,19 @@ py::list sweep_file(const std::string& path, std::optional<int> threads, const s
       throw py::value_error(path + ": " + needs_controller(p.params.algorithm));
   if (threads && *threads < 0)
     throw py::value_error("threads: expected 0 (every core) or more, not " + std::to_string(*threads));
+  // another sweep's results are not replaced without a word, as `swarmbuild sweep` refuses them
+  if (const std::string taken =
+          experiments::sweep_folder_problem(out, resume, force, {"out", "resume=True", "force=True"});
+      !taken.empty())
+    throw py::value_error(taken);
+  // the series files of the sweep this one replaces, removed once the new results are in place
+  const std::vector<std::filesystem::path> old_series =
+      resume ? std::vector<std::filesystem::path>{} : experiments::sweep_series_files(out);
   experiments::SweepOptions options;
   options.threads = threads.value_or(0);
-  std::vector<std::string> rows;
-  {
-    py::gil_scoped_release release;
-    try {
-      rows = experiments::run_config_sweep(cfg, out, options, std::string(swarmbuild::version()));
-    } catch (const experiments::SweepError& e) {
-      throw std::runtime_error(e.what());
-    }
-  }
+  options.resume = resume;
+  std::vector<std::string> rows = run_watched(cfg, out, options);
+  experiments::remove_unwritten_series(old_series, cfg, {}, out);
   const std::vector<std::string> header = experiments::split_csv(experiments::sweep_header(cfg.grid_keys));
   py::list out_rows;
   for (std::string& row : rows) {
@@ -100,6 +163,9 @@ py::list sweep_file(const std::string& path, std::optional<int> threads, const s
 
 }  // namespace
 
-void bind_sweep(py::module_& m) { m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out")); }
+void bind_sweep(py::module_& m) {
+  m.def("_sweep", &sweep_file, py::arg("path"), py::arg("threads"), py::arg("out"), py::arg("resume") = false,
+        py::arg("force") = false);
+}
 
 }  // namespace swarmbuild::python
