@@ -14,13 +14,39 @@ import os
 import shutil
 import tempfile
 
-from ._core import View, World, __version__, algorithms, parameters, run
+from . import _core, _keywords, _signatures
+from ._core import View, __version__, algorithms, parameters
 from ._core import _load_plugin, _sweep
 
 __all__ = ["View", "World", "__version__", "algorithms", "load_plugin", "parameters", "run", "sweep"]
 
+# --- the calls that take keywords, with their real signatures (_signatures.py) ---------------
 
-def load_plugin(path):
+run = _signatures.wrap(_core.run, "run", _keywords.RUN, """\
+    Runs to the end and returns the summary `swarmbuild run --json` writes (same keys, same values).
+    Give exactly one of square, blocks and shape.""", returns=dict)
+
+
+class World(_core.World):
+    __slots__ = ()
+
+    def __init__(self, **keywords):
+        super().__init__(**keywords)
+
+
+_signatures.sign_class(World, _keywords.WORLD, """A run stepped from Python: w = World(square=21, robots=10), then w.step(n).
+
+    The same steps, stop conditions and summary as run(), however the steps are split; Ctrl-C
+    inside step() stops it between two steps (docs/python.md, "Interrupts").""")
+
+if hasattr(_core, "disassemble"):
+    disassemble = _signatures.wrap(_core.disassemble, "disassemble", _keywords.DISASSEMBLE_CALL, """\
+    A swarm taking a completed structure apart (§7.1), as `swarmbuild disassemble` runs it; returns
+    its summary. Give square or shape.""", returns=dict)
+    __all__.append("disassemble")
+
+
+def load_plugin(path: str | os.PathLike) -> dict:
     """Loads a plug-in (a shared library built against this swarmbuild, docs/plugins.md) and
     registers its algorithms for run(), World and sweep(); loading the same file again does
     nothing. Returns {"path": absolute path, "sha256": its digest, "algorithms": [names]}, as
@@ -96,14 +122,39 @@ def _config_text(config):
     return "\n".join(lines) + "\n"
 
 
-def sweep(config, threads=None, out=None):
-    """Runs a sweep config (a TOML file's path, or a dict of the same shape: runs, seed, series,
-    series_every, pair, plugins, target, params (an algorithm's own as {"hesitant": {"p": 0.5}} or
-    {"hesitant.p": 0.5}), grid ({"hesitant.p": [0.1, 1.0]} sweeps one)) through the sweep engine and returns results.csv's rows
-    as a list of dicts (typed values). threads: None or 0 uses every core. out: a folder to keep
-    results.csv, sweep.json (and with series = true the series files) in; None: a temporary one."""
+def sweep(config: dict | str | os.PathLike, threads: int | None = None, out: str | os.PathLike | None = None, *,
+          resume: bool = False, force: bool = False) -> list[dict]:
+    """Runs a sweep config through the sweep engine, as `swarmbuild sweep` does, and returns
+    results.csv's rows as a list of dicts (typed values).
+
+    Parameters
+    ----------
+    config : dict | str | os.PathLike
+        A TOML file's path, or a dict of the same shape: runs, seed, series, series_every, pair,
+        plugins, target, params (an algorithm's own as {"hesitant": {"p": 0.5}} or
+        {"hesitant.p": 0.5}), grid ({"hesitant.p": [0.1, 1.0]} sweeps one).
+    threads : int | None = None
+        Worker threads; None or 0 uses every core.
+    out : str | os.PathLike | None = None
+        A folder to keep results.csv, sweep.json (and with series = true the series files) in;
+        None: a temporary one. A folder holding another sweep's results is refused (ValueError,
+        as the CLI refuses it) unless resume or force is given.
+    resume : bool = False
+        Keep the runs already recorded in out and run only the missing ones (the same config:
+        its sweep.json must agree), as `swarmbuild sweep --resume`.
+    force : bool = False
+        Replace the results out holds, as `swarmbuild sweep --force`.
+
+    Ctrl-C stops the sweep's threads and raises KeyboardInterrupt; out is left as a killed
+    `swarmbuild sweep` leaves it (the finished runs' rows, for resume=True; no temporary file).
+    """
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)):
         raise ValueError(f"threads: expected a whole number or None, not {threads!r}")
+    for name, flag in (("resume", resume), ("force", force)):
+        if not isinstance(flag, bool):
+            raise ValueError(f"{name}: expected True or False, not {flag!r}")
+        if flag and out is None:
+            raise ValueError(f"{name}=True: needs out=, the folder of the sweep")
     scratch = tempfile.mkdtemp(prefix="swarmbuild-sweep-")
     try:
         if isinstance(config, dict):
@@ -115,11 +166,40 @@ def sweep(config, threads=None, out=None):
         else:
             raise ValueError(f"config: expected a TOML file's path or a dict, not {type(config).__name__}")
         folder = os.path.join(scratch, "out") if out is None else os.fspath(out)
-        os.makedirs(folder, exist_ok=True)
+        made = _make_folder(folder)
         try:
-            return _sweep(path, threads, folder)
+            return _sweep(path, threads, folder, resume, force)
         except ValueError as e:
             # a dict has no file to point at: name its keys instead of the temporary file
+            _unmake_folder(made)
             raise ValueError(str(e).replace(os.path.join(scratch, "config.toml"), "config")) from None
+        except Exception:
+            _unmake_folder(made)
+            raise
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _make_folder(folder):
+    """Makes `folder` and its missing parents; returns those it made, deepest first."""
+    made, at = [], os.path.abspath(folder)
+    while not os.path.lexists(at) and os.path.dirname(at) != at:
+        made.append(at)
+        at = os.path.dirname(at)
+    os.makedirs(folder, exist_ok=True)
+    return made
+
+
+def _unmake_folder(made):
+    """Removes the folders _make_folder made that are still empty: a refused or failed sweep
+    leaves none behind, as the CLI's leaves none (an interrupted one keeps its folder)."""
+    for d in made:
+        try:
+            os.rmdir(d)
+        except OSError:
+            break
+
+
+def __dir__():
+    # the public names and the module's own dunders, not the modules it imports (json, os, ...)
+    return sorted(set(__all__) | {n for n in globals() if n.startswith("__") and n.endswith("__")})
