@@ -96,6 +96,13 @@ set_tests_properties(library_plugin_project PROPERTIES TIMEOUT 900 LABELS librar
 add_test(NAME library_example_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/example_plugin.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/library-example-plugin)
 set_tests_properties(library_example_plugin PROPERTIES TIMEOUT 900 LABELS library)
+# `pip install .` of the Python module into a fresh virtual environment, from a copy of the tree
+# (pyproject.toml, setup.py; docs/python.md); imported from outside the tree
+if(SWARMBUILD_WITH_PYTHON)
+  add_test(NAME library_pip_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library/pip_install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/library-pip)
+  set_tests_properties(library_pip_install PROPERTIES TIMEOUT 1800 LABELS library)
+endif()
 
 # --- lint: the layers of docs/architecture.md, and the tree formatted with .clang-format ------
 add_test(NAME lint_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py)
