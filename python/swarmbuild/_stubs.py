@@ -11,6 +11,7 @@ when the stub is made again:
 import argparse
 import ast
 import builtins
+import enum
 import inspect
 import re
 import sys
@@ -52,6 +53,8 @@ def _type(text):
     text = re.sub(r"\bswarmbuild\._core\.", "", text)
     text = re.sub(r"\bnumpy\.ndarray\[[^\]]*\]", "numpy.ndarray", text)
     text = re.sub(r"\b(handle|object|kwargs|args)\b", "Any", text)
+    # pybind11 writes typing's generics (List[str]); a stub writes the builtins'
+    text = re.sub(r"\b(List|Dict|Tuple|Set)\[", lambda m: m.group(1).lower() + "[", text)
     try:
         expr = ast.parse(text, mode="eval")
     except SyntaxError:
@@ -206,6 +209,11 @@ class _Stub:
                 yield name, merged[name]
 
     def klass(self, name, cls):
+        if issubclass(cls, enum.Enum):
+            # an enumeration: its members and their values, over the base it extends
+            base = "enum.IntEnum" if issubclass(cls, int) else "enum.Enum"
+            members = "".join(f"    {m.name} = {m.value!r}\n" for m in cls)
+            return f"class {name}({base}):\n" + _quoted(cls.__doc__, "    ") + members
         out = [f"class {name}:\n", _quoted(cls.__doc__, "    ")]
         for member, value in self.members(cls):
             if isinstance(value, property):
@@ -234,7 +242,7 @@ class _Stub:
                 body.append(self.compiled_function(name, value))
             else:
                 body.append(f"{name}: {type(value).__name__}\n")
-        head = [HEADER, _quoted(m.__doc__, "").rstrip("\n") + "\n", "import os\nimport typing\n"]
+        head = [HEADER, _quoted(m.__doc__, "").rstrip("\n") + "\n", "import enum\nimport os\nimport typing\n"]
         if self.uses_numpy or any("numpy." in b for b in body):
             head.append("import numpy\n")
         head.append("from typing import Any\n\n__all__ = " + repr(sorted(m.__all__)) + "\n")

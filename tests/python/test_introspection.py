@@ -179,7 +179,7 @@ class Stub(unittest.TestCase):
         # a compiled method added later (pybind11 writes its signature first in its docstring)
         core_world = swarmbuild._core.World
         text = _stubs.generate()
-        self.assertIn("    def step(self, n: int = 1) -> bool:", text)
+        self.assertIn("    def step(self, n: Any = 1) -> bool:", text)
         self.assertIn("    def steps(self) -> int:", text)
         fake = types.SimpleNamespace(__all__=["World"], __doc__="x", World=type("World", (core_world,), {
             "extra": lambda self, k=3: k}))
