@@ -21,6 +21,7 @@
 #include "swarmbuild/experiments/sweep_config.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/io/targets.hpp"
 #include "swarmbuild/output/text.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
 #include "swarmbuild/sim/step.hpp"
@@ -426,59 +427,6 @@ RunSpec read_keywords(const py::kwargs& kw, const std::vector<std::string>& extr
   return spec;
 }
 
-namespace {
-
-/// The shape in `file`, read and checked as `swarmbuild run` reads a --shape or --then-shape file
-/// (apps/swarmbuild/commands.cpp's load_target): the file's own problems first, then, magnified
-/// `scale` times, the magnified shape's. Problems as one line, or empty.
-std::string load_target(const std::string& file, int scale, shape::Shape& out) {
-  std::vector<std::string> problems;
-  try {
-    io::LoadedShape loaded = io::load_shape_file(file);
-    if (scale > 1) {
-      if (problems = io::check_shape(loaded); !problems.empty()) return io::one_line(problems, file);
-      loaded = io::scale_shape(loaded, scale);
-    }
-    problems = io::check_shape(loaded);
-    out = std::move(loaded.shape);
-  } catch (const io::ShapeFileError& e) {
-    problems.emplace_back(e.what());
-  }
-  return problems.empty() ? std::string() : io::one_line(problems, file);
-}
-
-/// The targets of then_shape (docs/reuse.md) added to `sc`, read and refused as `swarmbuild run
-/// --then-shape` reads and refuses them (its add_then_shapes), named by the keyword.
-void add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc) {
-  if (sc.params.then_shape.empty()) return;
-  std::vector<world::ThenShapeAt> list;
-  if (const std::string problem = world::parse_then_shapes(sc.params.then_shape, &list); !problem.empty())
-    throw py::value_error("then_shape: " + problem);
-  std::int64_t cells = sc.target.size();
-  for (const world::ThenShapeAt& at : list) {
-    // a step the run stops before is refused before its shape is read
-    if (const std::int64_t bound = sim::step_bound(sc); at.step >= bound)
-      throw py::value_error(fmt::format(
-          "then_shape: {}@{} is never reached: the run stops at step {} ({}); give a step below it{}",
-          output::one_line(at.file), at.step, bound,
-          sc.params.max_steps > 0 ? "max_steps" : "max_steps 0: the automatic bound of the targets before it",
-          sc.params.max_steps > 0 ? " or a larger max_steps" : ", or max_steps above it"));
-    shape::Shape next;
-    if (const std::string problem = load_target(at.file, target.scale, next); !problem.empty())
-      throw py::value_error("then_shape: " + problem);
-    // every target is held for the whole run: a bound on all of them together
-    cells += next.size();
-    if (cells > sim::kMaxRunTargetCells)
-      throw py::value_error(fmt::format(
-          "then_shape: {}: the run's targets hold more than {} cells together (sim::kMaxRunTargetCells, four of "
-          "the largest shape); use fewer or smaller targets",
-          output::one_line(at.file), sim::kMaxRunTargetCells));
-    sc = sim::then_shape_scenario(std::move(sc), std::move(next), at.step);
-  }
-}
-
-}  // namespace
-
 world::Scenario build_scenario(const RunSpec& spec, bool disassemble) {
   // a shape given in Python counts as the shape file it stands for
   sim::TargetSpec checked = spec.target;
@@ -506,7 +454,9 @@ world::Scenario build_scenario(const RunSpec& spec, bool disassemble) {
     sc = sim::shape_scenario(std::move(target), spec.params);
   }
   // the targets that take over, read as the CLI reads them (a finite first target only)
-  if (spec.target.blocks == 0) add_then_shapes(spec.target, sc);
+  if (spec.target.blocks == 0)
+    if (std::string problem = io::add_then_shapes(spec.target, sc, {"then_shape", "max_steps"}); !problem.empty())
+      throw py::value_error(problem);
   if (std::string problem = sim::workspace_problem(sc); !problem.empty()) throw py::value_error(problem);
   sc.disassemble = disassemble;
   return sc;

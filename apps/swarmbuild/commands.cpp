@@ -20,6 +20,7 @@
 #include "swarmbuild/experiments/series.hpp"
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/io/summary_json.hpp"
+#include "swarmbuild/io/targets.hpp"
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/output/text.hpp"
 #include "swarmbuild/render/progress.hpp"
@@ -41,24 +42,8 @@ struct TargetOrError {
 };
 
 TargetOrError load_target(const std::string& file, int scale) {
-  TargetOrError t;
-  t.name = file;
-  try {
-    io::LoadedShape loaded = io::load_shape_file(file);
-    if (scale > 1) {
-      // the file's own problems first, at its own lines; then the magnified shape's
-      if (const std::vector<std::string> problems = io::check_shape(loaded); !problems.empty()) {
-        t.problems = problems;
-        return t;
-      }
-      loaded = io::scale_shape(loaded, scale);
-    }
-    t.problems = io::check_shape(loaded);
-    t.shape = std::move(loaded.shape);
-  } catch (const io::ShapeFileError& e) {
-    t.problems.emplace_back(e.what());
-  }
-  return t;
+  io::LoadedTarget loaded = io::load_target(file, scale);
+  return {std::move(loaded.shape), file, std::move(loaded.problems)};
 }
 
 /// A problem that begins with a parameter's table name ("entry_radius: ...", "algorithm inert:
@@ -157,40 +142,8 @@ std::string target_problem(const RunOptions& o, const sim::TargetSpec& target, c
 /// The targets of --then-shape (docs/reuse.md), read and checked like --shape's (at the same
 /// --scale), added to `sc`.
 bool add_then_shapes(const sim::TargetSpec& target, world::Scenario& sc, std::string& error) {
-  std::vector<world::ThenShapeAt> list;
-  if (sc.params.then_shape.empty()) return true;
-  if (const std::string problem = world::parse_then_shapes(sc.params.then_shape, &list); !problem.empty()) {
-    error = "--then-shape: " + problem;
-    return false;
-  }
-  std::int64_t cells = sc.target.size();
-  for (const world::ThenShapeAt& at : list) {
-    // a step the run stops before is refused before its shape is read (docs/reuse.md)
-    if (const std::int64_t bound = sim::step_bound(sc); at.step >= bound) {
-      error = fmt::format(
-          "--then-shape: {}@{} is never reached: the run stops at step {} ({}); give a step below it{}",
-          output::one_line(at.file), at.step, bound,
-          sc.params.max_steps > 0 ? "--max-steps" : "--max-steps 0: the automatic bound of the targets before it",
-          sc.params.max_steps > 0 ? " or a larger --max-steps" : ", or --max-steps above it");
-      return false;
-    }
-    TargetOrError t = load_target(at.file, target.scale);
-    if (!t.problems.empty()) {
-      error = "--then-shape: " + io::one_line(t.problems, at.file);
-      return false;
-    }
-    // every target is held for the whole run: a bound on all of them together
-    cells += t.shape.size();
-    if (cells > sim::kMaxRunTargetCells) {
-      error = fmt::format(
-          "--then-shape: {}: the run's targets hold more than {} cells together (sim::kMaxRunTargetCells, four "
-          "of the largest shape); use fewer or smaller targets",
-          output::one_line(at.file), sim::kMaxRunTargetCells);
-      return false;
-    }
-    sc = sim::then_shape_scenario(std::move(sc), std::move(t.shape), at.step);
-  }
-  return true;
+  error = io::add_then_shapes(target, sc);
+  return error.empty();
 }
 
 /// The scenario the options describe, or a message saying what is wrong with them.
