@@ -64,6 +64,7 @@ struct Inputs {
   bool carrying = false;
   bool in_target = false;
   bool signalled = false;
+  bool switch_role = false;  ///< the blocks ask this builder to take blocks away (§7.2)
   LocalView view;
   std::int8_t answers[4] = {kNone, kNone, kNone, kNone};
 };
@@ -71,7 +72,7 @@ struct Inputs {
 /// The same inputs as far as a rule with `senses` can tell.
 bool same_inputs(const Inputs& a, const Inputs& b, unsigned senses) {
   if (a.id != b.id || a.pos != b.pos || a.heading != b.heading || a.moves != b.moves || a.carrying != b.carrying ||
-      a.in_target != b.in_target || a.signalled != b.signalled)
+      a.in_target != b.in_target || a.signalled != b.signalled || a.switch_role != b.switch_role)
     return false;
   for (int oy = -1; oy <= 1; ++oy)
     for (int ox = -1; ox <= 1; ++ox) {
@@ -279,11 +280,25 @@ Inputs PythonRule::inputs(const Scenario& sc, World& w, std::uint32_t id, const 
   // ask: a block that refuses at once settles it, and the others are not asked
   using algorithms::communicative::Answer;
   world::BlockId touching[4];
+  world::BlockId touched[4];
+  int n = 0;
+  for (unsigned m = view.side_blocks(); m != 0; m &= m - 1) {
+    const int i = std::countr_zero(m);
+    touching[i] = w.block_at(lattice::neighbour(r.pos, lattice::dir_from_index(i)));
+    touched[n++] = touching[i];
+  }
+  // a repair's (or a reuse's) call for removers first, as Algorithm 2's robots hear it: it draws
+  // a random number, so only at the robot's turn (a guess supposes no call); the blocks are then
+  // not asked
+  if (ask && n > 0) {
+    algorithms::RobotTurn turn{sc, w, r, world::RobotId{id}, view};
+    in.switch_role = algorithms::communicative::builder_switches_role(turn, touched, n);
+    if (in.switch_role) return in;
+  }
   bool refused = !in.in_target;
   for (unsigned m = view.side_blocks(); m != 0; m &= m - 1) {
     const int i = std::countr_zero(m);
     const Dir d = lattice::dir_from_index(i);
-    touching[i] = w.block_at(lattice::neighbour(r.pos, d));
     const Answer a =
         in.in_target ? algorithms::communicative::peek_in_target(w, touching[i], lattice::opposite(d)) : Answer::no;
     in.answers[i] = answer_code(a);
@@ -412,6 +427,7 @@ std::vector<Action> call_batch(RuleContext& ctx, const Scenario& sc, const World
   auto moves = column<std::int64_t>(n);
   auto carrying = column<bool>(n), at_structure = column<bool>(n), attachable = column<bool>(n);
   auto signalled = column<bool>(n);
+  auto switch_role = column<bool>(n);
   auto random = column<double>(n);
   auto block_bits = column<std::uint16_t>(n), robot_bits = column<std::uint16_t>(n);
   auto fence_bits = column<std::uint16_t>(n);
@@ -427,6 +443,7 @@ std::vector<Action> call_batch(RuleContext& ctx, const Scenario& sc, const World
     at_structure.mutable_data()[k] = in.view.touches_structure();
     attachable.mutable_data()[k] = in.in_target && algorithms::baseline::attachable(in.view);
     signalled.mutable_data()[k] = in.signalled;
+    switch_role.mutable_data()[k] = in.switch_role;
     random.mutable_data()[k] = turn_random(sc.params.seed, in.id, w.step);
     block_bits.mutable_data()[k] = bits9([&](int ox, int oy) { return in.view.block(ox, oy); });
     robot_bits.mutable_data()[k] = bits9([&](int ox, int oy) { return (ox != 0 || oy != 0) && in.view.robot(ox, oy); });
@@ -444,6 +461,7 @@ std::vector<Action> call_batch(RuleContext& ctx, const Scenario& sc, const World
   v["at_structure"] = at_structure;
   v["attachable"] = attachable;
   v["signalled"] = signalled;
+  if (asks) v["switch_role"] = switch_role;
   v["random"] = random;
   v["block_bits"] = block_bits;
   if ((rule.senses_ & kSenseRobots) != 0) v["robot_bits"] = robot_bits;
@@ -872,6 +890,10 @@ void bind_view(py::module_& m) {
       .def_property_readonly(
           "signalled", [view](py::handle self) { return view(self).in.signalled; },
           "§4.1's signal reached it since its last turn: a robot within two cells attached, or is attaching")
+      .def_property_readonly(
+          "switch_role", [view](py::handle self) { return view(self).in.switch_role; },
+          "blocks that keep side states only: a repair (or a reuse's clearing) asks this builder to switch roles "
+          "(§7.2): Algorithm 2's robots return 'leave_to_remove' then, and the blocks were not asked")
       .def_property_readonly(
           "random", [view](py::handle self) { return view(self).random; },
           "a number in [0, 1) of the run's seed, the robot and the step: the same in both forms of a rule")

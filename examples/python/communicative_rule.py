@@ -22,6 +22,8 @@ from swarmbuild import Action, Answer
 @swarmbuild.rule(name="communicative_rule", senses=("blocks", "answers"))
 def rule(view):
     """One robot's turn."""
+    if view.switch_role:  # a repair asks for removers (§7.2): leave, put the block down, come back
+        return "leave_to_remove"
     said = view.answers.values()
     if not view.answers or any(a in ("no", "unasked") for a in said):
         return "follow"
@@ -34,4 +36,5 @@ def rule_batch(views):
     a = views.answers  # (n, 4): east, north, west, south
     refused = ((a == Answer.NO) | (a == Answer.UNASKED)).any(axis=1) | ~(a != Answer.NONE).any(axis=1)
     waiting = (a == Answer.WAIT).any(axis=1)
-    return np.where(refused, Action.FOLLOW, np.where(waiting, Action.WAIT, Action.ATTACH))
+    act = np.where(refused, Action.FOLLOW, np.where(waiting, Action.WAIT, Action.ATTACH))
+    return np.where(views.switch_role, Action.LEAVE_TO_REMOVE, act)

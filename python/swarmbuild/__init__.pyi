@@ -142,6 +142,10 @@ class View:
         """the step it decides in
         """
     @property
+    def switch_role(self) -> bool:
+        """blocks that keep side states only: a repair (or a reuse's clearing) asks this builder to switch roles (§7.2): Algorithm 2's robots return 'leave_to_remove' then, and the blocks were not asked
+        """
+    @property
     def x(self) -> int:
         """its cell's x (east)
         """
@@ -156,7 +160,7 @@ class Views:
     batched controller (World(..., controller=f, batched=True)). Arrays of length len(views):
     id, x, y, heading (0 east, 1 north, 2 west, 3 south), moves (cells moved along the perimeter
     this trip), carrying, at_structure, attachable, signalled (§4.1's signal reached it since its
-    last turn), random (a number in [0, 1) of the seed, the robot and the step), block_bits (the
+    last turn), switch_role (blocks that keep side states: a repair asks it to switch roles), random (a number in [0, 1) of the seed, the robot and the step), block_bits (the
     3x3 view's blocks as 9 bits, bit 3 * (1 - oy) + (1 + ox) for offset (ox, oy)), robot_bits and
     fence_bits (if the rule senses "robots" and "fence"), answers ((n, 4) swarmbuild.Answer codes,
     east, north, west, south, for blocks that keep side states); blocks, robots and fenced as

@@ -73,6 +73,39 @@ class Ports(unittest.TestCase):
                 same_run(self, built_in, finished(controller=module.rule, **base), f"{kw} per robot")
                 same_run(self, built_in, finished(controller=module.rule_batch, batched=True, **base), f"{kw} batched")
 
+    def test_the_ports_hold_under_every_fault_with_every_recorder(self):
+        u = os.path.join(SOURCE, "examples", "shapes", "u.txt")
+        robot_faults = (dict(lose_robots="0.3@100"), dict(freeze_robots="0.2@150"), dict(robot_failure_rate=2e-4))
+        block_faults = (dict(message_loss=0.3, message_jitter=2), dict(replace="1,0@100;0,1@150"),
+                        dict(block_failure_rate=2e-5), dict(then_shape=u + "@300"),
+                        dict(replace="2,2@80", caches=2, attach_time=2))
+        cases = [("inert", inert_rule, f) for f in robot_faults] + \
+                [("communicative", communicative_rule, f) for f in robot_faults + block_faults]
+        with tempfile.TemporaryDirectory() as d:
+            for algorithm, module, fault in cases:
+                base = dict(square=9, robots=6, seed=2, algorithm=algorithm, **fault)
+                built_in = swarmbuild.World(series_every=5, **base)
+                built_in.step(10**7)
+                built_in.save_trace(os.path.join(d, "built_in.trace"))
+                for rule, batched in ((module.rule, False), (module.rule_batch, True)):
+                    label = f"{algorithm} {fault} batched={batched}"
+                    w = swarmbuild.World(series_every=5, controller=rule, batched=batched, **base)
+                    w.step(10**7)
+                    same_run(self, built_in, w, label)
+                    for column, values in built_in.series().items():
+                        self.assertEqual(values.tolist(), w.series()[column].tolist(), f"{label}: {column}")
+                    if BINARY:
+                        # the trace records the world, not the rule: replayed, the same series
+                        w.save_trace(os.path.join(d, "rule.trace"))
+                        series = []
+                        for trace in ("built_in.trace", "rule.trace"):
+                            out = os.path.join(d, trace + ".csv")
+                            subprocess.run([BINARY, "replay", os.path.join(d, trace), "--series", out, "--quiet"],
+                                           check=True, capture_output=True)
+                            with open(out) as f:
+                                series.append(f.read())
+                        self.assertEqual(series[0], series[1], label)
+
     def test_a_dict_memory_is_kept_between_turns_and_cleared_when_the_robot_sets_out(self):
         # Algorithm 1 with its two fields in a dict: the same runs only if the dict lasts a trip,
         # and no longer

@@ -125,6 +125,12 @@ void start_due_repair(const Scenario& sc, World& w);
 [[nodiscard]] bool repair_wants_removed(const World& w, BlockId b);
 /// During a repair, robots setting out for the structure may come to take blocks away.
 [[nodiscard]] bool repair_wants_removers(const World& w);
+/// Part B's role switch (§7.2): during a repair or a reuse's clearing, whether the builder of
+/// `turn`, touching the `n` blocks `blocks`, leaves to put its block down and come back to take
+/// blocks away (Action::leave_to_remove). Draws the world's random number exactly as Algorithm 2's
+/// robots do, so a rule that replaces part B (a Python rule) asks it where they do: before asking
+/// the blocks.
+[[nodiscard]] bool builder_switches_role(RobotTurn& turn, const BlockId* blocks, int n);
 /// A repair's block `b` has been taken out: once it is the faulty block, the repair ends: the
 /// blocks beside the emptied cells learn their rows afresh and every block answers again.
 void on_repair_removal(const Scenario& sc, World& w, BlockId b);

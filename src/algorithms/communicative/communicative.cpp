@@ -580,4 +580,9 @@ const Algorithm& algorithm() {
   return kCommunicative;
 }
 
+bool builder_switches_role(RobotTurn& turn, const BlockId* blocks, int n) {
+  return (turn.world.survey.stage == world::Survey::Stage::decided || turn.world.reuse.clearing) &&
+         switches_role(turn, blocks, n);
+}
+
 }  // namespace swarmbuild::algorithms::communicative
