@@ -332,6 +332,25 @@ struct View {
   py::dict params;
 };
 
+/// Ctrl-C felt inside a rule's own code on this thread, to be raised between two steps.
+thread_local bool t_rule_interrupted = false;
+
+/// Calls the rule with `arg`. A KeyboardInterrupt raised in its code (Python runs signal handlers
+/// there) is taken to the step's end: the call is made again (`redo` first puts back what the
+/// interrupted call may have changed), the step finishes, and the World raises it between two
+/// steps (take_rule_interrupt). A second one before then propagates.
+template <class Make, class Redo>
+py::object call_rule(RuleContext& ctx, Make&& make_arg, Redo&& redo) {
+  try {
+    return ctx.function(make_arg());
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_KeyboardInterrupt) || t_rule_interrupted) throw;
+    t_rule_interrupted = true;
+  }
+  redo();
+  return ctx.function(make_arg());
+}
+
 /// The rule's parameters, as view.params gives them: {KEY: value} of the run (held or default).
 py::dict rule_params(RuleContext& ctx, const Scenario& sc) {
   // a sweep's runs each have their own scenario: the values decide, not where they live
@@ -391,7 +410,12 @@ Action call_one(RuleContext& ctx, const Scenario& sc, World& w, const Inputs& in
     std::memcpy(ctx.record.mutable_data(), mem + kHeader, ctx.rule->record_size_);
     v.memory = ctx.record_view;
   }
-  const py::object result = ctx.function(py::cast(std::move(v)));
+  const py::object arg = py::cast(std::move(v));
+  const py::object result = call_rule(
+      ctx, [&] { return arg; },
+      [&] {
+        if (!ctx.dtype.is_none()) std::memcpy(ctx.record.mutable_data(), mem + kHeader, ctx.rule->record_size_);
+      });
   const Action a = action_of(result, "controller");
   if (!ctx.dtype.is_none()) std::memcpy(mem + kHeader, ctx.record.data(), ctx.rule->record_size_);
   h.signalled = 0;
@@ -478,7 +502,14 @@ std::vector<Action> call_batch(RuleContext& ctx, const Scenario& sc, const World
   } else {
     v["memory"] = py::none();
   }
-  const py::object result = ctx.function(ctx.views_type(**v));
+  const py::object result = call_rule(
+      ctx, [&] { return ctx.views_type(**v); },
+      [&] {
+        if (ctx.dtype.is_none()) return;
+        auto* again = static_cast<std::byte*>(memory.mutable_data());
+        for (std::size_t k = 0; k < n; ++k)
+          std::memcpy(again + k * rule.record_size_, records + k * stride, rule.record_size_);
+      });
   // actions: an array (or sequence) of n codes, names or booleans (True: attach, False: follow)
   const py::array got = ctx.asarray(result);
   if (got.ndim() != 1 || static_cast<std::size_t>(got.shape(0)) != n)
@@ -782,6 +813,12 @@ py::dict rule_record(const RuleContext& rule) {
   d["base"] = rule_base(rule);
   d["batched"] = rule.batched;
   return d;
+}
+
+bool take_rule_interrupt() {
+  const bool was = t_rule_interrupted;
+  t_rule_interrupted = false;
+  return was;
 }
 
 ControllerScope::ControllerScope(RuleContext* rule) : outer_(t_rule) { t_rule = rule; }

@@ -76,6 +76,10 @@ class ControllerScope {
 /// its worker processes); empty to clear them.
 void set_process_rules(std::vector<std::shared_ptr<RuleContext>> rules);
 
+/// Whether a Ctrl-C was felt inside a rule's code on this thread since last asked (the rule was
+/// called again and the step went on); clears it. SignalWatch raises it between two steps.
+[[nodiscard]] bool take_rule_interrupt();
+
 /// Looks numpy's C API up (pybind11 keeps it in a function-local static), at import with the
 /// GIL held, so that no array made later, on any thread, runs that static's initialiser.
 void prepare_numpy();

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdint>
 
+#include "controller.hpp"
 #include "swarmbuild/experiments/run.hpp"
 
 namespace swarmbuild::python {
@@ -30,6 +31,13 @@ class SignalWatch {
   /// held again. Reads the clock, and takes the GIL every kInterval at most.
   [[nodiscard]] bool raised() {
     if (!main_ || raised_) return raised_;
+    // a Ctrl-C a Python rule's code felt during the steps just made (controller.hpp)
+    if (take_rule_interrupt()) {
+      const pybind11::gil_scoped_acquire gil;
+      PyErr_SetNone(PyExc_KeyboardInterrupt);
+      raised_ = true;
+      return true;
+    }
     const auto now = std::chrono::steady_clock::now();
     if (now < next_) return false;
     next_ = now + kInterval;

@@ -60,6 +60,34 @@ def interrupt(body, delay=0.5):
 
 
 class WorldStep(unittest.TestCase):
+    def test_ctrl_c_inside_a_python_rule_stops_the_step_between_two_steps(self):
+        # Python runs the handler in the rule's own code: the call is made again, the step ends,
+        # and KeyboardInterrupt comes between two steps; the world steps on as if never stopped
+        for batched in (False, True):
+            with self.subTest(batched=batched):
+                took, report, status = interrupt(f"""
+                    sys.path.insert(0, os.path.join(os.environ["SWARMBUILD_SOURCE_DIR"], "examples", "python"))
+                    import inert_rule
+                    kw = dict(square=301, robots=300, seed=4, algorithm="inert", series_every=10**9,
+                              controller=inert_rule.rule_batch if {batched} else inert_rule.rule, batched={batched})
+                    w = swarmbuild.World(**kw)
+                    ready()
+                    try:
+                        w.step(10**9)
+                    except KeyboardInterrupt:
+                        at = time.monotonic()
+                        stopped = w.steps
+                        w.step(50)
+                        other = swarmbuild.World(**kw)
+                        other.step(stopped + 50)
+                        caught(at, steps=stopped, same=w.summary() == other.summary(),
+                               blocks=w.blocks().tolist() == other.blocks().tolist())
+                """)
+                self.assertEqual(status, 0)
+                self.assertLess(took, LIMIT, f"KeyboardInterrupt came {took:.3f} s after SIGINT")
+                self.assertGreater(report["steps"], 0)
+                self.assertTrue(report["same"] and report["blocks"], report)
+
     def test_ctrl_c_stops_a_long_step_at_once_and_leaves_the_world_steppable(self):
         took, report, status = interrupt("""
             w = swarmbuild.World(blocks=1000000, robots=2000, seed=4)
