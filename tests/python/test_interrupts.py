@@ -171,6 +171,28 @@ class Sweep(unittest.TestCase):
             # cut short: not every run is in
             self.assertLess(len(rows_of(out)), SWEEP["runs"])
 
+    def test_ctrl_c_stops_a_sweep_in_worker_processes_and_leaves_none_behind(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "out")
+            took, report, status = interrupt(f"""
+                def children():
+                    return [p for p in os.listdir("/proc") if p.isdigit() and
+                            open(f"/proc/{{p}}/stat").read().split(")")[1].split()[1] == str(os.getpid())]
+                ready()
+                try:
+                    swarmbuild.sweep({SWEEP!r}, processes=2, out={out!r})
+                except KeyboardInterrupt:
+                    caught(time.monotonic(), children=len(children()))
+            """)
+            self.assertEqual(status, 0)
+            self.assertLess(took, LIMIT, f"KeyboardInterrupt came {took:.3f} s after SIGINT")
+            self.assertEqual(report["children"], 0, "worker processes were left behind")
+            partial = rows_of(out)
+            self.assertLess(len(partial), SWEEP["runs"])
+            # the rows it kept are whole, and resume=True finishes the sweep as one never stopped
+            rows = swarmbuild.sweep(SWEEP, processes=2, out=out, resume=True)
+            self.assertEqual(rows, swarmbuild.sweep(SWEEP, threads=2, out=os.path.join(d, "whole")))
+
     def test_an_interrupted_sweep_leaves_its_folder_as_the_cli_does_and_resumes(self):
         with tempfile.TemporaryDirectory() as d:
             py_out, cli_out, whole = (os.path.join(d, n) for n in ("py", "cli", "whole"))
