@@ -25,8 +25,9 @@ import inert_rule  # noqa: E402
 
 
 def world(algorithm, robots, **kw):
-    # no per-step rows: the series' Fig. 11 sites would cost more than the rule
-    return swarmbuild.World(square=21, robots=robots, seed=3, algorithm=algorithm, series_every=10**9, **kw)
+    # no per-step rows (the series' Fig. 11 sites would cost more than the rule) and no recording
+    return swarmbuild.World(square=21, robots=robots, seed=3, algorithm=algorithm, series_every=10**9, record=False,
+                            **kw)
 
 
 def timed(make):

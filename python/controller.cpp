@@ -134,6 +134,7 @@ class RuleContext {
   py::object dtype;                  ///< the declared memory's numpy dtype, or None (a dict a robot)
   py::object views_type;             ///< swarmbuild.Views
   py::object asarray;                ///< numpy.asarray
+  py::object object_new;             ///< object.__new__
   py::array record;                  ///< a per-robot form's memory: one record, reused at every turn
   py::object record_view;            ///< and the numpy.record over it that view.memory gives
   py::dict params;                   ///< the rule's parameters as view.params gives them (made at the first turn)
@@ -503,7 +504,13 @@ std::vector<Action> call_batch(RuleContext& ctx, const Scenario& sc, const World
     v["memory"] = py::none();
   }
   const py::object result = call_rule(
-      ctx, [&] { return ctx.views_type(**v); },
+      ctx,
+      [&] {
+        // a Views whose attributes are the dict itself: no keywords packed, no __init__ run
+        py::object views = ctx.object_new(ctx.views_type);
+        views.attr("__dict__") = v;
+        return views;
+      },
       [&] {
         if (ctx.dtype.is_none()) return;
         auto* again = static_cast<std::byte*>(memory.mutable_data());
@@ -765,6 +772,7 @@ std::shared_ptr<RuleContext> bind_rule(py::handle controller, bool batched) {
   ctx->dtype = d.dtype;
   ctx->views_type = py::module_::import("swarmbuild._rules").attr("Views");
   ctx->asarray = py::module_::import("numpy").attr("asarray");
+  ctx->object_new = py::module_::import("builtins").attr("object").attr("__new__");
   if (!d.dtype.is_none()) {
     ctx->record = py::array(py::dtype::from_args(d.dtype), std::vector<py::ssize_t>{1});
     std::memset(ctx->record.mutable_data(), 0, d.record_size);
