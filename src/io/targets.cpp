@@ -4,6 +4,7 @@
 
 #include "swarmbuild/io/shape_file.hpp"
 #include "swarmbuild/output/text.hpp"
+#include "swarmbuild/world/faults.hpp"
 #include "swarmbuild/world/reuse.hpp"
 
 namespace swarmbuild::io {
