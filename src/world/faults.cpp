@@ -23,9 +23,12 @@ void fail_fraction(const Scenario& sc, World& w, double fraction, RobotHealth ho
   std::vector<std::uint32_t> working;
   for (std::size_t i = 0; i < w.robots.size(); ++i)
     if (w.robots[i].health == RobotHealth::working) working.push_back(static_cast<std::uint32_t>(i));
-  // a fraction of all the robots, rounded to the nearest whole robot
-  const auto wanted = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(w.robots.size())));
-  const std::size_t count = std::min(wanted, working.size());
+  // a fraction of all the robots, rounded down to whole robots (0.95 of 10 is 9; the small
+  // allowance keeps 0.29 of 100 at 29, which binary fractions put a hair below), and never the
+  // last working robot unless every robot is to go (F = 1)
+  const auto wanted = static_cast<std::size_t>(std::floor(fraction * static_cast<double>(w.robots.size()) + 1e-9));
+  std::size_t count = std::min(wanted, working.size());
+  if (fraction < 1.0 && count > 0 && count == working.size()) --count;
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t j = k + w.faults.robot_rng.below(static_cast<std::uint32_t>(working.size() - k));
     std::swap(working[k], working[j]);

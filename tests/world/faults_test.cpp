@@ -127,6 +127,28 @@ TEST(LoseRobots, AFractionLeavesForGoodWithTheirBlocksAndTheRestFinishLegally) {
   }
 }
 
+TEST(LoseRobots, AFractionRoundsDownAndLeavesTheLastWorkingRobotUnlessItIsOne) {
+  // (robots, lose, freeze) -> robots lost, robots frozen, both at step 0
+  struct Case {
+    int robots;
+    const char* lose;
+    const char* freeze;
+    int lost;
+    int frozen;
+  };
+  for (const Case& c : {Case{10, "0.95@0", "", 9, 0}, Case{10, "0.25@0", "", 2, 0}, Case{100, "0.29@0", "", 29, 0},
+                        Case{10, "", "0.99@0", 0, 9}, Case{3, "0.5@0", "", 1, 0}, Case{1, "0.9@0", "", 0, 0},
+                        Case{10, "0.5@0", "0.9@0", 5, 4}, Case{10, "1@0", "", 10, 0}}) {
+    world::Scenario sc = square(11, c.robots, 3);
+    sc.params.lose_robots = c.lose;
+    sc.params.freeze_robots = c.freeze;
+    world::World w = sim::make_world(sc);
+    sim::step(sc, w);
+    EXPECT_EQ(count(w, RobotHealth::lost), c.lost) << c.robots << " robots, lose " << c.lose;
+    EXPECT_EQ(count(w, RobotHealth::frozen), c.frozen) << c.robots << " robots, freeze " << c.freeze;
+  }
+}
+
 TEST(LoseRobots, LosingEveryRobotEndsTheRunAtOnceSayingWhy) {
   world::Scenario sc = square(11, 10, 5);
   sc.params.lose_robots = "1@100";
