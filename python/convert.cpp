@@ -341,7 +341,8 @@ void read_shape(RunSpec& spec, py::handle value, py::handle marker) {
 
 bool flag_keyword(const py::kwargs& kw, const char* name, bool otherwise) {
   if (!kw.contains(name) || kw[name].is_none()) return otherwise;
-  const py::object v = kw[name];
+  // numpy's bool counts as the bool it holds
+  const py::object v = plain(kw[name]);
   if (!py::isinstance<py::bool_>(v))
     throw py::value_error(std::string(name) + ": expected True or False, not " + py::repr(v).cast<std::string>());
   return v.cast<bool>();

@@ -32,17 +32,6 @@ namespace fs = std::filesystem;
 /// The longest side, in pixels, of the picture a notebook shows (`_repr_html_`).
 constexpr int kPictureSide = 480;
 
-/// What a run's pictures call it, as `swarmbuild run` titles them (its run_title): the target's
-/// name, then each target that takes over, in step order ("mit.txt then u.txt at 300").
-std::string run_title(const std::string& name, const world::Params& p) {
-  std::vector<world::ThenShapeAt> later;
-  if (p.then_shape.empty() || !world::parse_then_shapes(p.then_shape, &later).empty()) return name;
-  std::stable_sort(later.begin(), later.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
-  std::string out = name;
-  for (const world::ThenShapeAt& at : later) out += fmt::format(" then {} at {}", at.file, at.step);
-  return out;
-}
-
 /// `text` safe inside HTML text and a double-quoted attribute.
 std::string html_escape(std::string_view text) {
   std::string out;
@@ -77,7 +66,7 @@ render::Trace PyWorld::recorded_trace(const char* what) const {
                           ": this World keeps no recording (made with record=False), and this output draws the run's "
                           "history; make the World with record=True (the default)");
   const nlohmann::json summary = io::summary_to_json(loop_->summary(), target_.name(), &target_);
-  const std::string title = run_title(target_.name(), sc_.params);
+  const std::string title = render::run_title(target_.name(), sc_.params);
   if (loop_->ended()) return recorder_->finish(title, summary);
   // a run under way: the trace it would leave if it ended now, while the recorder goes on
   render::TraceRecorder now = *recorder_;

@@ -37,12 +37,7 @@ class PyWorld {
  public:
   explicit PyWorld(const py::kwargs& kw) {
     // a rule in Python: bound first, so that its parameters and name are known to the keywords
-    bool batched = false;
-    if (kw.contains("batched") && !kw["batched"].is_none()) {
-      if (!py::isinstance<py::bool_>(kw["batched"]) && !py::hasattr(kw["batched"], "dtype"))
-        throw py::value_error("batched: expected True or False, not " + py::repr(kw["batched"]).cast<std::string>());
-      batched = kw["batched"].cast<bool>();
-    }
+    const bool batched = flag_keyword(kw, "batched", false);
     if (kw.contains("controller") && !kw["controller"].is_none()) {
       rule_ = bind_rule(kw["controller"], batched);
     } else if (batched) {

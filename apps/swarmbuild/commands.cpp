@@ -23,6 +23,7 @@
 #include "swarmbuild/io/targets.hpp"
 #include "swarmbuild/output/files.hpp"
 #include "swarmbuild/output/text.hpp"
+#include "swarmbuild/render/outputs.hpp"
 #include "swarmbuild/render/progress.hpp"
 #include "swarmbuild/render/terminal.hpp"
 #include "swarmbuild/sim/scenarios.hpp"
@@ -191,16 +192,6 @@ void check_run_outputs(const RunOptions& o, const std::string& shape, const std:
 }
 
 /// The one-line report of a run (not with --quiet or --json -).
-/// What a run's pictures and report line call it: the target's name, then each target that
-/// takes over, in the order they do ("mit.txt then u.txt at 300").
-std::string run_title(const std::string& name, const world::Params& p) {
-  std::vector<world::ThenShapeAt> later;
-  if (p.then_shape.empty() || !world::parse_then_shapes(p.then_shape, &later).empty()) return name;
-  std::stable_sort(later.begin(), later.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
-  std::string out = name;
-  for (const world::ThenShapeAt& at : later) out += fmt::format(" then {} at {}", at.file, at.step);
-  return out;
-}
 
 void print_report(const std::string& name, const experiments::Summary& s, double seconds) {
   const char* outcome =
@@ -347,7 +338,7 @@ int command_run(const RunOptions& o) {
   if (!build_scenario(o, sc, target, error)) return fail(error);
   if (const std::string problem = sim::workspace_problem(sc); !problem.empty()) return fail(as_option_message(problem));
   const std::string name = target.name();
-  const std::string title = run_title(name, sc.params);
+  const std::string title = render::run_title(name, sc.params);
   const algorithms::Algorithm& alg = algorithms::algorithm_named(sc.params.algorithm);
   // outputs must be writable before a long run starts
   try {

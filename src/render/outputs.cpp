@@ -14,6 +14,8 @@
 #include "swarmbuild/render/image.hpp"
 #include "swarmbuild/render/trace_player.hpp"
 #include "swarmbuild/render/video.hpp"
+#include "swarmbuild/world/faults.hpp"
+#include "swarmbuild/world/reuse.hpp"
 
 namespace swarmbuild::render {
 
@@ -243,6 +245,15 @@ void write_outputs(const Trace& t, const RenderOptions& o, bool quiet) {
     // a corrupt trace or a drawing failure is reported like any other output problem
     throw output::OutputError(std::string("render: ") + e.what());
   }
+}
+
+std::string run_title(const std::string& name, const world::Params& p) {
+  std::vector<world::ThenShapeAt> later;
+  if (p.then_shape.empty() || !world::parse_then_shapes(p.then_shape, &later).empty()) return name;
+  std::stable_sort(later.begin(), later.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
+  std::string out = name;
+  for (const world::ThenShapeAt& at : later) out += fmt::format(" then {} at {}", at.file, at.step);
+  return out;
 }
 
 }  // namespace swarmbuild::render

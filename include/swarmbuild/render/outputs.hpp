@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "swarmbuild/render/trace.hpp"
+#include "swarmbuild/world/params.hpp"
 
 namespace swarmbuild::render {
 
@@ -58,6 +59,10 @@ void write_outputs(const Trace& t, const RenderOptions& o, bool quiet);
 /// The steps snapshots are taken at: step 0 (the marker alone, or the structure a disassembly
 /// starts from), every `every` steps (0: about kDefaultSnapshots over the run) and the last step.
 [[nodiscard]] std::vector<std::int64_t> snapshot_steps(std::int64_t last_step, std::int64_t every);
+
+/// What a run's pictures and report line call it: the target's name, then each target that
+/// takes over, in the order they do ("mit.txt then u.txt at 300").
+[[nodiscard]] std::string run_title(const std::string& name, const world::Params& p);
 
 /// The file name of the snapshot at `step` ("step-000120.png"), padded for `last_step`.
 [[nodiscard]] std::string snapshot_name(std::int64_t step, std::int64_t last_step, const char* extension);
